@@ -1,0 +1,31 @@
+"""apf-marl: a PettingZoo benchmark of 3D UAV collision avoidance.
+
+    >>> import apf_marl
+    >>> env = apf_marl.parallel_env()                 # crossing_3uav, seed 000 §3.1
+    >>> observations, infos = env.reset(seed=0)
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+from apf_marl import scenarios
+from apf_marl.env import UavSwarmEnv, decode
+
+__version__ = "0.1.0"
+__all__ = ["UavSwarmEnv", "decode", "env", "parallel_env", "scenarios", "__version__"]
+
+
+def parallel_env(scenario: Any = "crossing_3uav", render_mode: str | None = None, **overrides: Any) -> UavSwarmEnv:
+    """The native PettingZoo ParallelEnv for ``scenario`` (name, path, dict or Scenario).
+
+    ``overrides`` patch the scenario before validation, e.g. ``link={"delay": 0.5}``.
+    """
+    return UavSwarmEnv(scenario, render_mode=render_mode, **overrides)
+
+
+def env(scenario: Any = "crossing_3uav", render_mode: str | None = None, **overrides: Any):
+    """The AEC form of :func:`parallel_env` (PettingZoo's ``parallel_to_aec``)."""
+    from pettingzoo.utils.conversions import parallel_to_aec
+
+    return parallel_to_aec(parallel_env(scenario, render_mode=render_mode, **overrides))

@@ -1,0 +1,205 @@
+"""Fixed-layout observation vector: what one UAV knows, encoded for every UAV at once.
+
+Layout (float32, world frame, SI units; see docs/observation.md for the slot table):
+
+    own        x, y, z, vx, vy, vz, speed, heading φ, flight-path angle γ          (9)
+    goal       goal − position (3), distance to goal                              (4)
+    K × neighbour (nearest first by last received position):
+               rel. position (3), velocity (3), message (m), age, valid           (8 + m)
+    M × obstacle (nearest sensed first by clearance):
+               type one-hot [cylinder, box, u_shape] (3), rel. centre (3),
+               size (3), thickness, yaw, velocity (3), clearance, valid           (16)
+
+Invalid neighbour and obstacle slots are all zeros.  Positions of neighbours come from their last
+received broadcast (delayed and possibly stale: the ``age`` slot says by how much); obstacles are
+sensed exactly within the sensing range.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+
+from apf_marl.world.world import World
+
+__all__ = ["ObservationLayout", "decode"]
+
+OWN_FIELDS = ("x", "y", "z", "vx", "vy", "vz", "speed", "heading", "gamma")
+GOAL_FIELDS = ("goal_dx", "goal_dy", "goal_dz", "goal_distance")
+OBSTACLE_FIELDS = (
+    "is_cylinder", "is_box", "is_u_shape", "dx", "dy", "dz", "size_x", "size_y", "size_z",
+    "thickness", "yaw", "vx", "vy", "vz", "clearance", "valid",
+)
+
+
+@dataclass(frozen=True)
+class ObservationLayout:
+    """Slot counts of one scenario's observation vector."""
+
+    n_neighbors: int
+    n_obstacles: int
+    message_size: int
+    gamma_bounds: tuple[float, float] = (-np.pi / 2, np.pi / 2)
+
+    @property
+    def neighbor_size(self) -> int:
+        return 8 + self.message_size
+
+    @property
+    def own_slice(self) -> slice:
+        return slice(0, 9)
+
+    @property
+    def goal_slice(self) -> slice:
+        return slice(9, 13)
+
+    @property
+    def neighbor_slice(self) -> slice:
+        return slice(13, 13 + self.n_neighbors * self.neighbor_size)
+
+    @property
+    def obstacle_slice(self) -> slice:
+        start = self.neighbor_slice.stop
+        return slice(start, start + self.n_obstacles * len(OBSTACLE_FIELDS))
+
+    @property
+    def size(self) -> int:
+        return self.obstacle_slice.stop
+
+    def neighbor_fields(self) -> tuple[str, ...]:
+        msg = tuple(f"message_{k}" for k in range(self.message_size))
+        return ("dx", "dy", "dz", "vx", "vy", "vz", *msg, "age", "valid")
+
+    def slot_names(self) -> list[str]:
+        """Name of every slot, in order (``neighbor_0.dx``, ``obstacle_3.yaw``, ...)."""
+        names = list(OWN_FIELDS) + list(GOAL_FIELDS)
+        for k in range(self.n_neighbors):
+            names += [f"neighbor_{k}.{f}" for f in self.neighbor_fields()]
+        for k in range(self.n_obstacles):
+            names += [f"obstacle_{k}.{f}" for f in OBSTACLE_FIELDS]
+        return names
+
+    @cached_property
+    def _bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        inf = np.inf
+        lo, hi = [], []
+        own_lo = [-inf] * 6 + [0.0, -np.pi, self.gamma_bounds[0]]
+        own_hi = [inf] * 6 + [inf, np.pi, self.gamma_bounds[1]]
+        lo += own_lo + [-inf, -inf, -inf, 0.0]
+        hi += own_hi + [inf, inf, inf, inf]
+        m = self.message_size
+        lo += ([-inf] * 6 + [-1.0] * m + [0.0, 0.0]) * self.n_neighbors
+        hi += ([inf] * 6 + [1.0] * m + [inf, 1.0]) * self.n_neighbors
+        lo += ([0.0] * 3 + [-inf] * 3 + [0.0] * 4 + [-np.pi] + [-inf] * 4 + [0.0]) * self.n_obstacles
+        hi += ([1.0] * 3 + [inf] * 6 + [inf, np.pi] + [inf] * 4 + [1.0]) * self.n_obstacles
+        return np.array(lo, dtype=np.float32), np.array(hi, dtype=np.float32)
+
+    def space(self) -> spaces.Box:
+        lo, hi = self._bounds
+        return spaces.Box(lo, hi, dtype=np.float32)
+
+    def encode(self, world: World, sensing_range: float) -> np.ndarray:
+        """``(N, size)`` float32 observations of every UAV of ``world`` (ended ones included)."""
+        n, K, M = world.n, self.n_neighbors, self.n_obstacles
+        out = np.zeros((n, self.size), dtype=np.float32)
+        pos = world.position
+        out[:, 0:3] = pos
+        out[:, 3:6] = world.velocity
+        out[:, 6] = world.speed
+        out[:, 7] = world.heading
+        out[:, 8] = world.gamma
+        to_goal = world.goal - pos
+        out[:, 9:12] = to_goal
+        out[:, 12] = np.linalg.norm(to_goal, axis=1)
+        rows = np.arange(n)[:, None]
+        if K:
+            link = world.link
+            rel = link.payload[:, :, 0:3] - pos[:, None, :]  # [receiver, sender]
+            valid = link.valid(world.time)
+            dist = np.where(valid, np.einsum("ijk,ijk->ij", rel, rel), np.inf)
+            pick, ok = _nearest(dist, K)
+            block = np.zeros((n, K, self.neighbor_size))
+            block[..., 0:3] = rel[rows, pick]
+            block[..., 3 : 6 + self.message_size] = link.payload[rows, pick, 3:]
+            block[..., -2] = link.age(world.time)[rows, pick]
+            block[..., -1] = 1.0
+            block[~ok] = 0.0
+            out[:, self.neighbor_slice] = block.reshape(n, -1)
+        obs = world.obstacles
+        if M and obs.n:
+            sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
+            pick, ok = _nearest(sensed, M)
+            block = np.zeros((n, M, len(OBSTACLE_FIELDS)))
+            block[..., 0:3] = np.eye(3)[obs.kind[pick]]
+            block[..., 3:6] = obs.center[pick] - pos[:, None, :]
+            block[..., 6:9] = obs.size[pick]
+            block[..., 9] = obs.thickness[pick]
+            block[..., 10] = np.mod(obs.yaw[pick] + np.pi, 2 * np.pi) - np.pi
+            block[..., 11:14] = obs.velocity[pick]
+            block[..., 14] = world.clearance[rows, pick]
+            block[..., 15] = 1.0
+            block[~ok] = 0.0
+            out[:, self.obstacle_slice] = block.reshape(n, -1)
+        return out
+
+
+def _nearest(dist: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Column indices of the k smallest finite entries of each row, ascending (ties by index),
+    and which of the k picks are real (finite, not padding)."""
+    rows, cols = dist.shape
+    kk = min(k, cols)
+    chosen = np.zeros((rows, k), dtype=int)
+    ok = np.zeros((rows, k), dtype=bool)
+    if kk == 0:
+        return chosen, ok
+    if kk < cols:
+        part = np.argpartition(dist, kk - 1, axis=1)[:, :kk]
+    else:
+        part = np.broadcast_to(np.arange(cols), (rows, cols))
+    keys = np.take_along_axis(dist, part, axis=1)
+    order = np.lexsort((part, keys), axis=1)
+    chosen[:, :kk] = np.take_along_axis(part, order, axis=1)
+    ok[:, :kk] = np.isfinite(np.take_along_axis(keys, order, axis=1))
+    return chosen, ok
+
+
+def decode(obs: np.ndarray, layout: ObservationLayout) -> dict[str, Any]:
+    """Named fields of one observation ``(size,)`` or a batch ``(..., size)``."""
+    obs = np.asarray(obs)
+    lead = obs.shape[:-1]
+    own = obs[..., layout.own_slice]
+    goal = obs[..., layout.goal_slice]
+    nb = obs[..., layout.neighbor_slice].reshape(*lead, layout.n_neighbors, layout.neighbor_size)
+    ob = obs[..., layout.obstacle_slice].reshape(*lead, layout.n_obstacles, len(OBSTACLE_FIELDS))
+    m = layout.message_size
+    ob_valid = ob[..., 15] > 0.5
+    return {
+        "position": own[..., 0:3],
+        "velocity": own[..., 3:6],
+        "speed": own[..., 6],
+        "heading": own[..., 7],
+        "gamma": own[..., 8],
+        "goal_vector": goal[..., 0:3],
+        "goal_distance": goal[..., 3],
+        "neighbors": {
+            "rel_position": nb[..., 0:3],
+            "velocity": nb[..., 3:6],
+            "message": nb[..., 6 : 6 + m],
+            "age": nb[..., 6 + m],
+            "valid": nb[..., 7 + m] > 0.5,
+        },
+        "obstacles": {
+            "type": np.where(ob_valid, ob[..., 0:3].argmax(axis=-1), -1),
+            "rel_center": ob[..., 3:6],
+            "size": ob[..., 6:9],
+            "thickness": ob[..., 9],
+            "yaw": ob[..., 10],
+            "velocity": ob[..., 11:14],
+            "clearance": ob[..., 14],
+            "valid": ob_valid,
+        },
+    }

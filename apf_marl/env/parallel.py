@@ -1,0 +1,290 @@
+"""The native PettingZoo ParallelEnv over :class:`apf_marl.world.World`."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+from gymnasium.utils import seeding
+from pettingzoo import ParallelEnv
+
+from apf_marl import scenarios
+from apf_marl.env.observation import ObservationLayout, decode
+from apf_marl.env.rewards import step_rewards
+from apf_marl.scenarios.spec import AgentSpec, Scenario
+from apf_marl.world import DataLink, UavLimits, World
+
+__all__ = ["UavSwarmEnv"]
+
+
+class UavSwarmEnv(ParallelEnv):
+    """3D UAVs among cylinders, boxes and U-shapes, talking over a delayed, lossy data link.
+
+    ## Description
+    Each agent is one UAV with the point-mass kinematics of seed 000 §1 (airspeed v, heading φ,
+    flight-path angle γ; controls ζ = [v, ω, μ]) flying from its start to its goal.  Obstacles
+    may move.  Every UAV broadcasts its state and a short message every step; neighbours receive
+    it after ``link.delay`` seconds unless it is lost (probability ``link.drop``) or out of range.
+
+    ## Action Space
+    ``Box(-1, 1, (3 + m,), float32)``: the normalised ζ command (−1 → lower bound, +1 → upper
+    bound of v, ω, μ), then m = ``link.message_size`` message values broadcast with the UAV's
+    next packet.  Values outside [-1, 1] are clipped; a wrong shape, a NaN or inf, or an action
+    for an unknown or finished agent raises ``ValueError``.
+
+    ## Observation Space
+    One float32 ``Box`` vector per agent; the layout is documented in
+    :mod:`apf_marl.env.observation` and docs/observation.md, and :meth:`decode` names the slots.
+
+    ## Rewards
+    Per agent per step, weights from the scenario's ``rewards`` section (docs/env.md):
+    progress toward the goal, a goal bonus, a collision penalty, a separation-violation penalty
+    and a control-effort penalty.
+
+    ## Starting State
+    From the scenario's ``agents`` list, or drawn by its ``generator`` from the reset seed.
+
+    ## Episode End
+    An agent terminates when it reaches its goal, collides (obstacle or UAV) or leaves the
+    bounds; it is then removed from ``agents``.  All remaining agents are truncated after
+    ``max_steps`` steps.  ``infos[agent]`` carries ``event`` (``"goal"``, ``"obstacle"``,
+    ``"uav"``, ``"out_of_bounds"`` or ``None``), ``collided_with`` (an obstacle id or agent
+    name), ``goal_reached``, ``distance_to_goal`` and ``min_separation``.
+
+    ## Arguments
+    ``scenario``: a bundled name (``apf_marl.scenarios.names()``), a YAML path, a dict or a
+    :class:`~apf_marl.scenarios.Scenario`; ``render_mode``: ``None``, ``"rgb_array"`` or
+    ``"human"``; ``**overrides`` patch the scenario (e.g. ``link={"drop": 0.2}``).
+
+    ## Version History
+    * v0: initial release.
+    """
+
+    metadata = {
+        "name": "apf_marl_v0",
+        "render_modes": ["human", "rgb_array"],
+        "is_parallelizable": True,
+        "render_fps": 10,
+    }
+
+    def __init__(
+        self,
+        scenario: str | dict[str, Any] | Scenario = "crossing_3uav",
+        render_mode: str | None = None,
+        **overrides: Any,
+    ) -> None:
+        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
+            raise ValueError(
+                f"render_mode {render_mode!r} is not supported; allowed: None, "
+                + ", ".join(repr(m) for m in self.metadata["render_modes"])
+            )
+        self.scenario = scenarios.load(scenario, **overrides)
+        self.render_mode = render_mode
+        s = self.scenario
+        self.possible_agents = s.agent_names
+        n = len(self.possible_agents)
+        k = s.observation.neighbors
+        self.layout = ObservationLayout(
+            n_neighbors=min(n - 1, 6) if k is None else k,
+            n_obstacles=s.observation.obstacles,
+            message_size=s.link.message_size,
+            gamma_bounds=tuple(s.uav.flight_path_angle),
+        )
+        obs_space = self.layout.space()
+        act_space = spaces.Box(-1.0, 1.0, (3 + s.link.message_size,), np.float32)
+        self.observation_spaces = {a: obs_space for a in self.possible_agents}
+        self.action_spaces = {a: act_space for a in self.possible_agents}
+        self.limits = UavLimits(
+            speed=tuple(s.uav.speed),
+            turn_rate=tuple(s.uav.turn_rate),
+            climb_rate=tuple(s.uav.climb_rate),
+            flight_path_angle=tuple(s.uav.flight_path_angle),
+            max_acceleration=s.uav.max_acceleration,
+        )
+        self._index = {a: i for i, a in enumerate(self.possible_agents)}
+        self.agents: list[str] = []
+        self.world: World | None = None
+        self._np_random: np.random.Generator | None = None
+        self._np_random_seed: int | None = None
+        self._renderer: Any = None
+
+    # -- spaces --------------------------------------------------------------------------------
+    def observation_space(self, agent: str) -> spaces.Box:
+        return self.observation_spaces[agent]
+
+    def action_space(self, agent: str) -> spaces.Box:
+        return self.action_spaces[agent]
+
+    def decode(self, observation: np.ndarray) -> dict[str, Any]:
+        """Named fields of an observation of this env (see :func:`apf_marl.env.observation.decode`)."""
+        return decode(observation, self.layout)
+
+    # -- episode -------------------------------------------------------------------------------
+    def reset(
+        self, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[dict[str, np.ndarray], dict[str, dict[str, Any]]]:
+        if seed is not None and (isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0):
+            raise ValueError(f"seed must be a non-negative int or None, got {seed!r}")
+        if seed is not None or self._np_random is None:
+            self._np_random, self._np_random_seed = seeding.np_random(seed)
+        field_rng, link_rng = self._np_random.spawn(2)
+        s = self.scenario
+        if s.generator is not None:
+            agents, obstacle_specs = scenarios.generate_field(s, field_rng)
+        else:
+            agents, obstacle_specs = s.agents, s.obstacles
+        self.field_agents: list[AgentSpec] = agents
+        self.field_obstacles = obstacle_specs
+        self.world = self._build_world(agents, scenarios.build_obstacles(obstacle_specs), link_rng)
+        self.agents = self.possible_agents[:]
+        self._trails: list[np.ndarray] = [self.world.position.copy()]
+        obs = self.layout.encode(self.world, s.uav.sensing_range)
+        observations = {a: obs[i] for i, a in enumerate(self.agents)}
+        infos = {a: {} for a in self.agents}
+        if self.render_mode == "human":
+            self.render()
+        return observations, infos
+
+    def _build_world(self, agents: list[AgentSpec], obstacles: Any, rng: np.random.Generator) -> World:
+        s = self.scenario
+        start = np.array([a.start for a in agents], dtype=float)
+        goal = np.array([a.goal for a in agents], dtype=float)
+        to_goal = goal - start
+        heading = np.array(
+            [a.heading if a.heading is not None else np.arctan2(d[1], d[0]) for a, d in zip(agents, to_goal)]
+        )
+        speed = np.array([a.speed if a.speed is not None else s.uav.speed[1] for a in agents])
+        speed = np.clip(speed, *s.uav.speed)
+        m = s.link.message_size
+        link = DataLink(len(agents), 6 + m, s.link.delay, s.link.drop, s.link.range, s.link.max_age)
+        return World(
+            start=start,
+            goal=goal,
+            heading=heading,
+            speed=speed,
+            obstacles=obstacles,
+            limits=self.limits,
+            radius=s.uav.radius,
+            goal_radius=s.uav.goal_radius,
+            bounds=(np.array(s.bounds.min), np.array(s.bounds.max)),
+            wind=np.array(s.wind.velocity),
+            dt=s.dt,
+            link=link,
+            message_size=m,
+            rng=rng,
+        )
+
+    def _action_array(self, actions: dict[str, Any]) -> np.ndarray:
+        if self.world is None:
+            raise ValueError("step() called before reset()")
+        if not self.agents:
+            raise ValueError("step() called after every agent finished; call reset()")
+        unknown = [a for a in actions if a not in self._index or a not in self.agents]
+        if unknown:
+            raise ValueError(
+                f"actions for unknown or finished agents {unknown}; live agents: {self.agents}"
+            )
+        missing = [a for a in self.agents if a not in actions]
+        if missing:
+            raise ValueError(f"no action for live agents {missing}")
+        dim = self.action_spaces[self.agents[0]].shape[0]
+        try:
+            stacked = np.stack([np.asarray(actions[a], dtype=np.float64) for a in self.agents])
+        except (ValueError, TypeError):
+            stacked = None
+        if stacked is None or stacked.shape != (len(self.agents), dim):
+            for a in self.agents:
+                shape = np.shape(actions[a])
+                if shape != (dim,):
+                    raise ValueError(f"action of {a!r} has shape {shape}; expected ({dim},)")
+            raise ValueError(f"actions must be numeric arrays of shape ({dim},)")
+        if not np.all(np.isfinite(stacked)):
+            bad = [a for a, row in zip(self.agents, stacked) if not np.all(np.isfinite(row))]
+            raise ValueError(f"actions of {bad} contain NaN or inf")
+        full = np.zeros((self.world.n, dim))
+        full[[self._index[a] for a in self.agents]] = np.clip(stacked, -1.0, 1.0)
+        return full
+
+    def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
+        action = self._action_array(actions)
+        world, s = self.world, self.scenario
+        live = [self._index[a] for a in self.agents]
+        was_active = world.active.copy()
+        d_prev = np.linalg.norm(world.goal - world.position, axis=1)
+        events = world.step(action)
+        d_now = np.linalg.norm(world.goal - world.position, axis=1)
+        dist = world.pairwise_distance()
+        dist[:, ~was_active] = np.inf
+        min_sep = dist.min(axis=1)
+        rewards = step_rewards(
+            s.rewards,
+            (d_prev - d_now) / (s.uav.speed[1] * s.dt),
+            events.reached,
+            events.failed,
+            min_sep < s.uav.safe_distance,
+            np.clip(action[:, 1:3], -1.0, 1.0),
+        )
+        truncate = world.steps >= s.max_steps
+        obs = self.layout.encode(world, s.uav.sensing_range)
+        names = self.possible_agents
+        observations, rew, term, trunc, infos = {}, {}, {}, {}, {}
+        for i in live:
+            a = names[i]
+            observations[a] = obs[i]
+            rew[a] = float(rewards[i])
+            ended = bool(events.ended[i])
+            term[a] = ended
+            trunc[a] = bool(truncate and not ended)
+            infos[a] = self._info(i, events, d_now[i], min_sep[i])
+        self.agents = [a for a in self.agents if not (term[a] or trunc[a])]
+        if self.render_mode is not None:
+            self._trails.append(world.position.copy())
+            if self.render_mode == "human":
+                self.render()
+        return observations, rew, term, trunc, infos
+
+    def _info(self, i: int, events: Any, distance: float, min_sep: float) -> dict[str, Any]:
+        event, other = None, None
+        if events.reached[i]:
+            event = "goal"
+        elif events.obstacle_hit[i] >= 0:
+            event, other = "obstacle", int(events.obstacle_hit[i])
+        elif events.uav_hit[i] >= 0:
+            event, other = "uav", self.possible_agents[int(events.uav_hit[i])]
+        elif events.out_of_bounds[i]:
+            event = "out_of_bounds"
+        return {
+            "event": event,
+            "collided_with": other,
+            "goal_reached": event == "goal",
+            "distance_to_goal": float(distance),
+            "min_separation": float(min_sep),
+        }
+
+    # -- rendering -----------------------------------------------------------------------------
+    def render(self) -> np.ndarray | None:
+        if self.render_mode is None:
+            import gymnasium
+
+            gymnasium.logger.warn("render() called without a render_mode; nothing to draw")
+            return None
+        if self.world is None:
+            raise ValueError("render() called before reset()")
+        if self._renderer is None:
+            from apf_marl.env.render import Renderer
+
+            self._renderer = Renderer(self.scenario, human=self.render_mode == "human")
+        frame = self._renderer.draw(self.world, self._trails, self.field_obstacles)
+        return frame if self.render_mode == "rgb_array" else None
+
+    def close(self) -> None:
+        if self._renderer is not None:
+            self._renderer.close()
+            self._renderer = None
+
+    @property
+    def np_random(self) -> np.random.Generator:
+        if self._np_random is None:
+            self._np_random, self._np_random_seed = seeding.np_random()
+        return self._np_random

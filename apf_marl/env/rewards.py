@@ -1,0 +1,32 @@
+"""Per-agent reward from one step's quantities, with the scenario's weights (docs/env.md)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from apf_marl.scenarios.spec import RewardSpec
+
+__all__ = ["step_rewards"]
+
+
+def step_rewards(
+    weights: RewardSpec,
+    progress: np.ndarray,
+    reached: np.ndarray,
+    failed: np.ndarray,
+    separation_violation: np.ndarray,
+    turn_climb_action: np.ndarray,
+) -> np.ndarray:
+    """r = w_p·progress + w_g·reached + w_c·failed + w_s·violation + w_u·mean(a_ω², a_μ²).
+
+    ``progress`` is the reduction of the goal distance over the step in units of v_max·dt (1 at
+    full speed straight at the goal); ``turn_climb_action (N, 2)`` the clipped normalised ω, μ.
+    """
+    effort = np.mean(np.square(turn_climb_action), axis=1)
+    return (
+        weights.progress * progress
+        + weights.goal * reached
+        + weights.collision * failed
+        + weights.separation * separation_violation
+        + weights.control * effort
+    )

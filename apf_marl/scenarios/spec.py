@@ -1,0 +1,280 @@
+"""Typed scenario specification, validated from YAML or a dict (see docs/scenarios.md).
+
+Every section is a frozen pydantic model in strict mode: unknown keys, wrong types (``"10"`` for
+a number, ``true`` for a count), NaN and infinite literals are rejected with an error that names
+the field.  Units are SI; angles in radians; world frame x east, y north, z up.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal, Union
+
+from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
+
+__all__ = [
+    "AgentSpec",
+    "BoundsSpec",
+    "BoxSpec",
+    "CylinderSpec",
+    "GeneratorSpec",
+    "LinkSpec",
+    "ObservationSpec",
+    "ObstacleSpec",
+    "RewardSpec",
+    "Scenario",
+    "UShapeSpec",
+    "UavSpec",
+    "WindSpec",
+    "MAX_DT",
+]
+
+MAX_DT = 1.0  # s; the largest step the swept collision checks are documented for
+
+
+def _ordered(pair: list[float]) -> list[float]:
+    if pair[0] > pair[1]:
+        raise ValueError(f"must be [min, max] with min <= max, got {pair}")
+    return pair
+
+
+Vec2 = Annotated[list[float], Field(min_length=2, max_length=2)]
+Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
+Interval = Annotated[list[float], Field(min_length=2, max_length=2), AfterValidator(_ordered)]
+Positive = Annotated[float, Field(gt=0)]
+NonNegative = Annotated[float, Field(ge=0)]
+
+
+class _Spec(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
+
+
+class BoundsSpec(_Spec):
+    """Axis-aligned world box; leaving it is a failure event."""
+
+    min: Vec3
+    max: Vec3
+
+    @model_validator(mode="after")
+    def _check(self) -> "BoundsSpec":
+        for axis, lo, hi in zip("xyz", self.min, self.max):
+            if lo >= hi:
+                raise ValueError(f"min must be below max on every axis, got {axis}: {lo} >= {hi}")
+        return self
+
+
+class UavSpec(_Spec):
+    """One UAV type: control bounds (seed 000 §1) and geometry."""
+
+    speed: Interval = [0.0, 20.0]
+    """[v_min, v_max] airspeed, m/s (seed 000 §3: v_max = 20 m/s)."""
+    turn_rate: Interval = [-0.5, 0.5]
+    """[ω_min, ω_max] heading rate, rad/s."""
+    climb_rate: Interval = [-0.5, 0.5]
+    """[μ_min, μ_max] flight-path-angle rate, rad/s."""
+    flight_path_angle: Interval = [-0.5, 0.5]
+    """[γ_min, γ_max], rad, inside (−π/2, π/2)."""
+    max_acceleration: Positive | None = None
+    """Speed change limit, m/s²; null: the commanded speed is reached within the step."""
+    radius: Positive = 1.0
+    """Collision radius, m: UAV–UAV collision below 2·radius, UAV–obstacle below radius."""
+    safe_distance: Positive = 10.0
+    """L_safe, m: separation below it is a violation (seed 000 §3: 10 m)."""
+    goal_radius: Positive = 10.0
+    """A UAV within this distance of its goal has reached it, m."""
+    sensing_range: Positive = 400.0
+    """Obstacles whose clearance is within this range are observed, m (seed 000: ρ0 = 400 m)."""
+    kind: Literal["rotary", "fixed_wing"] = "rotary"
+    """Airframe, used by the energy model."""
+
+    @model_validator(mode="after")
+    def _check(self) -> "UavSpec":
+        if self.speed[0] < 0:
+            raise ValueError(f"speed: v_min must be >= 0, got {self.speed[0]}")
+        if self.speed[1] <= 0:
+            raise ValueError(f"speed: v_max must be > 0, got {self.speed[1]}")
+        lo, hi = self.flight_path_angle
+        if lo <= -math.pi / 2 or hi >= math.pi / 2:
+            raise ValueError(f"flight_path_angle must lie inside (-pi/2, pi/2), got {[lo, hi]}")
+        if self.safe_distance < self.radius:
+            raise ValueError(
+                f"safe_distance ({self.safe_distance}) must be >= radius ({self.radius})"
+            )
+        return self
+
+
+class AgentSpec(_Spec):
+    """One UAV's mission."""
+
+    start: Vec3
+    goal: Vec3
+    heading: float | None = None
+    """Initial heading φ, rad; null: pointing at the goal."""
+    speed: NonNegative | None = None
+    """Initial airspeed, m/s; null: v_max."""
+    name: str | None = None
+    """Agent id; null: ``uav_<index>``."""
+
+
+class _ObstacleBase(_Spec):
+    velocity: Vec3 = [0.0, 0.0, 0.0]
+    """Constant velocity, m/s, reflected at the world bounds."""
+
+
+class CylinderSpec(_ObstacleBase):
+    """Vertical cylinder of finite height (seed 000 terrain obstacles)."""
+
+    type: Literal["cylinder"]
+    center: Vec2
+    radius: Positive
+    height: Interval
+    """[z0, z1], m."""
+
+    @model_validator(mode="after")
+    def _check(self) -> "CylinderSpec":
+        if self.height[0] >= self.height[1]:
+            raise ValueError(f"height must be [z0, z1] with z0 < z1, got {self.height}")
+        return self
+
+
+class BoxSpec(_ObstacleBase):
+    """Box yawed about +z."""
+
+    type: Literal["box"]
+    center: Vec3
+    size: Annotated[list[Positive], Field(min_length=3, max_length=3)]
+    yaw: float = 0.0
+
+
+class UShapeSpec(_ObstacleBase):
+    """U-shaped obstacle: three walls kept as one obstacle.
+
+    ``center`` is the centre of its bounding box (``depth`` along the local x, ``width`` along
+    the local y); at yaw 0 the U opens toward +x and its base lies at the −x end.
+    """
+
+    type: Literal["u_shape"]
+    center: Vec2
+    width: Positive
+    depth: Positive
+    thickness: Positive
+    height: Interval
+    yaw: float = 0.0
+
+    @model_validator(mode="after")
+    def _check(self) -> "UShapeSpec":
+        if self.height[0] >= self.height[1]:
+            raise ValueError(f"height must be [z0, z1] with z0 < z1, got {self.height}")
+        if 2 * self.thickness >= self.width:
+            raise ValueError(
+                f"thickness ({self.thickness}) must be below width / 2 ({self.width / 2})"
+            )
+        if self.thickness >= self.depth:
+            raise ValueError(f"thickness ({self.thickness}) must be below depth ({self.depth})")
+        return self
+
+
+ObstacleSpec = Annotated[Union[CylinderSpec, BoxSpec, UShapeSpec], Field(discriminator="type")]
+
+
+class LinkSpec(_Spec):
+    """Inter-UAV data link (seed 000 §2.1)."""
+
+    delay: NonNegative = 0.1
+    """Latency, s (seed 000: 100 ms); any non-negative value."""
+    drop: Annotated[float, Field(ge=0, le=1)] = 0.0
+    """Independent packet-loss probability."""
+    range: Positive | None = None
+    """Communication range, m; null: unlimited."""
+    message_size: Annotated[int, Field(ge=0, le=64)] = 4
+    """Message slots appended to each action and broadcast with the state."""
+    max_age: Positive | None = 5.0
+    """A neighbour's last packet older than this is reported invalid, s; null: never."""
+
+
+class WindSpec(_Spec):
+    """Constant wind added to every UAV's ground velocity."""
+
+    velocity: Vec3 = [0.0, 0.0, 0.0]
+
+
+class ObservationSpec(_Spec):
+    """Observation slot counts."""
+
+    neighbors: Annotated[int, Field(ge=0)] | None = None
+    """K nearest neighbours reported; null: min(n_agents − 1, 6)."""
+    obstacles: Annotated[int, Field(ge=0)] = 8
+    """M nearest sensed obstacles reported."""
+
+
+class RewardSpec(_Spec):
+    """Per-step reward weights (see docs/env.md)."""
+
+    progress: float = 1.0
+    """Times the reduction of goal distance, in units of v_max·dt."""
+    goal: float = 100.0
+    """On reaching the goal."""
+    collision: float = -100.0
+    """On a collision or leaving the bounds."""
+    separation: float = -1.0
+    """Per step with a neighbour closer than safe_distance."""
+    control: float = -0.01
+    """Times the mean square of the normalised turn and climb commands."""
+
+
+class GeneratorSpec(_Spec):
+    """A random-field generator drawing agents and obstacles at every reset."""
+
+    type: Literal["monte_carlo_5km_v1"]
+    n_cylinders: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [
+        20,
+        40,
+    ]
+    cylinder_radius: Interval = [50.0, 150.0]
+    cylinder_top: Interval = [200.0, 400.0]
+    u_width: Interval = [800.0, 1200.0]
+    u_depth: Interval = [500.0, 900.0]
+    u_thickness: Positive = 40.0
+    u_top: Positive = 400.0
+    u_region: Interval = [1500.0, 3500.0]
+    start_region: Interval = [200.0, 600.0]
+    goal_region: Interval = [4400.0, 4800.0]
+    altitude: Interval = [80.0, 120.0]
+    clearance: Positive = 150.0
+    """Minimum clearance of start and goal from every obstacle, and between obstacles, m."""
+
+
+class Scenario(_Spec):
+    """A complete scenario: world, UAV type, missions, link, wind and env settings."""
+
+    name: str
+    description: str = ""
+    dt: Annotated[float, Field(gt=0, le=MAX_DT)] = 0.1
+    max_steps: Annotated[int, Field(gt=0)] = 6000
+    bounds: BoundsSpec
+    uav: UavSpec = UavSpec()
+    agents: Annotated[list[AgentSpec], Field(min_length=1)] | None = None
+    obstacles: list[ObstacleSpec] = []
+    link: LinkSpec = LinkSpec()
+    wind: WindSpec = WindSpec()
+    observation: ObservationSpec = ObservationSpec()
+    rewards: RewardSpec = RewardSpec()
+    generator: GeneratorSpec | None = None
+
+    @model_validator(mode="after")
+    def _check(self) -> "Scenario":
+        if self.agents is None and self.generator is None:
+            raise ValueError("a scenario needs 'agents' (at least one) or a 'generator'")
+        if self.agents is not None and self.generator is not None:
+            raise ValueError("give either 'agents' or a 'generator', not both")
+        return self
+
+    @property
+    def n_agents(self) -> int:
+        return len(self.agents) if self.agents is not None else 1
+
+    @property
+    def agent_names(self) -> list[str]:
+        if self.agents is None:
+            return ["uav_0"]
+        return [a.name or f"uav_{i}" for i, a in enumerate(self.agents)]

@@ -1,0 +1,179 @@
+"""Obstacle field: cylinders, yawed boxes and U-shapes as one struct-of-arrays.
+
+Each obstacle has one id and is made of primitives: a cylinder is one cylinder primitive, a box
+one box primitive, a U-shape three box primitives (base and two arms) that move together.
+Queries return per-*obstacle* values (the minimum over its primitives), for all query points at
+once.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from apf_marl.world.geometry import box_signed_distance, cylinder_signed_distance, rotate_z
+
+__all__ = ["CYLINDER", "BOX", "U_SHAPE", "KIND_NAMES", "ObstacleField", "u_shape_boxes"]
+
+CYLINDER, BOX, U_SHAPE = 0, 1, 2
+KIND_NAMES = ("cylinder", "box", "u_shape")
+
+
+def u_shape_boxes(
+    width: float, depth: float, thickness: float, height: float
+) -> tuple[np.ndarray, np.ndarray]:
+    """Local centres and half sizes of a U-shape's three boxes, before yaw.
+
+    The U's bounding box is centred at the origin, ``depth`` along x and ``width`` along y.  At
+    yaw 0 it opens toward +x: the base lies at the −x end, the two arms run along x.
+    """
+    arm_length = depth - thickness
+    centers = np.array(
+        [
+            [-depth / 2 + thickness / 2, 0.0, 0.0],
+            [thickness / 2, width / 2 - thickness / 2, 0.0],
+            [thickness / 2, -width / 2 + thickness / 2, 0.0],
+        ]
+    )
+    halves = np.array(
+        [
+            [thickness / 2, width / 2, height / 2],
+            [arm_length / 2, thickness / 2, height / 2],
+            [arm_length / 2, thickness / 2, height / 2],
+        ]
+    )
+    return centers, halves
+
+
+@dataclass
+class ObstacleField:
+    """All obstacles of a world.  Arrays are indexed by obstacle id unless named ``*_prim``.
+
+    Attributes:
+        kind: ``(n,)`` CYLINDER, BOX or U_SHAPE.
+        center: ``(n, 3)`` centre of the bounding box in the obstacle's own frame (m).
+        size: ``(n, 3)`` extents in the obstacle's frame: cylinder ``(2r, 2r, h)``, box
+            ``(sx, sy, sz)``, U-shape ``(depth, width, h)``.
+        thickness: ``(n,)`` wall thickness of a U-shape, 0 otherwise.
+        yaw: ``(n,)`` rotation about +z (rad), 0 for cylinders.
+        velocity: ``(n, 3)`` constant velocity (m/s); reflected at the world bounds.
+    """
+
+    kind: np.ndarray
+    center: np.ndarray
+    size: np.ndarray
+    thickness: np.ndarray
+    yaw: np.ndarray
+    velocity: np.ndarray
+
+    def __post_init__(self) -> None:
+        self.n = int(self.kind.shape[0])
+        cyl = np.flatnonzero(self.kind == CYLINDER)
+        self._cyl_owner = cyl
+        self._cyl_radius = self.size[cyl, 0] / 2
+        self._cyl_half_h = self.size[cyl, 2] / 2
+        offsets, halves, yaws, owners = [], [], [], []
+        for i in np.flatnonzero(self.kind != CYLINDER):
+            if self.kind[i] == BOX:
+                local_c, local_h = np.zeros((1, 3)), self.size[i][None, :] / 2
+            else:
+                depth, width, height = self.size[i]
+                local_c, local_h = u_shape_boxes(width, depth, self.thickness[i], height)
+            offsets.append(rotate_z(local_c, self.yaw[i]))
+            halves.append(local_h)
+            yaws.append(np.full(len(local_c), self.yaw[i]))
+            owners.append(np.full(len(local_c), i))
+        if owners:
+            self._box_offset = np.concatenate(offsets)
+            self._box_half = np.concatenate(halves)
+            self._box_yaw = np.concatenate(yaws)
+            self._box_owner = np.concatenate(owners)
+        else:
+            self._box_offset = np.zeros((0, 3))
+            self._box_half = np.zeros((0, 3))
+            self._box_yaw = np.zeros(0)
+            self._box_owner = np.zeros(0, dtype=int)
+        # Pad the box primitives of each obstacle into a (n_box_obstacles, G) gather table.
+        box_obs, starts, counts = np.unique(self._box_owner, return_index=True, return_counts=True)
+        group = int(counts.max()) if counts.size else 1
+        self._box_obs = box_obs
+        self._box_gather = np.full((box_obs.size, group), -1, dtype=int)
+        for g, (s, c) in enumerate(zip(starts, counts)):
+            self._box_gather[g, :c] = np.arange(s, s + c)
+        self._box_pad = self._box_gather < 0
+        self._half_extent = self._aabb_half_extent()
+
+    @classmethod
+    def empty(cls) -> "ObstacleField":
+        z = np.zeros((0, 3))
+        return cls(np.zeros(0, dtype=int), z, z.copy(), np.zeros(0), np.zeros(0), z.copy())
+
+    def copy(self) -> "ObstacleField":
+        return ObstacleField(
+            self.kind.copy(),
+            self.center.copy(),
+            self.size.copy(),
+            self.thickness.copy(),
+            self.yaw.copy(),
+            self.velocity.copy(),
+        )
+
+    def _aabb_half_extent(self) -> np.ndarray:
+        """World-axis half extents of each obstacle's bounding box (for reflection at bounds)."""
+        c, s = np.abs(np.cos(self.yaw)), np.abs(np.sin(self.yaw))
+        hx, hy, hz = self.size[:, 0] / 2, self.size[:, 1] / 2, self.size[:, 2] / 2
+        return np.stack([c * hx + s * hy, s * hx + c * hy, hz], axis=1)
+
+    @property
+    def moving(self) -> bool:
+        return bool(np.any(self.velocity != 0.0))
+
+    def advance(self, dt: float, bounds_min: np.ndarray, bounds_max: np.ndarray) -> None:
+        """Move every obstacle by ``velocity · dt``, reflecting its bounding box at the bounds."""
+        if not self.moving:
+            return
+        self.center += self.velocity * dt
+        lo = bounds_min[None, :] + self._half_extent
+        hi = bounds_max[None, :] - self._half_extent
+        below, above = self.center < lo, self.center > hi
+        self.center = np.where(below, 2 * lo - self.center, self.center)
+        self.center = np.where(above, 2 * hi - self.center, self.center)
+        self.velocity = np.where(below | above, -self.velocity, self.velocity)
+
+    def signed_distance(
+        self, points: np.ndarray, with_closest: bool = False
+    ) -> tuple[np.ndarray, np.ndarray | None]:
+        """Clearance ``(N, n)`` from each point to each obstacle's surface (negative inside).
+
+        With ``with_closest`` also the closest surface point of each obstacle, ``(N, n, 3)``.
+        """
+        n_pts = points.shape[0]
+        dist = np.empty((n_pts, self.n))
+        closest = np.empty((n_pts, self.n, 3)) if with_closest else None
+        if self._cyl_owner.size:
+            c = self.center[self._cyl_owner]
+            d, q = cylinder_signed_distance(
+                points,
+                c[:, :2],
+                self._cyl_radius,
+                c[:, 2] - self._cyl_half_h,
+                c[:, 2] + self._cyl_half_h,
+                with_closest,
+            )
+            dist[:, self._cyl_owner] = d
+            if with_closest:
+                closest[:, self._cyl_owner] = q
+        if self._box_owner.size:
+            centers = self.center[self._box_owner] + self._box_offset
+            d, q = box_signed_distance(points, centers, self._box_half, self._box_yaw, with_closest)
+            grouped = np.where(self._box_pad[None], np.inf, d[:, self._box_gather])
+            best = grouped.argmin(axis=-1)  # (N, n_box_obstacles)
+            prim = self._box_gather[np.arange(self._box_obs.size)[None, :], best]
+            dist[:, self._box_obs] = np.take_along_axis(d, prim, axis=1)
+            if with_closest:
+                closest[:, self._box_obs] = np.take_along_axis(q, prim[..., None], axis=1)
+        return dist, closest
+
+    def describe(self, i: int) -> str:
+        return f"{KIND_NAMES[self.kind[i]]} #{i}"

@@ -1,0 +1,263 @@
+"""The simulated world: UAV kinematics, moving obstacles, wind, events and the data link.
+
+Pure numpy, no RL imports.  ``World.step`` applies one normalised command per UAV, integrates,
+moves the obstacles, detects events along each step's swept path, retires UAVs that ended, and
+runs the data link.  Every random draw uses the generator passed in.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from apf_marl.world.kinematics import UavLimits, command_from_action, integrate
+from apf_marl.world.link import DataLink
+from apf_marl.world.obstacles import ObstacleField
+
+__all__ = ["StepEvents", "World", "first_entry"]
+
+NO_EVENT = np.inf
+
+
+def first_entry(r0: np.ndarray, w: np.ndarray, radius: float | np.ndarray) -> np.ndarray:
+    """Smallest s ∈ [0, 1] with ‖r0 + w·s‖ ≤ radius, or inf if the relative path stays outside.
+
+    ``r0`` and ``w`` have shape ``(..., 3)``: the start offset and its change over the step.
+    """
+    a = np.einsum("...k,...k->...", w, w)
+    b = 2.0 * np.einsum("...k,...k->...", r0, w)
+    c = np.einsum("...k,...k->...", r0, r0) - np.square(radius)
+    disc = b * b - 4.0 * a * c
+    with np.errstate(invalid="ignore", divide="ignore"):
+        s = (-b - np.sqrt(np.maximum(disc, 0.0))) / (2.0 * a)
+    hit = (disc >= 0.0) & (a > 0.0) & (s >= 0.0) & (s <= 1.0)
+    return np.where(c <= 0.0, 0.0, np.where(hit, s, NO_EVENT))
+
+
+@dataclass
+class StepEvents:
+    """What happened to each UAV during the last step (arrays over all UAVs).
+
+    ``obstacle_hit`` / ``uav_hit`` hold the id of the obstacle or UAV hit, −1 for none.  At most
+    one of reached / obstacle_hit / uav_hit / out_of_bounds is set per UAV: the first along the
+    step's path (a failure wins a tie with the goal).
+    """
+
+    reached: np.ndarray
+    obstacle_hit: np.ndarray
+    uav_hit: np.ndarray
+    out_of_bounds: np.ndarray
+
+    @property
+    def ended(self) -> np.ndarray:
+        return self.reached | (self.obstacle_hit >= 0) | (self.uav_hit >= 0) | self.out_of_bounds
+
+    @property
+    def failed(self) -> np.ndarray:
+        return (self.obstacle_hit >= 0) | (self.uav_hit >= 0) | self.out_of_bounds
+
+
+class World:
+    """State of all UAVs and obstacles of one episode.
+
+    Arrays (world frame, SI): ``position (N, 3)``, ``speed (N,)``, ``heading (N,)`` φ,
+    ``gamma (N,)`` γ, ``velocity (N, 3)`` ground velocity including wind, ``goal (N, 3)``,
+    ``active (N,)`` (flying, not yet ended).  ``clearance (N, n_obstacles)`` is the signed
+    distance of every UAV to every obstacle at the current time.
+    """
+
+    def __init__(
+        self,
+        *,
+        start: np.ndarray,
+        goal: np.ndarray,
+        heading: np.ndarray,
+        speed: np.ndarray,
+        obstacles: ObstacleField,
+        limits: UavLimits,
+        radius: float,
+        goal_radius: float,
+        bounds: tuple[np.ndarray, np.ndarray],
+        wind: np.ndarray,
+        dt: float,
+        link: DataLink,
+        message_size: int,
+        rng: np.random.Generator,
+    ) -> None:
+        self.n = start.shape[0]
+        self.position = np.array(start, dtype=float)
+        self.goal = np.array(goal, dtype=float)
+        self.heading = np.array(heading, dtype=float)
+        self.speed = np.array(speed, dtype=float)
+        self.gamma = np.zeros(self.n)
+        self.obstacles = obstacles
+        self.limits = limits
+        self.radius = float(radius)
+        self.goal_radius = float(goal_radius)
+        self.bounds_min, self.bounds_max = (np.asarray(b, dtype=float) for b in bounds)
+        self.wind = np.asarray(wind, dtype=float)
+        self.dt = float(dt)
+        self.link = link
+        self.message_size = message_size
+        self.rng = rng
+        self.active = np.ones(self.n, dtype=bool)
+        self.message = np.zeros((self.n, message_size))
+        self.command = np.zeros((self.n, 3))
+        self.time = 0.0
+        self.steps = 0
+        self.velocity = self._ground_velocity()
+        self.clearance, _ = obstacles.signed_distance(self.position)
+        self.link.reset()
+        self._broadcast()
+
+    # -- helpers -------------------------------------------------------------------------------
+    def _ground_velocity(self) -> np.ndarray:
+        cg = np.cos(self.gamma)
+        air = self.speed[:, None] * np.stack(
+            [cg * np.cos(self.heading), cg * np.sin(self.heading), np.sin(self.gamma)], axis=1
+        )
+        return air + self.wind[None, :]
+
+    def _broadcast(self) -> None:
+        payload = np.concatenate([self.position, self.velocity, self.message], axis=1)
+        self.link.broadcast(self.time, payload, self.position, self.active, self.active, self.rng)
+        self.link.deliver(self.time)
+
+    def pairwise_distance(self) -> np.ndarray:
+        """``(N, N)`` centre distances between UAVs now (inf on the diagonal)."""
+        p = self.position
+        sq = np.einsum("ik,ik->i", p, p)
+        d2 = sq[:, None] + sq[None, :] - 2.0 * (p @ p.T)
+        d = np.sqrt(np.maximum(d2, 0.0))
+        np.fill_diagonal(d, np.inf)
+        return d
+
+    # -- the step ------------------------------------------------------------------------------
+    def step(self, action: np.ndarray) -> StepEvents:
+        """Advance one step.  ``action (N, 3 + m)`` normalised; rows of ended UAVs are ignored.
+
+        The first three columns map to ζ = [v, ω, μ] (clipped to [-1, 1] first); the remaining m
+        are the message broadcast with the UAV's next packet.
+        """
+        act = self.active
+        idx = np.flatnonzero(act)
+        command = command_from_action(action[idx, :3], self.limits)
+        p0 = self.position.copy()
+        pos, speed, heading, gamma = integrate(
+            self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx],
+            command, self.limits, self.wind, self.dt,
+        )
+        self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx] = pos, speed, heading, gamma
+        self.command[idx] = command
+        if self.message_size:
+            self.message[idx] = np.clip(action[idx, 3:], -1.0, 1.0)
+        obstacle_start = self.obstacles.center.copy()
+        self.obstacles.advance(self.dt, self.bounds_min, self.bounds_max)
+        self.clearance, _ = self.obstacles.signed_distance(self.position)
+        events = self._detect(idx, p0, obstacle_start)
+        self.active &= ~events.ended
+        self.velocity = self._ground_velocity()
+        self.time = (self.steps + 1) * self.dt
+        self.steps += 1
+        self._broadcast()
+        return events
+
+    def _detect(self, idx: np.ndarray, p0: np.ndarray, obstacle_start: np.ndarray) -> StepEvents:
+        n = self.n
+        s_goal = np.full(n, NO_EVENT)
+        s_obs = np.full(n, NO_EVENT)
+        s_uav = np.full(n, NO_EVENT)
+        s_out = np.full(n, NO_EVENT)
+        hit_obs = np.full(n, -1)
+        hit_uav = np.full(n, -1)
+        if idx.size:
+            a, b = p0[idx], self.position[idx]
+            move = b - a
+            s_goal[idx] = first_entry(a - self.goal[idx], move, self.goal_radius)
+            s_out[idx] = self._exit_parameter(a, b)
+            if self.obstacles.n:
+                s_obs[idx], hit_obs[idx] = self._swept_obstacles(idx, a, b, obstacle_start)
+            if idx.size > 1:
+                s_uav[idx], hit_uav[idx] = self._swept_uavs(idx, a, move)
+                s_uav[idx] = np.where(hit_uav[idx] >= 0, s_uav[idx], NO_EVENT)
+        failure = np.minimum(np.minimum(s_obs, s_uav), s_out)
+        reached = np.isfinite(s_goal) & (s_goal < failure)
+        first = np.where(reached, NO_EVENT, failure)
+        finite = np.isfinite(first)
+        obstacle_hit = np.where(finite & (s_obs == first), hit_obs, -1)
+        uav_hit = np.where(finite & (s_uav == first) & (obstacle_hit < 0), hit_uav, -1)
+        out = finite & (s_out == first) & (obstacle_hit < 0) & (uav_hit < 0)
+        return StepEvents(reached, obstacle_hit, uav_hit, out)
+
+    def _exit_parameter(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """First s at which the segments a → b leave the (convex) world box, inf if they stay."""
+        d = b - a
+        with np.errstate(divide="ignore", invalid="ignore"):
+            s_hi = np.where(b > self.bounds_max, (self.bounds_max - a) / d, NO_EVENT)
+            s_lo = np.where(b < self.bounds_min, (self.bounds_min - a) / d, NO_EVENT)
+        s = np.minimum(s_hi, s_lo).min(axis=1)
+        return np.where(np.isfinite(s), np.clip(s, 0.0, 1.0), NO_EVENT)
+
+    def _swept_obstacles(
+        self, idx: np.ndarray, a: np.ndarray, b: np.ndarray, obstacle_start: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Earliest sampled s with clearance < radius along each UAV's step, and the obstacle.
+
+        Broad phase: clearance is 1-Lipschitz in the relative displacement, so only pairs whose
+        end clearance is within radius + |Δp_uav| + |Δp_obstacle| are sampled.  Samples are spaced
+        at most radius / 2 apart along the relative path, so any path that enters an obstacle,
+        however thin, is caught.
+        """
+        r = self.radius
+        shift = self.obstacles.center - obstacle_start  # (n_obs, 3)
+        l_uav = np.linalg.norm(b - a, axis=1)
+        l_obs = np.linalg.norm(shift, axis=1)
+        end = self.clearance[idx]
+        cand_u, cand_o = np.nonzero(end - l_uav[:, None] - l_obs[None, :] < r)
+        s_hit = np.full(idx.size, NO_EVENT)
+        obstacle = np.full(idx.size, -1)
+        if cand_u.size == 0:
+            return s_hit, obstacle
+        n_samples = max(2, int(math.ceil((l_uav[cand_u] + l_obs[cand_o]).max() / (0.5 * r))) + 1)
+        s = np.linspace(0.0, 1.0, n_samples)
+        # Relative path in the frame of the obstacle's end position.
+        pts = (
+            a[cand_u, None, :]
+            + s[None, :, None] * (b - a)[cand_u, None, :]
+            + (1.0 - s)[None, :, None] * shift[cand_o, None, :]
+        )
+        dist, _ = self.obstacles.signed_distance(pts.reshape(-1, 3))
+        dist = dist.reshape(cand_u.size, n_samples, -1)[np.arange(cand_u.size), :, cand_o]
+        inside = dist < r
+        first = np.where(inside.any(axis=1), s[np.argmax(inside, axis=1)], NO_EVENT)
+        order = np.lexsort((cand_o, first))  # earliest first, lowest id on ties
+        for k in order[::-1]:  # later entries overwritten by earlier ones
+            if np.isfinite(first[k]):
+                s_hit[cand_u[k]] = first[k]
+                obstacle[cand_u[k]] = cand_o[k]
+        return s_hit, obstacle
+
+    def _swept_uavs(self, idx: np.ndarray, a: np.ndarray, move: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Earliest s with centre distance < 2·radius for each active UAV, and the UAV hit.
+
+        Exact for the linear relative motion over the step; broad phase on end distances.
+        """
+        reach = 2.0 * self.radius
+        end = self.pairwise_distance()[np.ix_(idx, idx)]
+        l_move = np.linalg.norm(move, axis=1)
+        ci, cj = np.nonzero(np.triu(end < reach + l_move[:, None] + l_move[None, :], k=1))
+        s_hit = np.full(idx.size, NO_EVENT)
+        other = np.full(idx.size, -1)
+        if ci.size == 0:
+            return s_hit, other
+        s = first_entry(a[cj] - a[ci], move[cj] - move[ci], reach)
+        for k in np.argsort(-s, kind="stable"):  # earliest last, so it wins
+            if np.isfinite(s[k]):
+                i, j = ci[k], cj[k]
+                if s[k] <= s_hit[i]:
+                    s_hit[i], other[i] = s[k], idx[j]
+                if s[k] <= s_hit[j]:
+                    s_hit[j], other[j] = s[k], idx[i]
+        return s_hit, other

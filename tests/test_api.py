@@ -1,0 +1,279 @@
+"""PettingZoo API compliance and the env contract beyond what the stock checkers test."""
+
+from __future__ import annotations
+
+import copy
+import pickle
+import random
+import warnings
+
+import numpy as np
+import pytest
+from pettingzoo.test import api_test, parallel_api_test, render_test
+from pettingzoo.utils.conversions import parallel_to_aec
+
+import apf_marl
+from apf_marl import scenarios
+from conftest import constant_action, scenario
+
+LOSSY = {"delay": 0.25, "drop": 0.3}
+
+
+def random_actions(env, rng):
+    return {a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents}
+
+
+@pytest.mark.parametrize("name", scenarios.names())
+def test_parallel_api(name):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        parallel_api_test(apf_marl.parallel_env(name, max_steps=300), num_cycles=300)
+
+
+@pytest.mark.parametrize("name", scenarios.names())
+def test_aec_api(name):
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        # the stock checker warns about infinite observation bounds (positions are unbounded)
+        warnings.filterwarnings("ignore", message="Agent's m.* observation space value is")
+        api_test(apf_marl.env(name, max_steps=200), num_cycles=200)
+
+
+def test_parallel_env_is_native():
+    from pettingzoo import ParallelEnv
+
+    env = apf_marl.parallel_env()
+    assert isinstance(env, ParallelEnv) and type(env).__name__ == "UavSwarmEnv"
+
+
+def rollout(env, seed, steps, action_seed=0):
+    rng = np.random.default_rng(action_seed)
+    obs, _ = env.reset(seed=seed)
+    trace = [obs]
+    for _ in range(steps):
+        if not env.agents:
+            obs, _ = env.reset()
+            trace.append(obs)
+            continue
+        out = env.step(random_actions(env, rng))
+        trace.append(out)
+    return trace
+
+
+def assert_same(a, b):
+    if isinstance(a, dict):
+        assert a.keys() == b.keys()
+        for k in a:
+            assert_same(a[k], b[k])
+    elif isinstance(a, (tuple, list)):
+        assert len(a) == len(b)
+        for x, y in zip(a, b):
+            assert_same(x, y)
+    elif isinstance(a, np.ndarray):
+        np.testing.assert_array_equal(a, b)
+    else:
+        assert a == b or (a != a and b != b)
+
+
+@pytest.mark.parametrize("name", ["crossing_3uav", "monte_carlo_5km"])
+def test_two_envs_same_seed_are_identical_for_500_steps(name):
+    a = rollout(apf_marl.parallel_env(name, link=LOSSY, max_steps=120), 7, 500)
+    b = rollout(apf_marl.parallel_env(name, link=LOSSY, max_steps=120), 7, 500)
+    assert_same(a, b)
+
+
+def test_different_seeds_give_different_fields_and_loss_patterns():
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    env.reset(seed=1)
+    f1 = env.field_obstacles
+    env.reset(seed=2)
+    assert env.field_obstacles != f1
+    losses = []
+    for seed in (1, 2):
+        env = apf_marl.parallel_env("crossing_3uav", link={"drop": 0.5})
+        env.reset(seed=seed)
+        ages = []
+        for _ in range(60):
+            obs, *_ = env.step({a: constant_action(env, a, v=0.0) for a in env.agents})
+            ages.append([env.decode(obs[a])["neighbors"]["age"].tolist() for a in obs])
+        losses.append(ages)
+    assert losses[0] != losses[1]
+
+
+@pytest.mark.parametrize("name", ["crossing_3uav", "u_trap", "monte_carlo_5km"])
+def test_observations_in_space_float32_finite_20_seeds_x_1000_steps(name):
+    env = apf_marl.parallel_env(name, link=LOSSY, max_steps=250)
+    rng = np.random.default_rng(0)
+    for seed in range(20):
+        obs, infos = env.reset(seed=seed)
+        steps = 0
+        while steps < 1000:
+            if not env.agents:
+                obs, infos = env.reset()
+            for a, o in obs.items():
+                assert o.dtype == np.float32 and np.all(np.isfinite(o))
+                assert env.observation_space(a).contains(o), a
+            obs, rew, term, trunc, infos = env.step(random_actions(env, rng))
+            steps += 1
+            for a in obs:
+                assert type(rew[a]) is float and np.isfinite(rew[a])
+                assert type(term[a]) is bool and type(trunc[a]) is bool
+                assert isinstance(infos[a], dict)
+            assert obs.keys() == rew.keys() == term.keys() == trunc.keys() == infos.keys()
+
+
+def test_crashed_uav_is_terminated_once_then_gone():
+    agents = [{"start": [-100.0, 0.0, 100.0], "goal": [900.0, 0.0, 100.0]},
+              {"start": [100.0, 0.0, 100.0], "goal": [-900.0, 0.0, 100.0]},
+              {"start": [0.0, 500.0, 100.0], "goal": [0.0, -900.0, 100.0]}]
+    env = apf_marl.parallel_env(scenario(agents=agents))
+    env.reset(seed=0)
+    seen = {a: 0 for a in env.possible_agents}
+    for _ in range(100):
+        _, _, term, trunc, infos = env.step({a: constant_action(env, a, v=0.0) for a in env.agents})
+        for a, t in term.items():
+            seen[a] += t
+            if t:
+                assert not trunc[a] and infos[a]["event"] == "uav"
+                assert a not in env.agents
+    assert seen == {"uav_0": 1, "uav_1": 1, "uav_2": 0}
+    assert env.agents == ["uav_2"]
+
+
+def test_truncation_comes_exactly_at_max_steps():
+    env = apf_marl.parallel_env("crossing_3uav", max_steps=37)
+    env.reset(seed=0)
+    for k in range(1, 38):
+        _, _, term, trunc, _ = env.step({a: constant_action(env, a, v=-1.0) for a in env.agents})
+        assert not any(term.values())
+        assert all(trunc.values()) == (k == 37) and any(trunc.values()) == (k == 37)
+    assert env.agents == []
+    with pytest.raises(ValueError, match="every agent finished"):
+        env.step({})
+
+
+def test_reset_after_long_episode_equals_fresh_env():
+    env = apf_marl.parallel_env("crossing_3uav", link=LOSSY)
+    rollout(env, 3, 400)
+    a = rollout(env, 11, 50)
+    b = rollout(apf_marl.parallel_env("crossing_3uav", link=LOSSY), 11, 50)
+    assert_same(a, b)
+
+
+def test_global_random_state_changes_nothing():
+    def run(disturb):
+        env = apf_marl.parallel_env("crossing_3uav", link=LOSSY)
+        rng = np.random.default_rng(0)
+        obs, _ = env.reset(seed=4)
+        out = []
+        for _ in range(100):
+            if disturb:
+                np.random.seed(123)
+                np.random.random(10)
+                random.random()
+            out.append(env.step(random_actions(env, rng)))
+        return out
+
+    assert_same(run(False), run(True))
+
+
+def test_observations_and_infos_share_no_memory():
+    env = apf_marl.parallel_env("crossing_3uav")
+    obs1, _ = env.reset(seed=0)
+    keep = {a: o.copy() for a, o in obs1.items()}
+    obs2, _, _, _, info2 = env.step({a: constant_action(env, a) for a in env.agents})
+    obs3, _, _, _, info3 = env.step({a: constant_action(env, a) for a in env.agents})
+    for a in obs1:
+        np.testing.assert_array_equal(obs1[a], keep[a])
+        assert not np.shares_memory(obs2[a], obs3[a])
+        assert info2[a] is not info3[a]
+
+
+def test_pickle_and_deepcopy_mid_episode_continue_identically():
+    env = apf_marl.parallel_env("crossing_3uav", link=LOSSY)
+    rng = np.random.default_rng(0)
+    env.reset(seed=2)
+    for _ in range(30):
+        env.step(random_actions(env, rng))
+    twins = [pickle.loads(pickle.dumps(env)), copy.deepcopy(env)]
+    acts = [random_actions(env, np.random.default_rng(k)) for k in range(50)]
+    ref = [env.step(a) for a in acts]
+    for twin in twins:
+        assert_same(ref, [twin.step(a) for a in acts])
+
+
+def test_render_rgb_array_and_close_twice():
+    env = apf_marl.parallel_env("u_trap", render_mode="rgb_array")
+    env.reset(seed=0)
+    for _ in range(5):
+        env.step({a: constant_action(env, a) for a in env.agents})
+    frame = env.render()
+    assert frame.dtype == np.uint8 and frame.ndim == 3 and frame.shape[2] == 3
+    assert frame.std() > 0
+    env.close()
+    env.close()
+
+
+def test_render_test_through_aec():
+    render_test(lambda render_mode=None: parallel_to_aec(apf_marl.parallel_env("crossing_3uav", render_mode=render_mode, max_steps=20)))
+
+
+def test_unknown_render_mode_is_refused():
+    with pytest.raises(ValueError, match="render_mode 'video' is not supported; allowed: None, 'human', 'rgb_array'"):
+        apf_marl.parallel_env(render_mode="video")
+
+
+@pytest.mark.parametrize("seed", [-1, 1.5, True, "3"])
+def test_bad_seed_is_refused(seed):
+    with pytest.raises(ValueError, match="seed must be a non-negative int"):
+        apf_marl.parallel_env().reset(seed=seed)
+
+
+def test_step_before_reset_is_refused():
+    with pytest.raises(ValueError, match="before reset"):
+        apf_marl.parallel_env().step({"uav_0": np.zeros(7)})
+
+
+@pytest.mark.parametrize("bad, match", [
+    (lambda env: {**{a: np.zeros(7) for a in env.agents}, "uav_9": np.zeros(7)}, r"unknown or finished agents \['uav_9'\]"),
+    (lambda env: {a: np.zeros(5) for a in env.agents}, r"shape \(5,\); expected \(7,\)"),
+    (lambda env: {a: np.full(7, np.nan) for a in env.agents}, "contain NaN or inf"),
+    (lambda env: {a: np.zeros(7) for a in env.agents[:2]}, r"no action for live agents \['uav_2'\]"),
+    (lambda env: {a: "fast" for a in env.agents}, "shape"),
+])
+def test_bad_actions_are_refused(bad, match):
+    env = apf_marl.parallel_env()
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match=match):
+        env.step(bad(env))
+
+
+def test_action_for_finished_agent_is_refused():
+    env = apf_marl.parallel_env(scenario(agents=[{"start": [0.0, 0.0, 100.0], "goal": [11.0, 0.0, 100.0]},
+                                                 {"start": [0.0, 300.0, 100.0], "goal": [900.0, 300.0, 100.0]}]))
+    env.reset(seed=0)
+    _, _, term, _, infos = env.step({a: constant_action(env, a) for a in env.agents})
+    assert term["uav_0"] and infos["uav_0"]["event"] == "goal"
+    with pytest.raises(ValueError, match=r"unknown or finished agents \['uav_0'\]"):
+        env.step({a: constant_action(env, a) for a in env.possible_agents})
+
+
+def test_decode_names_every_slot():
+    env = apf_marl.parallel_env("u_trap", uav={"sensing_range": 1000.0})
+    obs, _ = env.reset(seed=0)
+    f = env.decode(obs["uav_0"])
+    np.testing.assert_allclose(f["position"], [-600.0, 0.0, 100.0])
+    np.testing.assert_allclose(f["goal_vector"], [1200.0, 0.0, 0.0])
+    assert f["obstacles"]["valid"][0] and f["obstacles"]["type"][0] == 2
+    np.testing.assert_allclose(f["obstacles"]["rel_center"][0], [600.0, 0.0, 50.0])
+    np.testing.assert_allclose(f["obstacles"]["size"][0], [300.0, 400.0, 300.0])
+    assert f["obstacles"]["clearance"][0] == pytest.approx(np.hypot(450.0, 180.0), abs=1e-3)  # arm tip
+    assert not f["obstacles"]["valid"][1:].any() and not f["neighbors"]["valid"].any()
+    assert len(env.layout.slot_names()) == env.observation_space("uav_0").shape[0]
+
+
+def test_rewards_follow_the_weights():
+    env = apf_marl.parallel_env(scenario(rewards={"progress": 2.0, "control": 0.0}))
+    env.reset(seed=0)
+    _, rew, *_ = env.step({"uav_0": constant_action(env, "uav_0", v=1.0)})
+    assert rew["uav_0"] == pytest.approx(2.0)  # full speed straight at the goal: progress 1

@@ -1,0 +1,164 @@
+"""Scenario files: loading, overrides, round trip, the generator, and refusal of bad input."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+import apf_marl
+from apf_marl import scenarios
+from apf_marl.scenarios import ScenarioError
+from conftest import scenario
+
+
+def test_bundled_names():
+    names = scenarios.names()
+    for required in ("crossing_3uav", "u_trap", "monte_carlo_5km"):
+        assert required in names
+
+
+@pytest.mark.parametrize("name", scenarios.names())
+def test_round_trip(name):
+    s = scenarios.load(name)
+    assert scenarios.validate(scenarios.dump(s)) == s
+
+
+def test_load_by_path_equals_load_by_name(tmp_path):
+    from importlib import resources
+
+    text = (resources.files("apf_marl.envs") / "u_trap.yaml").read_text()
+    path = tmp_path / "mine.yaml"
+    path.write_text(text)
+    assert scenarios.load(str(path)) == scenarios.load("u_trap")
+
+
+def test_overrides_merge_nested_sections():
+    s = scenarios.load("crossing_3uav", link={"delay": 0.5, "drop": 0.2}, max_steps=50)
+    assert (s.link.delay, s.link.drop, s.max_steps) == (0.5, 0.2, 50)
+    assert s.link.message_size == scenarios.load("crossing_3uav").link.message_size
+    env = apf_marl.parallel_env(link={"delay": 0.5})
+    assert env.scenario.link.delay == 0.5
+
+
+def test_generated_field_is_reproducible_and_seed_dependent():
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    env.reset(seed=5)
+    a = (env.field_agents, env.field_obstacles)
+    env.reset(seed=6)
+    b = (env.field_agents, env.field_obstacles)
+    env.reset(seed=5)
+    c = (env.field_agents, env.field_obstacles)
+    assert a == c and a != b
+    start, goal = np.array(a[0][0].start), np.array(a[0][0].goal)
+    assert np.linalg.norm(goal - start) > 5000.0
+    assert sum(o.type == "u_shape" for o in a[1]) == 1
+    assert 20 <= sum(o.type == "cylinder" for o in a[1]) <= 41
+    clearance = env.world.clearance[0]
+    assert clearance.min() >= 150.0 - 1e-9  # start is clear of every obstacle
+
+
+def test_generated_field_does_not_depend_on_the_link():
+    fields = []
+    for drop in (0.0, 0.5):
+        env = apf_marl.parallel_env("monte_carlo_5km", link={"drop": drop})
+        env.reset(seed=9)
+        fields.append(env.field_obstacles)
+    assert fields[0] == fields[1]
+
+
+# -- bad input: each case names the field ------------------------------------------------------
+def _agents(*starts):
+    return [{"start": list(s), "goal": [900.0, 0.0, 100.0]} for s in starts]
+
+
+BAD = {
+    "unknown top-level key": (scenario(dtt=0.1), "dtt: unknown key; allowed keys: name"),
+    "unknown nested key": (scenario(link={"delay": 0.1, "latency": 0.2}), "link.latency: unknown key; allowed keys: delay"),
+    "string for a number": (scenario(dt="0.1"), "dt: Input should be a valid number"),
+    "bool for a count": (scenario(max_steps=True), "max_steps: Input should be a valid integer"),
+    "NaN": (scenario(dt=math.nan), "dt: Input should be a finite number"),
+    "inf in a vector": (scenario(wind={"velocity": [0.0, math.inf, 0.0]}), "wind.velocity[1]: Input should be a finite number"),
+    "dt <= 0": (scenario(dt=0.0), "dt: Input should be greater than 0"),
+    "dt too large": (scenario(dt=2.0), "dt: Input should be less than or equal to 1"),
+    "max_steps <= 0": (scenario(max_steps=0), "max_steps: Input should be greater than 0"),
+    "negative delay": (scenario(link={"delay": -0.1}), "link.delay: Input should be greater than or equal to 0"),
+    "drop above 1": (scenario(link={"drop": 1.5}), "link.drop: Input should be less than or equal to 1"),
+    "drop NaN": (scenario(link={"drop": math.nan}), "link.drop: Input should be a finite number"),
+    "vmin > vmax": (scenario(uav={"speed": [30.0, 20.0]}), "uav.speed: must be [min, max] with min <= max"),
+    "turn rate reversed": (scenario(uav={"turn_rate": [0.5, -0.5]}), "uav.turn_rate: must be [min, max]"),
+    "radius <= 0": (scenario(uav={"radius": 0.0}), "uav.radius: Input should be greater than 0"),
+    "bounds min >= max": (scenario(bounds={"min": [0.0, 0.0, 0.0], "max": [10.0, 0.0, 10.0]}), "bounds: min must be below max on every axis, got y"),
+    "bounds not 3-D": (scenario(bounds={"min": [0.0, 0.0], "max": [10.0, 10.0, 10.0]}), "bounds.min: List should have at least 3 items"),
+    "no agents": (scenario(agents=[]), "agents: List should have at least 1 item"),
+    "agents missing": ({k: v for k, v in scenario().items() if k != "agents"}, "needs 'agents'"),
+    "missing bounds": ({k: v for k, v in scenario().items() if k != "bounds"}, "bounds: required key is missing"),
+    "start outside bounds": (scenario(agents=_agents((2000.0, 0.0, 100.0))), "agents[0].start: [2000.0, 0.0, 100.0] lies outside the bounds"),
+    "goal outside bounds": (scenario(agents=[{"start": [0.0, 0.0, 100.0], "goal": [0.0, 0.0, 900.0]}]), "agents[0].goal"),
+    "start inside obstacle": (
+        scenario(obstacles=[{"type": "cylinder", "center": [0.0, 0.0], "radius": 20.0, "height": [0.0, 200.0]}]),
+        "agents[0].start: [0.0, 0.0, 100.0] is inside or within the UAV radius (1.0 m) of obstacles[0] (cylinder #0",
+    ),
+    "overlapping starts": (scenario(agents=_agents((0.0, 0.0, 100.0), (0.5, 0.0, 100.0))), "agents[1].start: overlaps agents[0].start"),
+    "duplicate names": (
+        scenario(agents=[{"start": [0.0, 0.0, 100.0], "goal": [900.0, 0.0, 100.0], "name": "a"},
+                         {"start": [0.0, 50.0, 100.0], "goal": [900.0, 50.0, 100.0], "name": "a"}]),
+        "duplicate agent names ['a']",
+    ),
+    "unknown obstacle type": (scenario(obstacles=[{"type": "sphere", "center": [0.0, 0.0]}]), "obstacles[0]: unknown obstacle type; allowed: 'cylinder', 'box', 'u_shape'"),
+    "cylinder height reversed": (
+        scenario(obstacles=[{"type": "cylinder", "center": [300.0, 300.0], "radius": 20.0, "height": [200.0, 0.0]}]),
+        "obstacles[0].height: must be [min, max]",
+    ),
+    "u_shape too thick": (
+        scenario(obstacles=[{"type": "u_shape", "center": [300.0, 300.0], "width": 40.0, "depth": 30.0, "thickness": 25.0, "height": [0.0, 100.0]}]),
+        "obstacles[0]: thickness (25.0) must be below width / 2 (20.0)",
+    ),
+    "box size not positive": (
+        scenario(obstacles=[{"type": "box", "center": [300.0, 300.0, 50.0], "size": [10.0, -1.0, 10.0]}]),
+        "obstacles[0].size[1]: Input should be greater than 0",
+    ),
+    "message size negative": (scenario(link={"message_size": -1}), "link.message_size: Input should be greater than or equal to 0"),
+    "flight path angle past vertical": (scenario(uav={"flight_path_angle": [-2.0, 2.0]}), "uav: flight_path_angle must lie inside (-pi/2, pi/2)"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_scenario_is_refused_naming_the_field(case):
+    data, expected = BAD[case]
+    with pytest.raises(ScenarioError) as err:
+        scenarios.validate(data)
+    assert expected in str(err.value), str(err.value)
+
+
+@pytest.mark.parametrize("bad, expected", [
+    ({"link": {"drop": -0.5}}, "link.drop"),
+    ({"max_steps": "many"}, "max_steps"),
+    ({"uav": {"sensing_radius": 10.0}}, "uav.sensing_radius: unknown key"),
+])
+def test_bad_override_is_refused(bad, expected):
+    with pytest.raises(ScenarioError, match=expected.replace(".", r"\.")):
+        apf_marl.parallel_env("crossing_3uav", **bad)
+
+
+def test_unknown_scenario_name_lists_the_known_ones():
+    with pytest.raises(ScenarioError, match="unknown scenario 'crosing_3uav'.*crossing_3uav"):
+        scenarios.load("crosing_3uav")
+
+
+@pytest.mark.parametrize("text, expected", [
+    ("", "the file is empty"),
+    ("- just\n- a list\n", "top level must be a mapping"),
+    ("name: [unclosed\n", "not valid YAML"),
+    ("name: x\ndt: .nan\nbounds: {min: [0,0,0], max: [1,1,1]}\nagents: []\n", "dt: Input should be a finite number"),
+])
+def test_bad_files_are_refused(tmp_path, text, expected):
+    path = tmp_path / "bad.yaml"
+    path.write_text(text)
+    with pytest.raises(ScenarioError, match=expected):
+        scenarios.load(str(path))
+
+
+def test_errors_are_value_errors():
+    assert issubclass(ScenarioError, ValueError)

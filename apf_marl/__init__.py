@@ -10,7 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from apf_marl import scenarios
-from apf_marl.env import UavSwarmEnv, decode
+from apf_marl.environment import UavSwarmEnv, decode
 
 __version__ = "0.1.0"
 __all__ = ["UavSwarmEnv", "decode", "env", "parallel_env", "scenarios", "__version__"]

@@ -51,6 +51,8 @@ def check(field, surface, spacing, p, outside_only=False):
     p = np.array([p], dtype=float)
     d, q = field.signed_distance(p, with_closest=True)
     d, q = d[0, 0], q[0, 0]
+    d_only, _ = field.signed_distance(p)
+    assert abs(d_only[0, 0] - d) < 1e-9
     brute = np.linalg.norm(surface - p, axis=1).min()
     if outside_only and d <= 0:
         return

@@ -188,8 +188,14 @@ class LinkSpec(_Spec):
     """Communication range, m; null: unlimited."""
     message_size: Annotated[int, Field(ge=0, le=64)] = 4
     """Message slots appended to each action and broadcast with the state."""
-    max_age: Positive | None = 5.0
-    """A neighbour's last packet older than this is reported invalid, s; null: never."""
+    max_age: Positive = 5.0
+    """A neighbour's last packet older than this is reported invalid, s (>= delay)."""
+
+    @model_validator(mode="after")
+    def _check(self) -> "LinkSpec":
+        if self.max_age < self.delay:
+            raise ValueError(f"max_age ({self.max_age}) must be >= delay ({self.delay})")
+        return self
 
 
 class WindSpec(_Spec):

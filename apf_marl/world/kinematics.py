@@ -29,11 +29,20 @@ class UavLimits:
     flight_path_angle: tuple[float, float]
     max_acceleration: float | None = None
 
+    def __post_init__(self) -> None:
+        low = np.array([self.speed[0], self.turn_rate[0], self.climb_rate[0]])
+        high = np.array([self.speed[1], self.turn_rate[1], self.climb_rate[1]])
+        low.flags.writeable = high.flags.writeable = False
+        object.__setattr__(self, "_low", low)
+        object.__setattr__(self, "_high", high)
+
     def low(self) -> np.ndarray:
-        return np.array([self.speed[0], self.turn_rate[0], self.climb_rate[0]])
+        """[v_min, ω_min, μ_min] (read-only)."""
+        return self._low
 
     def high(self) -> np.ndarray:
-        return np.array([self.speed[1], self.turn_rate[1], self.climb_rate[1]])
+        """[v_max, ω_max, μ_max] (read-only)."""
+        return self._high
 
 
 def command_from_action(action: np.ndarray, limits: UavLimits) -> np.ndarray:
@@ -41,19 +50,8 @@ def command_from_action(action: np.ndarray, limits: UavLimits) -> np.ndarray:
 
     −1 gives the lower bound and +1 the upper one; values outside [-1, 1] are clipped first.
     """
-    a = np.clip(action, -1.0, 1.0)
     low, high = limits.low(), limits.high()
-    return low + (a + 1.0) * 0.5 * (high - low)
-
-
-def _integral_cos(a: np.ndarray, b: np.ndarray, dt: float) -> np.ndarray:
-    """∫₀^dt cos(a + b t) dt, stable as b → 0 (np.sinc(x) = sin(πx)/(πx))."""
-    return dt * np.sinc(b * dt / (2 * np.pi)) * np.cos(a + b * dt / 2)
-
-
-def _integral_sin(a: np.ndarray, b: np.ndarray, dt: float) -> np.ndarray:
-    """∫₀^dt sin(a + b t) dt, stable as b → 0."""
-    return dt * np.sinc(b * dt / (2 * np.pi)) * np.sin(a + b * dt / 2)
+    return low + (np.clip(action, -1.0, 1.0) + 1.0) * (0.5 * (high - low))
 
 
 def integrate(
@@ -75,8 +73,7 @@ def integrate(
     """
     v_cmd, omega, mu = command[:, 0], command[:, 1], command[:, 2]
     if limits.max_acceleration is None:
-        v_new = v_cmd
-        v_mean = v_cmd
+        v_new = v_mean = v_cmd
     else:
         dv = np.clip(v_cmd - speed, -limits.max_acceleration * dt, limits.max_acceleration * dt)
         v_new = speed + dv
@@ -84,12 +81,18 @@ def integrate(
     g_lo, g_hi = limits.flight_path_angle
     gamma_new = np.clip(gamma + mu * dt, g_lo, g_hi)
     mu_eff = (gamma_new - gamma) / dt
-    # cos γ cos φ = ½[cos(φ+γ) + cos(φ−γ)],  cos γ sin φ = ½[sin(φ+γ) + sin(φ−γ)]
-    sum0, sum_rate = heading + gamma, omega + mu_eff
-    dif0, dif_rate = heading - gamma, omega - mu_eff
-    dx = 0.5 * (_integral_cos(sum0, sum_rate, dt) + _integral_cos(dif0, dif_rate, dt))
-    dy = 0.5 * (_integral_sin(sum0, sum_rate, dt) + _integral_sin(dif0, dif_rate, dt))
-    dz = _integral_sin(gamma, mu_eff, dt)
-    displacement = v_mean[:, None] * np.stack([dx, dy, dz], axis=1) + wind[None, :] * dt
+    # cos γ cos φ = ½[cos(φ+γ) + cos(φ−γ)],  cos γ sin φ = ½[sin(φ+γ) + sin(φ−γ)], and
+    # ∫₀^dt cos(a + b t) dt = dt · sinc(b dt / 2) · cos(a + b dt / 2)  (same for sin).
+    angle0 = np.stack([heading + gamma, heading - gamma, gamma])
+    half = 0.5 * dt * np.stack([omega + mu_eff, omega - mu_eff, mu_eff])
+    small = np.abs(half) < 1e-6
+    sinc = np.where(small, 1.0 - half * half / 6.0, np.sin(half) / np.where(small, 1.0, half))
+    mid = angle0 + half
+    c, s = sinc * np.cos(mid), sinc * np.sin(mid)
+    scale = v_mean * dt
+    displacement = np.stack(
+        [0.5 * scale * (c[0] + c[1]), 0.5 * scale * (s[0] + s[1]), scale * s[2]], axis=1
+    )
+    displacement += wind * dt
     heading_new = np.mod(heading + omega * dt + np.pi, 2 * np.pi) - np.pi
     return position + displacement, v_new, heading_new, gamma_new

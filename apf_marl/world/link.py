@@ -1,15 +1,19 @@
 """Broadcast data link with latency, independent packet loss and a communication range.
 
 Every live UAV broadcasts one packet per step: its state (position, ground velocity) and the
-message slots of its last action.  A packet sent at time t reaches receiver j at the first step
-time ≥ t + delay, unless it is lost (independently per sender, receiver and packet, probability
-``drop``) or the receiver was beyond ``range`` when it was sent.  Each receiver keeps the last
-packet it got from every sender and its send time, so the age of a neighbour's information is
-``now − send_time`` (≥ delay).  Entries older than ``max_age`` are reported invalid.
+message slots of its last action.  A packet sent at step k (time k·dt) reaches receiver j at the
+first step time ≥ k·dt + delay, unless it is lost (independently per sender, receiver and
+packet, probability ``drop``) or the receiver was beyond ``range`` when it was sent.  Each
+receiver keeps the last packet it got from every sender, so the age of a neighbour's information
+is ``now − send time`` (≥ delay).  Entries older than ``max_age`` are reported invalid.
+
+Storage: senders' payloads live once in a ring of the last H steps; each receiver keeps only the
+send step of the last packet it got from each sender.  Nothing is copied per receiver.
 """
 
 from __future__ import annotations
 
+import math
 from collections import deque
 
 import numpy as np
@@ -17,78 +21,134 @@ import numpy as np
 __all__ = ["DataLink"]
 
 _EPS = 1e-9
+_NONE = np.iinfo(np.int64).min // 2  # "never received"
 
 
 class DataLink:
-    """Delayed, lossy, range-limited broadcast among ``n_agents`` UAVs.
+    """Delayed, lossy, range-limited broadcast among ``n_agents`` UAVs at a fixed step ``dt``.
 
-    ``payload_size`` floats per packet; the caller packs them (state and message).
+    ``payload_size`` floats per packet; by convention the first three are the sender's position.
     """
 
     def __init__(
         self,
         n_agents: int,
         payload_size: int,
+        dt: float,
         delay: float,
         drop: float,
         comm_range: float | None,
-        max_age: float | None,
+        max_age: float,
     ) -> None:
+        if max_age < delay:
+            raise ValueError(f"max_age ({max_age}) must be >= delay ({delay})")
         self.n = n_agents
         self.payload_size = payload_size
+        self.dt = float(dt)
         self.delay = float(delay)
         self.drop = float(drop)
         self.range = comm_range
-        self.max_age = max_age
+        self.max_age = float(max_age)
+        # steps from sending to delivery, and the oldest generation still valid
+        self.delay_steps = max(0, math.ceil(self.delay / self.dt - _EPS))
+        self.max_age_steps = math.floor(self.max_age / self.dt + _EPS)
+        self.history = self.max_age_steps + 2
         self.reset()
 
     def reset(self) -> None:
-        self._pending: deque[tuple[float, np.ndarray, np.ndarray]] = deque()
-        self.payload = np.zeros((self.n, self.n, self.payload_size))
-        self.send_time = np.full((self.n, self.n), -np.inf)
+        self._ring = np.zeros((self.history, self.n, self.payload_size))
+        self._pending: deque[tuple[int, np.ndarray]] = deque()
+        self.last_step = np.full((self.n, self.n), _NONE, dtype=np.int64)  # [receiver, sender]
+        self.latest = _NONE  # the generation delivered most recently
         self.sent = 0
         self.lost = 0
 
     def broadcast(
         self,
-        time: float,
+        step: int,
         payload: np.ndarray,
-        positions: np.ndarray,
         senders: np.ndarray,
-        receivers: np.ndarray,
         rng: np.random.Generator,
     ) -> None:
-        """Queue one packet per sender; loss and range are decided now, at send time.
+        """Queue the step-``step`` packet of every sender; loss and range are decided now.
 
-        ``payload (n, payload_size)``; ``senders`` and ``receivers`` are boolean masks over UAVs.
+        ``payload (n, payload_size)`` (positions first); ``senders`` is a boolean mask over UAVs
+        (live UAVs send and receive).
         """
-        mask = senders[None, :] & receivers[:, None]  # [receiver, sender]
+        self._ring[step % self.history] = payload
+        mask = senders[None, :] & senders[:, None]  # [receiver, sender]
         np.fill_diagonal(mask, False)
         if self.range is not None:
-            diff = positions[:, None, :] - positions[None, :, :]
-            mask &= np.einsum("ijk,ijk->ij", diff, diff) <= self.range**2
-        attempted = int(mask.sum())
+            pos = payload[:, :3]
+            sq = np.einsum("ik,ik->i", pos, pos)
+            mask &= sq[:, None] + sq[None, :] - 2.0 * (pos @ pos.T) <= self.range**2
+        attempted = int(np.count_nonzero(mask))
         if self.drop > 0.0:
             mask &= rng.random((self.n, self.n)) >= self.drop
         self.sent += attempted
-        self.lost += attempted - int(mask.sum())
-        self._pending.append((time, payload.copy(), mask))
+        self.lost += attempted - int(np.count_nonzero(mask))
+        self._pending.append((step, mask))
 
-    def deliver(self, now: float) -> None:
-        """Hand over every queued packet whose latency has elapsed by ``now``."""
-        while self._pending and self._pending[0][0] + self.delay <= now + _EPS:
-            sent_at, payload, mask = self._pending.popleft()
-            np.copyto(self.payload, payload[None, :, :], where=mask[:, :, None])
-            self.send_time[mask] = sent_at
+    def deliver(self, now_step: int) -> None:
+        """Hand over every queued packet whose latency has elapsed by step ``now_step``."""
+        while self._pending and self._pending[0][0] + self.delay_steps <= now_step:
+            sent_step, mask = self._pending.popleft()
+            np.copyto(self.last_step, sent_step, where=mask)
+            self.latest = sent_step
 
-    def age(self, now: float) -> np.ndarray:
-        """``(receiver, sender)`` age of the last received packet (inf if none)."""
-        return now - self.send_time
+    def valid(self, now_step: int) -> np.ndarray:
+        """``(receiver, sender)``: a packet was received and is at most max_age old."""
+        return now_step - self.last_step <= self.max_age_steps
 
-    def valid(self, now: float) -> np.ndarray:
-        """``(receiver, sender)`` whether a packet was received and is not older than max_age."""
-        age = self.age(now)
-        ok = np.isfinite(age)
-        if self.max_age is not None:
-            ok &= age <= self.max_age + _EPS
-        return ok
+    def age(self, now_step: int) -> np.ndarray:
+        """``(receiver, sender)`` age (s) of the last packet; meaningful where :meth:`valid`."""
+        return (now_step - self.last_step) * self.dt
+
+    def received(self, receivers: np.ndarray, senders: np.ndarray) -> np.ndarray:
+        """Payloads receivers hold from senders (index arrays of one shape) ``(..., payload_size)``."""
+        return self._ring[self.last_step[receivers, senders] % self.history, senders]
+
+    def nearest(
+        self, now_step: int, positions: np.ndarray, k: int
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """The k senders nearest each receiver by last received position, nearest first.
+
+        Returns ``(senders (n, k), ok (n, k))``; ``ok`` is False for invalid or padding slots.
+        Ties are broken by sender index.  Most entries hold the latest generation, whose
+        distances come from one matrix product; only stale entries are gathered one by one.
+        """
+        last = self.last_step
+        p = positions
+        sq = (p * p).sum(axis=1)
+        if self.latest == _NONE:
+            return smallest(np.full((self.n, self.n), np.inf), k)
+        q = self._ring[self.latest % self.history, :, :3]
+        d2 = sq[:, None] + (q * q).sum(axis=1)[None, :] - 2.0 * (p @ q.T)
+        valid = now_step - last <= self.max_age_steps
+        stale_r, stale_c = np.nonzero(valid & (last != self.latest))
+        if stale_r.size:
+            rel = self._ring[last[stale_r, stale_c] % self.history, stale_c, :3] - p[stale_r]
+            d2[stale_r, stale_c] = (rel * rel).sum(axis=1)
+        d2[~valid] = np.inf
+        return smallest(d2, k)
+
+
+def smallest(values: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
+    """Column indices of the k smallest finite entries of each row, ascending (ties by index),
+    and which of the k picks are real (finite, not padding)."""
+    rows, cols = values.shape
+    kk = min(k, cols)
+    chosen = np.zeros((rows, k), dtype=np.intp)
+    ok = np.zeros((rows, k), dtype=bool)
+    if kk == 0:
+        return chosen, ok
+    r = np.arange(rows)[:, None]
+    if kk < cols:
+        part = np.argpartition(values, kk - 1, axis=1)[:, :kk]
+        order = np.lexsort((part, values[r, part]), axis=1)
+        pick = part[r, order]
+    else:
+        pick = np.argsort(values, axis=1, kind="stable")
+    chosen[:, :kk] = pick
+    ok[:, :kk] = np.isfinite(values[r, pick])
+    return chosen, ok

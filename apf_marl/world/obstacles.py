@@ -12,7 +12,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from apf_marl.world.geometry import box_signed_distance, cylinder_signed_distance, rotate_z
+from apf_marl.world.geometry import (
+    box_distance_only,
+    box_signed_distance,
+    cylinder_distance_only,
+    cylinder_signed_distance,
+    rotate_z,
+)
 
 __all__ = ["CYLINDER", "BOX", "U_SHAPE", "KIND_NAMES", "ObstacleField", "u_shape_boxes"]
 
@@ -102,6 +108,11 @@ class ObstacleField:
         for g, (s, c) in enumerate(zip(starts, counts)):
             self._box_gather[g, :c] = np.arange(s, s + c)
         self._box_pad = self._box_gather < 0
+        self._box_gather_ext = np.where(self._box_pad, self._box_owner.size, self._box_gather)
+        self._box_cos, self._box_sin = np.cos(self._box_yaw), np.sin(self._box_yaw)
+        # Column order of [cylinders, grouped boxes] → obstacle id order.
+        order = np.concatenate([self._cyl_owner, self._box_obs]).astype(int)
+        self._to_obstacle = np.argsort(order, kind="stable")
         self._half_extent = self._aabb_half_extent()
 
     @classmethod
@@ -149,6 +160,8 @@ class ObstacleField:
         With ``with_closest`` also the closest surface point of each obstacle, ``(N, n, 3)``.
         """
         n_pts = points.shape[0]
+        if not with_closest:
+            return self._distance_only(points), None
         dist = np.empty((n_pts, self.n))
         closest = np.empty((n_pts, self.n, 3)) if with_closest else None
         if self._cyl_owner.size:
@@ -174,6 +187,22 @@ class ObstacleField:
             if with_closest:
                 closest[:, self._box_obs] = np.take_along_axis(q, prim[..., None], axis=1)
         return dist, closest
+
+    def _distance_only(self, points: np.ndarray) -> np.ndarray:
+        parts = []
+        if self._cyl_owner.size:
+            parts.append(cylinder_distance_only(points, self.center[self._cyl_owner], self._cyl_radius, self._cyl_half_h))
+        if self._box_owner.size:
+            centers = self.center[self._box_owner] + self._box_offset
+            d = np.empty((points.shape[0], self._box_owner.size + 1))
+            d[:, :-1] = box_distance_only(points, centers, self._box_half, self._box_cos, self._box_sin)
+            d[:, -1] = np.inf
+            parts.append(d[:, self._box_gather_ext].min(axis=-1))
+        if not parts:
+            return np.zeros((points.shape[0], 0))
+        if len(parts) == 1:
+            return parts[0][:, self._to_obstacle]
+        return np.concatenate(parts, axis=1)[:, self._to_obstacle]
 
     def describe(self, i: int) -> str:
         return f"{KIND_NAMES[self.kind[i]]} #{i}"

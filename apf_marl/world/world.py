@@ -109,6 +109,7 @@ class World:
         self.steps = 0
         self.velocity = self._ground_velocity()
         self.clearance, _ = obstacles.signed_distance(self.position)
+        self.distance = self.pairwise_distance()
         self.link.reset()
         self._broadcast()
 
@@ -122,8 +123,8 @@ class World:
 
     def _broadcast(self) -> None:
         payload = np.concatenate([self.position, self.velocity, self.message], axis=1)
-        self.link.broadcast(self.time, payload, self.position, self.active, self.active, self.rng)
-        self.link.deliver(self.time)
+        self.link.broadcast(self.steps, payload, self.active, self.rng)
+        self.link.deliver(self.steps)
 
     def pairwise_distance(self) -> np.ndarray:
         """``(N, N)`` centre distances between UAVs now (inf on the diagonal)."""
@@ -141,67 +142,89 @@ class World:
         The first three columns map to ζ = [v, ω, μ] (clipped to [-1, 1] first); the remaining m
         are the message broadcast with the UAV's next packet.
         """
-        act = self.active
-        idx = np.flatnonzero(act)
+        idx = np.flatnonzero(self.active)
         command = command_from_action(action[idx, :3], self.limits)
-        p0 = self.position.copy()
+        p0 = self.position[idx]
         pos, speed, heading, gamma = integrate(
-            self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx],
+            p0, self.speed[idx], self.heading[idx], self.gamma[idx],
             command, self.limits, self.wind, self.dt,
         )
         self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx] = pos, speed, heading, gamma
         self.command[idx] = command
         if self.message_size:
             self.message[idx] = np.clip(action[idx, 3:], -1.0, 1.0)
-        obstacle_start = self.obstacles.center.copy()
+        obstacle_start = self.obstacles.center.copy() if self.obstacles.moving else None
         self.obstacles.advance(self.dt, self.bounds_min, self.bounds_max)
         self.clearance, _ = self.obstacles.signed_distance(self.position)
-        events = self._detect(idx, p0, obstacle_start)
-        self.active &= ~events.ended
+        self.distance = self.pairwise_distance()
+        events = self._detect(idx, p0, pos, obstacle_start)
+        self.active[idx] &= ~events.ended[idx]
         self.velocity = self._ground_velocity()
-        self.time = (self.steps + 1) * self.dt
         self.steps += 1
+        self.time = self.steps * self.dt
         self._broadcast()
         return events
 
-    def _detect(self, idx: np.ndarray, p0: np.ndarray, obstacle_start: np.ndarray) -> StepEvents:
+    def _detect(
+        self, idx: np.ndarray, a: np.ndarray, b: np.ndarray, obstacle_start: np.ndarray | None
+    ) -> StepEvents:
+        """Events along each active UAV's segment a → b (rows of ``idx``); cheap bounds first."""
         n = self.n
         s_goal = np.full(n, NO_EVENT)
-        s_obs = np.full(n, NO_EVENT)
-        s_uav = np.full(n, NO_EVENT)
-        s_out = np.full(n, NO_EVENT)
+        s_fail = np.full(n, NO_EVENT)
         hit_obs = np.full(n, -1)
         hit_uav = np.full(n, -1)
-        if idx.size:
-            a, b = p0[idx], self.position[idx]
-            move = b - a
-            s_goal[idx] = first_entry(a - self.goal[idx], move, self.goal_radius)
-            s_out[idx] = self._exit_parameter(a, b)
-            if self.obstacles.n:
-                s_obs[idx], hit_obs[idx] = self._swept_obstacles(idx, a, b, obstacle_start)
-            if idx.size > 1:
-                s_uav[idx], hit_uav[idx] = self._swept_uavs(idx, a, move)
-                s_uav[idx] = np.where(hit_uav[idx] >= 0, s_uav[idx], NO_EVENT)
-        failure = np.minimum(np.minimum(s_obs, s_uav), s_out)
-        reached = np.isfinite(s_goal) & (s_goal < failure)
-        first = np.where(reached, NO_EVENT, failure)
-        finite = np.isfinite(first)
-        obstacle_hit = np.where(finite & (s_obs == first), hit_obs, -1)
-        uav_hit = np.where(finite & (s_uav == first) & (obstacle_hit < 0), hit_uav, -1)
-        out = finite & (s_out == first) & (obstacle_hit < 0) & (uav_hit < 0)
-        return StepEvents(reached, obstacle_hit, uav_hit, out)
+        out = np.zeros(n, dtype=bool)
+        move = b - a
+        length = np.sqrt((move * move).sum(axis=1))
+        # goal: distance along the segment is at least the end distance minus the step length
+        to_goal = b - self.goal[idx]
+        near = np.sqrt((to_goal * to_goal).sum(axis=1)) - length <= self.goal_radius
+        if near.any():
+            rows = idx[near]
+            s_goal[rows] = first_entry(a[near] - self.goal[rows], move[near], self.goal_radius)
+        # leaving the (convex) bounds: only a segment whose end is outside can
+        outside = ((b < self.bounds_min) | (b > self.bounds_max)).any(axis=1)
+        if outside.any():
+            s_out = self._exit_parameter(a[outside], b[outside])
+            s_fail[idx[outside]] = s_out
+            out[idx[outside]] = True
+        if self.obstacles.n:
+            s_obs, which = self._swept_obstacles(idx, a, b, length, obstacle_start)
+            first = s_obs < s_fail[idx]
+            if first.any():
+                rows = idx[first]
+                s_fail[rows], hit_obs[rows], out[rows] = s_obs[first], which[first], False
+        if idx.size > 1:
+            s_uav, other = self._swept_uavs(idx, a, move, length)
+            first = s_uav < s_fail[idx]
+            if first.any():
+                rows = idx[first]
+                s_fail[rows], hit_uav[rows], out[rows], hit_obs[rows] = s_uav[first], other[first], False, -1
+        reached = np.isfinite(s_goal) & (s_goal < s_fail)
+        failed = np.isfinite(s_fail) & ~reached
+        return StepEvents(
+            reached,
+            np.where(failed, hit_obs, -1),
+            np.where(failed, hit_uav, -1),
+            out & failed,
+        )
 
     def _exit_parameter(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-        """First s at which the segments a → b leave the (convex) world box, inf if they stay."""
+        """First s at which the segments a → b (end outside) leave the world box."""
         d = b - a
         with np.errstate(divide="ignore", invalid="ignore"):
             s_hi = np.where(b > self.bounds_max, (self.bounds_max - a) / d, NO_EVENT)
             s_lo = np.where(b < self.bounds_min, (self.bounds_min - a) / d, NO_EVENT)
-        s = np.minimum(s_hi, s_lo).min(axis=1)
-        return np.where(np.isfinite(s), np.clip(s, 0.0, 1.0), NO_EVENT)
+        return np.clip(np.minimum(s_hi, s_lo).min(axis=1), 0.0, 1.0)
 
     def _swept_obstacles(
-        self, idx: np.ndarray, a: np.ndarray, b: np.ndarray, obstacle_start: np.ndarray
+        self,
+        idx: np.ndarray,
+        a: np.ndarray,
+        b: np.ndarray,
+        length: np.ndarray,
+        obstacle_start: np.ndarray | None,
     ) -> tuple[np.ndarray, np.ndarray]:
         """Earliest sampled s with clearance < radius along each UAV's step, and the obstacle.
 
@@ -211,16 +234,20 @@ class World:
         however thin, is caught.
         """
         r = self.radius
-        shift = self.obstacles.center - obstacle_start  # (n_obs, 3)
-        l_uav = np.linalg.norm(b - a, axis=1)
-        l_obs = np.linalg.norm(shift, axis=1)
-        end = self.clearance[idx]
-        cand_u, cand_o = np.nonzero(end - l_uav[:, None] - l_obs[None, :] < r)
         s_hit = np.full(idx.size, NO_EVENT)
         obstacle = np.full(idx.size, -1)
+        end = self.clearance[idx]
+        if obstacle_start is None:
+            shift = np.zeros((self.obstacles.n, 3))
+            cand_u, cand_o = np.nonzero(end - length[:, None] < r)
+            l_obs = np.zeros(self.obstacles.n)
+        else:
+            shift = self.obstacles.center - obstacle_start
+            l_obs = np.sqrt((shift * shift).sum(axis=1))
+            cand_u, cand_o = np.nonzero(end - length[:, None] - l_obs[None, :] < r)
         if cand_u.size == 0:
             return s_hit, obstacle
-        n_samples = max(2, int(math.ceil((l_uav[cand_u] + l_obs[cand_o]).max() / (0.5 * r))) + 1)
+        n_samples = max(2, int(math.ceil((length[cand_u] + l_obs[cand_o]).max() / (0.5 * r))) + 1)
         s = np.linspace(0.0, 1.0, n_samples)
         # Relative path in the frame of the obstacle's end position.
         pts = (
@@ -232,22 +259,24 @@ class World:
         dist = dist.reshape(cand_u.size, n_samples, -1)[np.arange(cand_u.size), :, cand_o]
         inside = dist < r
         first = np.where(inside.any(axis=1), s[np.argmax(inside, axis=1)], NO_EVENT)
-        order = np.lexsort((cand_o, first))  # earliest first, lowest id on ties
-        for k in order[::-1]:  # later entries overwritten by earlier ones
+        for k in np.lexsort((-cand_o, -first)):  # latest first, so the earliest (lowest id) wins
             if np.isfinite(first[k]):
                 s_hit[cand_u[k]] = first[k]
                 obstacle[cand_u[k]] = cand_o[k]
         return s_hit, obstacle
 
-    def _swept_uavs(self, idx: np.ndarray, a: np.ndarray, move: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    def _swept_uavs(
+        self, idx: np.ndarray, a: np.ndarray, move: np.ndarray, length: np.ndarray
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Earliest s with centre distance < 2·radius for each active UAV, and the UAV hit.
 
         Exact for the linear relative motion over the step; broad phase on end distances.
         """
         reach = 2.0 * self.radius
-        end = self.pairwise_distance()[np.ix_(idx, idx)]
-        l_move = np.linalg.norm(move, axis=1)
-        ci, cj = np.nonzero(np.triu(end < reach + l_move[:, None] + l_move[None, :], k=1))
+        end = self.distance if idx.size == self.n else self.distance[np.ix_(idx, idx)]
+        ci, cj = np.nonzero(end < reach + 2.0 * length.max())
+        keep = (ci < cj) & (end[ci, cj] < reach + length[ci] + length[cj])
+        ci, cj = ci[keep], cj[keep]
         s_hit = np.full(idx.size, NO_EVENT)
         other = np.full(idx.size, -1)
         if ci.size == 0:

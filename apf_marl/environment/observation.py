@@ -24,6 +24,7 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 
+from apf_marl.world.link import smallest
 from apf_marl.world.world import World
 
 __all__ = ["ObservationLayout", "decode"]
@@ -118,21 +119,19 @@ class ObservationLayout:
         rows = np.arange(n)[:, None]
         if K:
             link = world.link
-            rel = link.payload[:, :, 0:3] - pos[:, None, :]  # [receiver, sender]
-            valid = link.valid(world.time)
-            dist = np.where(valid, np.einsum("ijk,ijk->ij", rel, rel), np.inf)
-            pick, ok = _nearest(dist, K)
+            pick, ok = link.nearest(world.steps, pos, K)
             block = np.zeros((n, K, self.neighbor_size))
-            block[..., 0:3] = rel[rows, pick]
-            block[..., 3 : 6 + self.message_size] = link.payload[rows, pick, 3:]
-            block[..., -2] = link.age(world.time)[rows, pick]
+            got = link.received(np.broadcast_to(rows, pick.shape), pick)
+            block[..., 0:3] = got[..., 0:3] - pos[:, None, :]
+            block[..., 3 : 6 + self.message_size] = got[..., 3:]
+            block[..., -2] = link.age(world.steps)[rows, pick]
             block[..., -1] = 1.0
             block[~ok] = 0.0
             out[:, self.neighbor_slice] = block.reshape(n, -1)
         obs = world.obstacles
         if M and obs.n:
             sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
-            pick, ok = _nearest(sensed, M)
+            pick, ok = smallest(sensed, M)
             block = np.zeros((n, M, len(OBSTACLE_FIELDS)))
             block[..., 0:3] = np.eye(3)[obs.kind[pick]]
             block[..., 3:6] = obs.center[pick] - pos[:, None, :]
@@ -145,26 +144,6 @@ class ObservationLayout:
             block[~ok] = 0.0
             out[:, self.obstacle_slice] = block.reshape(n, -1)
         return out
-
-
-def _nearest(dist: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """Column indices of the k smallest finite entries of each row, ascending (ties by index),
-    and which of the k picks are real (finite, not padding)."""
-    rows, cols = dist.shape
-    kk = min(k, cols)
-    chosen = np.zeros((rows, k), dtype=int)
-    ok = np.zeros((rows, k), dtype=bool)
-    if kk == 0:
-        return chosen, ok
-    if kk < cols:
-        part = np.argpartition(dist, kk - 1, axis=1)[:, :kk]
-    else:
-        part = np.broadcast_to(np.arange(cols), (rows, cols))
-    keys = np.take_along_axis(dist, part, axis=1)
-    order = np.lexsort((part, keys), axis=1)
-    chosen[:, :kk] = np.take_along_axis(part, order, axis=1)
-    ok[:, :kk] = np.isfinite(np.take_along_axis(keys, order, axis=1))
-    return chosen, ok
 
 
 def decode(obs: np.ndarray, layout: ObservationLayout) -> dict[str, Any]:

@@ -10,8 +10,8 @@ from gymnasium.utils import seeding
 from pettingzoo import ParallelEnv
 
 from apf_marl import scenarios
-from apf_marl.env.observation import ObservationLayout, decode
-from apf_marl.env.rewards import step_rewards
+from apf_marl.environment.observation import ObservationLayout, decode
+from apf_marl.environment.rewards import step_rewards
 from apf_marl.scenarios.spec import AgentSpec, Scenario
 from apf_marl.world import DataLink, UavLimits, World
 
@@ -35,7 +35,7 @@ class UavSwarmEnv(ParallelEnv):
 
     ## Observation Space
     One float32 ``Box`` vector per agent; the layout is documented in
-    :mod:`apf_marl.env.observation` and docs/observation.md, and :meth:`decode` names the slots.
+    :mod:`apf_marl.environment.observation` and docs/observation.md, and :meth:`decode` names the slots.
 
     ## Rewards
     Per agent per step, weights from the scenario's ``rewards`` section (docs/env.md):
@@ -104,6 +104,7 @@ class UavSwarmEnv(ParallelEnv):
         )
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
         self.agents: list[str] = []
+        self._live: set[str] = set()
         self.world: World | None = None
         self._np_random: np.random.Generator | None = None
         self._np_random_seed: int | None = None
@@ -117,7 +118,7 @@ class UavSwarmEnv(ParallelEnv):
         return self.action_spaces[agent]
 
     def decode(self, observation: np.ndarray) -> dict[str, Any]:
-        """Named fields of an observation of this env (see :func:`apf_marl.env.observation.decode`)."""
+        """Named fields of an observation of this env (see :func:`apf_marl.environment.observation.decode`)."""
         return decode(observation, self.layout)
 
     # -- episode -------------------------------------------------------------------------------
@@ -138,7 +139,10 @@ class UavSwarmEnv(ParallelEnv):
         self.field_obstacles = obstacle_specs
         self.world = self._build_world(agents, scenarios.build_obstacles(obstacle_specs), link_rng)
         self.agents = self.possible_agents[:]
+        self._live = set(self.agents)
         self._trails: list[np.ndarray] = [self.world.position.copy()]
+        to_goal = self.world.goal - self.world.position
+        self._goal_distance = np.sqrt((to_goal * to_goal).sum(axis=1))
         obs = self.layout.encode(self.world, s.uav.sensing_range)
         observations = {a: obs[i] for i, a in enumerate(self.agents)}
         infos = {a: {} for a in self.agents}
@@ -157,7 +161,7 @@ class UavSwarmEnv(ParallelEnv):
         speed = np.array([a.speed if a.speed is not None else s.uav.speed[1] for a in agents])
         speed = np.clip(speed, *s.uav.speed)
         m = s.link.message_size
-        link = DataLink(len(agents), 6 + m, s.link.delay, s.link.drop, s.link.range, s.link.max_age)
+        link = DataLink(len(agents), 6 + m, s.dt, s.link.delay, s.link.drop, s.link.range, s.link.max_age)
         return World(
             start=start,
             goal=goal,
@@ -180,7 +184,9 @@ class UavSwarmEnv(ParallelEnv):
             raise ValueError("step() called before reset()")
         if not self.agents:
             raise ValueError("step() called after every agent finished; call reset()")
-        unknown = [a for a in actions if a not in self._index or a not in self.agents]
+        live = self._live if len(self._live) == len(self.agents) else set(self.agents)
+        self._live = live
+        unknown = [a for a in actions if a not in live]
         if unknown:
             raise ValueError(
                 f"actions for unknown or finished agents {unknown}; live agents: {self.agents}"
@@ -190,7 +196,7 @@ class UavSwarmEnv(ParallelEnv):
             raise ValueError(f"no action for live agents {missing}")
         dim = self.action_spaces[self.agents[0]].shape[0]
         try:
-            stacked = np.stack([np.asarray(actions[a], dtype=np.float64) for a in self.agents])
+            stacked = np.array([actions[a] for a in self.agents], dtype=np.float64)
         except (ValueError, TypeError):
             stacked = None
         if stacked is None or stacked.shape != (len(self.agents), dim):
@@ -203,7 +209,7 @@ class UavSwarmEnv(ParallelEnv):
             bad = [a for a, row in zip(self.agents, stacked) if not np.all(np.isfinite(row))]
             raise ValueError(f"actions of {bad} contain NaN or inf")
         full = np.zeros((self.world.n, dim))
-        full[[self._index[a] for a in self.agents]] = np.clip(stacked, -1.0, 1.0)
+        full[[self._index[a] for a in self.agents]] = np.minimum(np.maximum(stacked, -1.0), 1.0)
         return full
 
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
@@ -211,11 +217,13 @@ class UavSwarmEnv(ParallelEnv):
         world, s = self.world, self.scenario
         live = [self._index[a] for a in self.agents]
         was_active = world.active.copy()
-        d_prev = np.linalg.norm(world.goal - world.position, axis=1)
+        d_prev = self._goal_distance
         events = world.step(action)
-        d_now = np.linalg.norm(world.goal - world.position, axis=1)
-        dist = world.pairwise_distance()
-        dist[:, ~was_active] = np.inf
+        to_goal = world.goal - world.position
+        d_now = self._goal_distance = np.sqrt((to_goal * to_goal).sum(axis=1))
+        dist = world.distance
+        if not was_active.all():
+            dist = np.where(was_active[None, :], dist, np.inf)
         min_sep = dist.min(axis=1)
         rewards = step_rewards(
             s.rewards,
@@ -225,42 +233,49 @@ class UavSwarmEnv(ParallelEnv):
             min_sep < s.uav.safe_distance,
             np.clip(action[:, 1:3], -1.0, 1.0),
         )
-        truncate = world.steps >= s.max_steps
+        truncate = bool(world.steps >= s.max_steps)
         obs = self.layout.encode(world, s.uav.sensing_range)
         names = self.possible_agents
+        ended = events.ended.tolist()
+        reward_list = rewards.tolist()
+        event_names = self._event_names(events)
+        d_list, sep_list = d_now.tolist(), min_sep.tolist()
         observations, rew, term, trunc, infos = {}, {}, {}, {}, {}
         for i in live:
             a = names[i]
             observations[a] = obs[i]
-            rew[a] = float(rewards[i])
-            ended = bool(events.ended[i])
-            term[a] = ended
-            trunc[a] = bool(truncate and not ended)
-            infos[a] = self._info(i, events, d_now[i], min_sep[i])
+            rew[a] = reward_list[i]
+            term[a] = ended[i]
+            trunc[a] = truncate and not ended[i]
+            event, other = event_names[i]
+            infos[a] = {
+                "event": event,
+                "collided_with": other,
+                "goal_reached": event == "goal",
+                "distance_to_goal": d_list[i],
+                "min_separation": sep_list[i],
+            }
         self.agents = [a for a in self.agents if not (term[a] or trunc[a])]
+        self._live = set(self.agents)
         if self.render_mode is not None:
             self._trails.append(world.position.copy())
             if self.render_mode == "human":
                 self.render()
         return observations, rew, term, trunc, infos
 
-    def _info(self, i: int, events: Any, distance: float, min_sep: float) -> dict[str, Any]:
-        event, other = None, None
-        if events.reached[i]:
-            event = "goal"
-        elif events.obstacle_hit[i] >= 0:
-            event, other = "obstacle", int(events.obstacle_hit[i])
-        elif events.uav_hit[i] >= 0:
-            event, other = "uav", self.possible_agents[int(events.uav_hit[i])]
-        elif events.out_of_bounds[i]:
-            event = "out_of_bounds"
-        return {
-            "event": event,
-            "collided_with": other,
-            "goal_reached": event == "goal",
-            "distance_to_goal": float(distance),
-            "min_separation": float(min_sep),
-        }
+    def _event_names(self, events: Any) -> list[tuple[str | None, Any]]:
+        """Per UAV: (event name or None, the obstacle id or agent name it collided with)."""
+        out: list[tuple[str | None, Any]] = [(None, None)] * len(self.possible_agents)
+        for i in np.flatnonzero(events.ended).tolist():
+            if events.reached[i]:
+                out[i] = ("goal", None)
+            elif events.obstacle_hit[i] >= 0:
+                out[i] = ("obstacle", int(events.obstacle_hit[i]))
+            elif events.uav_hit[i] >= 0:
+                out[i] = ("uav", self.possible_agents[int(events.uav_hit[i])])
+            else:
+                out[i] = ("out_of_bounds", None)
+        return out
 
     # -- rendering -----------------------------------------------------------------------------
     def render(self) -> np.ndarray | None:
@@ -272,7 +287,7 @@ class UavSwarmEnv(ParallelEnv):
         if self.world is None:
             raise ValueError("render() called before reset()")
         if self._renderer is None:
-            from apf_marl.env.render import Renderer
+            from apf_marl.environment.render import Renderer
 
             self._renderer = Renderer(self.scenario, human=self.render_mode == "human")
         frame = self._renderer.draw(self.world, self._trails, self.field_obstacles)

@@ -1,6 +1,6 @@
 """RL adapters over the world: the PettingZoo ParallelEnv, observation encoding, rewards."""
 
-from apf_marl.env.observation import ObservationLayout, decode
-from apf_marl.env.parallel import UavSwarmEnv
+from apf_marl.environment.observation import ObservationLayout, decode
+from apf_marl.environment.parallel import UavSwarmEnv
 
 __all__ = ["ObservationLayout", "UavSwarmEnv", "decode"]

@@ -118,3 +118,20 @@ def test_queries_are_vectorised_over_points_and_obstacles():
     for k, s in enumerate(specs):
         single = build_obstacles([s]).signed_distance(pts)[0][:, 0]
         np.testing.assert_allclose(d[:, k], single)
+
+
+def test_pair_and_horizon_queries_agree_with_the_full_query():
+    specs = [CylinderSpec(type="cylinder", center=[0.0, 0.0], radius=5.0, height=[0.0, 10.0]),
+             UShapeSpec(type="u_shape", center=[50.0, 0.0], width=20.0, depth=20.0, thickness=2.0, height=[0.0, 10.0], yaw=0.7),
+             BoxSpec(type="box", center=[-50.0, 0.0, 5.0], size=[4.0, 4.0, 4.0], yaw=-0.3)]
+    field = build_obstacles(specs)
+    rng = np.random.default_rng(1)
+    pts = rng.uniform(-120, 120, (200, 3))
+    full, _ = field.signed_distance(pts)
+    ids = rng.integers(0, 3, 200)
+    np.testing.assert_allclose(field.pair_distance(pts, ids), full[np.arange(200), ids])
+    horizon = 30.0
+    within = field.clearance_within(pts, horizon)
+    exact = full <= horizon
+    np.testing.assert_allclose(within[exact], full[exact])
+    assert np.all(within[~exact] > horizon) and np.all(within <= full + 1e-9)

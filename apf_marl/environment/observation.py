@@ -106,44 +106,40 @@ class ObservationLayout:
     def encode(self, world: World, sensing_range: float) -> np.ndarray:
         """``(N, size)`` float32 observations of every UAV of ``world`` (ended ones included)."""
         n, K, M = world.n, self.n_neighbors, self.n_obstacles
-        out = np.zeros((n, self.size), dtype=np.float32)
         pos = world.position
-        out[:, 0:3] = pos
-        out[:, 3:6] = world.velocity
-        out[:, 6] = world.speed
-        out[:, 7] = world.heading
-        out[:, 8] = world.gamma
         to_goal = world.goal - pos
-        out[:, 9:12] = to_goal
-        out[:, 12] = np.linalg.norm(to_goal, axis=1)
+        parts = [
+            pos,
+            world.velocity,
+            world.speed[:, None],
+            world.heading[:, None],
+            world.gamma[:, None],
+            to_goal,
+            np.sqrt((to_goal * to_goal).sum(axis=1))[:, None],
+        ]
         rows = np.arange(n)[:, None]
         if K:
             link = world.link
             pick, ok = link.nearest(world.steps, pos, K)
-            block = np.zeros((n, K, self.neighbor_size))
-            got = link.received(np.broadcast_to(rows, pick.shape), pick)
-            block[..., 0:3] = got[..., 0:3] - pos[:, None, :]
-            block[..., 3 : 6 + self.message_size] = got[..., 3:]
-            block[..., -2] = link.age(world.steps)[rows, pick]
-            block[..., -1] = 1.0
+            got = link.received(np.broadcast_to(rows, pick.shape), pick)  # (n, K, 6 + m)
+            got[..., 0:3] -= pos[:, None, :]
+            age = link.age(world.steps)[rows, pick]
+            block = np.concatenate([got, age[..., None], np.ones((n, K, 1))], axis=2)
             block[~ok] = 0.0
-            out[:, self.neighbor_slice] = block.reshape(n, -1)
-        obs = world.obstacles
-        if M and obs.n:
-            sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
-            pick, ok = smallest(sensed, M)
-            block = np.zeros((n, M, len(OBSTACLE_FIELDS)))
-            block[..., 0:3] = np.eye(3)[obs.kind[pick]]
-            block[..., 3:6] = obs.center[pick] - pos[:, None, :]
-            block[..., 6:9] = obs.size[pick]
-            block[..., 9] = obs.thickness[pick]
-            block[..., 10] = np.mod(obs.yaw[pick] + np.pi, 2 * np.pi) - np.pi
-            block[..., 11:14] = obs.velocity[pick]
-            block[..., 14] = world.clearance[rows, pick]
-            block[..., 15] = 1.0
-            block[~ok] = 0.0
-            out[:, self.obstacle_slice] = block.reshape(n, -1)
-        return out
+            parts.append(block.reshape(n, -1))
+        if M:
+            obs = world.obstacles
+            if obs.n:
+                sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
+                pick, ok = smallest(sensed, M)
+                block = obs.descriptor[pick]  # (n, M, 16)
+                block[..., 3:6] -= pos[:, None, :]
+                block[..., 14] = world.clearance[rows, pick]
+                block[~ok] = 0.0
+                parts.append(block.reshape(n, -1))
+            else:
+                parts.append(np.zeros((n, M * len(OBSTACLE_FIELDS))))
+        return np.concatenate(parts, axis=1, dtype=np.float32)
 
 
 def decode(obs: np.ndarray, layout: ObservationLayout) -> dict[str, Any]:

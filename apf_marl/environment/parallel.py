@@ -177,6 +177,7 @@ class UavSwarmEnv(ParallelEnv):
             link=link,
             message_size=m,
             rng=rng,
+            sensing_range=s.uav.sensing_range,
         )
 
     def _action_array(self, actions: dict[str, Any]) -> np.ndarray:

@@ -11,9 +11,9 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = [
-    "box_distance_only",
+    "box_distance_rel",
     "box_signed_distance",
-    "cylinder_distance_only",
+    "cylinder_distance_rel",
     "cylinder_signed_distance",
     "rotate_z",
     "segment_point_distance",
@@ -70,22 +70,24 @@ def cylinder_signed_distance(
     return dist, closest
 
 
-def cylinder_distance_only(
-    points: np.ndarray, centers: np.ndarray, radii: np.ndarray, half_heights: np.ndarray
-) -> np.ndarray:
-    """Signed distance only (the hot path): cylinders given by centre ``(P, 3)`` and half height."""
-    rel = points[:, None, :] - centers[None, :, :]
+def cylinder_distance_rel(rel: np.ndarray, radii: np.ndarray, half_heights: np.ndarray) -> np.ndarray:
+    """Signed distance only, from offsets ``rel (..., 3)`` to the cylinders' centres.
+
+    Parameters broadcast against ``rel[..., 0]``: all points × all cylinders or point–cylinder pairs.
+    """
     radial = np.sqrt(rel[..., 0] ** 2 + rel[..., 1] ** 2) - radii
     vertical = np.abs(rel[..., 2]) - half_heights
     outside = np.sqrt(np.maximum(radial, 0.0) ** 2 + np.maximum(vertical, 0.0) ** 2)
     return outside + np.minimum(np.maximum(radial, vertical), 0.0)
 
 
-def box_distance_only(
-    points: np.ndarray, centers: np.ndarray, half_sizes: np.ndarray, cos_yaw: np.ndarray, sin_yaw: np.ndarray
+def box_distance_rel(
+    rel: np.ndarray, half_sizes: np.ndarray, cos_yaw: np.ndarray, sin_yaw: np.ndarray
 ) -> np.ndarray:
-    """Signed distance only (the hot path): boxes with precomputed cos / sin of their yaw."""
-    rel = points[:, None, :] - centers[None, :, :]
+    """Signed distance only, from offsets ``rel (..., 3)`` to the boxes' centres.
+
+    ``half_sizes (..., 3)`` and the yaw's cos / sin broadcast against ``rel``.
+    """
     q = np.empty_like(rel)
     q[..., 0] = np.abs(cos_yaw * rel[..., 0] + sin_yaw * rel[..., 1])
     q[..., 1] = np.abs(cos_yaw * rel[..., 1] - sin_yaw * rel[..., 0])

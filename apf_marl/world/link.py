@@ -84,7 +84,7 @@ class DataLink:
             mask &= sq[:, None] + sq[None, :] - 2.0 * (pos @ pos.T) <= self.range**2
         attempted = int(np.count_nonzero(mask))
         if self.drop > 0.0:
-            mask &= rng.random((self.n, self.n)) >= self.drop
+            mask &= rng.random((self.n, self.n), dtype=np.float32) >= self.drop
         self.sent += attempted
         self.lost += attempted - int(np.count_nonzero(mask))
         self._pending.append((step, mask))

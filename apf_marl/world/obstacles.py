@@ -13,9 +13,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from apf_marl.world.geometry import (
-    box_distance_only,
+    box_distance_rel,
     box_signed_distance,
-    cylinder_distance_only,
+    cylinder_distance_rel,
     cylinder_signed_distance,
     rotate_z,
 )
@@ -114,6 +114,26 @@ class ObstacleField:
         order = np.concatenate([self._cyl_owner, self._box_obs]).astype(int)
         self._to_obstacle = np.argsort(order, kind="stable")
         self._half_extent = self._aabb_half_extent()
+        self._bound_radius = np.sqrt((self._half_extent**2).sum(axis=1))
+        # obstacle id → its cylinder primitive, or its row of the box gather table
+        self._cyl_slot = np.full(self.n, -1)
+        self._cyl_slot[cyl] = np.arange(cyl.size)
+        self._box_slot = np.full(self.n, -1)
+        self._box_slot[self._box_obs] = np.arange(self._box_obs.size)
+        self.descriptor = self._build_descriptor()
+
+    def _build_descriptor(self) -> np.ndarray:
+        """``(n, 16)`` observation rows: one-hot kind, centre, size, thickness, yaw, velocity,
+        clearance (filled per query), valid (see :mod:`apf_marl.environment.observation`)."""
+        d = np.zeros((self.n, 16))
+        d[np.arange(self.n), self.kind] = 1.0
+        d[:, 3:6] = self.center
+        d[:, 6:9] = self.size
+        d[:, 9] = self.thickness
+        d[:, 10] = np.mod(self.yaw + np.pi, 2 * np.pi) - np.pi
+        d[:, 11:14] = self.velocity
+        d[:, 15] = 1.0
+        return d
 
     @classmethod
     def empty(cls) -> "ObstacleField":
@@ -151,6 +171,8 @@ class ObstacleField:
         self.center = np.where(below, 2 * lo - self.center, self.center)
         self.center = np.where(above, 2 * hi - self.center, self.center)
         self.velocity = np.where(below | above, -self.velocity, self.velocity)
+        self.descriptor[:, 3:6] = self.center
+        self.descriptor[:, 11:14] = self.velocity
 
     def signed_distance(
         self, points: np.ndarray, with_closest: bool = False
@@ -189,13 +211,16 @@ class ObstacleField:
         return dist, closest
 
     def _distance_only(self, points: np.ndarray) -> np.ndarray:
+        """Exact signed distance ``(N, n)`` of all points to all obstacles."""
         parts = []
         if self._cyl_owner.size:
-            parts.append(cylinder_distance_only(points, self.center[self._cyl_owner], self._cyl_radius, self._cyl_half_h))
+            rel = points[:, None, :] - self.center[self._cyl_owner][None, :, :]
+            parts.append(cylinder_distance_rel(rel, self._cyl_radius, self._cyl_half_h))
         if self._box_owner.size:
             centers = self.center[self._box_owner] + self._box_offset
             d = np.empty((points.shape[0], self._box_owner.size + 1))
-            d[:, :-1] = box_distance_only(points, centers, self._box_half, self._box_cos, self._box_sin)
+            rel = points[:, None, :] - centers[None, :, :]
+            d[:, :-1] = box_distance_rel(rel, self._box_half, self._box_cos, self._box_sin)
             d[:, -1] = np.inf
             parts.append(d[:, self._box_gather_ext].min(axis=-1))
         if not parts:
@@ -203,6 +228,39 @@ class ObstacleField:
         if len(parts) == 1:
             return parts[0][:, self._to_obstacle]
         return np.concatenate(parts, axis=1)[:, self._to_obstacle]
+
+    def pair_distance(self, points: np.ndarray, obstacle: np.ndarray) -> np.ndarray:
+        """Exact signed distance from ``points (K, 3)`` to obstacles ``obstacle (K,)``, pairwise."""
+        out = np.empty(points.shape[0])
+        slot = self._cyl_slot[obstacle]
+        cyl = slot >= 0
+        if cyl.any():
+            prim = slot[cyl]
+            rel = points[cyl] - self.center[obstacle[cyl]]
+            out[cyl] = cylinder_distance_rel(rel, self._cyl_radius[prim], self._cyl_half_h[prim])
+        box = ~cyl
+        if box.any():
+            prims = self._box_gather[self._box_slot[obstacle[box]]]  # (K_box, G), −1 = padding
+            pad = prims < 0
+            prims = np.where(pad, 0, prims)
+            centers = self.center[self._box_owner[prims]] + self._box_offset[prims]
+            rel = points[box][:, None, :] - centers
+            d = box_distance_rel(rel, self._box_half[prims], self._box_cos[prims], self._box_sin[prims])
+            out[box] = np.where(pad, np.inf, d).min(axis=1)
+        return out
+
+    def clearance_within(self, points: np.ndarray, horizon: float) -> np.ndarray:
+        """Clearance ``(N, n)``: exact where an obstacle's bounding sphere comes within
+        ``horizon`` of the point, elsewhere the bounding-sphere lower bound (then > horizon).
+
+        The cheap sphere test keeps the exact query to the few nearby point–obstacle pairs.
+        """
+        rel = points[:, None, :] - self.center[None, :, :]
+        bound = np.sqrt((rel * rel).sum(axis=-1)) - self._bound_radius
+        near_p, near_o = np.nonzero(bound <= horizon)
+        if near_p.size:
+            bound[near_p, near_o] = self.pair_distance(points[near_p], near_o)
+        return bound
 
     def describe(self, i: int) -> str:
         return f"{KIND_NAMES[self.kind[i]]} #{i}"

@@ -65,7 +65,9 @@ class World:
     Arrays (world frame, SI): ``position (N, 3)``, ``speed (N,)``, ``heading (N,)`` φ,
     ``gamma (N,)`` γ, ``velocity (N, 3)`` ground velocity including wind, ``goal (N, 3)``,
     ``active (N,)`` (flying, not yet ended).  ``clearance (N, n_obstacles)`` is the signed
-    distance of every UAV to every obstacle at the current time.
+    distance of every UAV to every obstacle at the current time: exact up to
+    ``clearance_horizon`` (at least the sensing range and the reach of one step), beyond it a
+    lower bound that exceeds the horizon.
     """
 
     def __init__(
@@ -85,6 +87,7 @@ class World:
         link: DataLink,
         message_size: int,
         rng: np.random.Generator,
+        sensing_range: float = np.inf,
     ) -> None:
         self.n = start.shape[0]
         self.position = np.array(start, dtype=float)
@@ -108,7 +111,11 @@ class World:
         self.time = 0.0
         self.steps = 0
         self.velocity = self._ground_velocity()
-        self.clearance, _ = obstacles.signed_distance(self.position)
+        # Clearances beyond this horizon are only known to exceed it (see ObstacleField.clearance_within).
+        obstacle_speed = float(np.sqrt((obstacles.velocity**2).sum(axis=1)).max()) if obstacles.n else 0.0
+        step_reach = (limits.speed[1] + float(np.linalg.norm(self.wind)) + obstacle_speed) * self.dt
+        self.clearance_horizon = max(float(sensing_range), self.radius + 2.0 * step_reach)
+        self.clearance = obstacles.clearance_within(self.position, self.clearance_horizon)
         self.distance = self.pairwise_distance()
         self.link.reset()
         self._broadcast()
@@ -155,7 +162,7 @@ class World:
             self.message[idx] = np.clip(action[idx, 3:], -1.0, 1.0)
         obstacle_start = self.obstacles.center.copy() if self.obstacles.moving else None
         self.obstacles.advance(self.dt, self.bounds_min, self.bounds_max)
-        self.clearance, _ = self.obstacles.signed_distance(self.position)
+        self.clearance = self.obstacles.clearance_within(self.position, self.clearance_horizon)
         self.distance = self.pairwise_distance()
         events = self._detect(idx, p0, pos, obstacle_start)
         self.active[idx] &= ~events.ended[idx]
@@ -255,8 +262,8 @@ class World:
             + s[None, :, None] * (b - a)[cand_u, None, :]
             + (1.0 - s)[None, :, None] * shift[cand_o, None, :]
         )
-        dist, _ = self.obstacles.signed_distance(pts.reshape(-1, 3))
-        dist = dist.reshape(cand_u.size, n_samples, -1)[np.arange(cand_u.size), :, cand_o]
+        dist = self.obstacles.pair_distance(pts.reshape(-1, 3), np.repeat(cand_o, n_samples))
+        dist = dist.reshape(cand_u.size, n_samples)
         inside = dist < r
         first = np.where(inside.any(axis=1), s[np.argmax(inside, axis=1)], NO_EVENT)
         for k in np.lexsort((-cand_o, -first)):  # latest first, so the earliest (lowest id) wins

@@ -162,3 +162,18 @@ def test_bad_files_are_refused(tmp_path, text, expected):
 
 def test_errors_are_value_errors():
     assert issubclass(ScenarioError, ValueError)
+
+
+FROZEN = {0: (27, "216d6daca430723b"), 1: (36, "0e03f9fbcb50dd6d"), 2: (25, "292623db365ea864")}
+
+
+@pytest.mark.parametrize("seed", sorted(FROZEN))
+def test_monte_carlo_generator_is_frozen(seed):
+    """A changed generator must get a new type name; this fingerprint catches silent changes."""
+    import hashlib
+    import json
+
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    env.reset(seed=seed)
+    blob = json.dumps([env.field_agents[0].model_dump(), [o.model_dump() for o in env.field_obstacles]], sort_keys=True)
+    assert (len(env.field_obstacles), hashlib.sha256(blob.encode()).hexdigest()[:16]) == FROZEN[seed]

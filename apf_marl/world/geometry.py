@@ -153,3 +153,53 @@ def segment_segment_min_distance(
     s = np.clip(np.where(ww > 0.0, s, 0.0), 0.0, 1.0)
     rel = r0 + w * s[..., None]
     return np.sqrt(np.einsum("nmk,nmk->nm", rel, rel)), s
+
+
+def cylinder_closest_rel(
+    rel: np.ndarray, radii: np.ndarray, half_heights: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Signed distance and closest surface point, as offsets ``rel (..., 3)`` from the centre.
+
+    Returns ``(dist (...), closest (..., 3))`` with the closest point relative to the centre.
+    """
+    rho = np.sqrt(rel[..., 0] ** 2 + rel[..., 1] ** 2)
+    radial = rho - radii
+    vertical = np.abs(rel[..., 2]) - half_heights
+    outside = np.sqrt(np.maximum(radial, 0.0) ** 2 + np.maximum(vertical, 0.0) ** 2)
+    dist = outside + np.minimum(np.maximum(radial, vertical), 0.0)
+    safe = np.where(rho > 0.0, rho, 1.0)
+    ux = np.where(rho > 0.0, rel[..., 0] / safe, 1.0)
+    uy = np.where(rho > 0.0, rel[..., 1] / safe, 0.0)
+    inside = dist < 0.0
+    to_side = inside & (radial >= vertical)
+    to_cap = inside & ~to_side
+    rho_q = np.where(to_side, radii, np.minimum(rho, radii))
+    z_q = np.clip(rel[..., 2], -half_heights, half_heights)
+    z_q = np.where(to_cap, np.where(rel[..., 2] >= 0.0, half_heights, -half_heights), z_q)
+    closest = np.stack([ux * rho_q, uy * rho_q, z_q], axis=-1)
+    return dist, closest
+
+
+def box_closest_rel(
+    rel: np.ndarray, half_sizes: np.ndarray, cos_yaw: np.ndarray, sin_yaw: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """Signed distance and closest surface point of yawed boxes, as offsets from the centre."""
+    lx = cos_yaw * rel[..., 0] + sin_yaw * rel[..., 1]
+    ly = cos_yaw * rel[..., 1] - sin_yaw * rel[..., 0]
+    local = np.stack([lx, ly, rel[..., 2]], axis=-1)
+    h = np.broadcast_to(half_sizes, local.shape)
+    q = np.abs(local) - h
+    outside = np.sqrt((np.maximum(q, 0.0) ** 2).sum(axis=-1))
+    q_max = q.max(axis=-1)
+    dist = outside + np.minimum(q_max, 0.0)
+    local_q = np.clip(local, -h, h)
+    inside = q_max < 0.0
+    if np.any(inside):
+        axis = q.argmax(axis=-1)[..., None]
+        face = np.take_along_axis(np.where(local >= 0.0, h, -h), axis, axis=-1)
+        pushed = local.copy()
+        np.put_along_axis(pushed, axis, face, axis=-1)
+        local_q = np.where(inside[..., None], pushed, local_q)
+    cx = cos_yaw * local_q[..., 0] - sin_yaw * local_q[..., 1]
+    cy = sin_yaw * local_q[..., 0] + cos_yaw * local_q[..., 1]
+    return dist, np.stack([cx, cy, local_q[..., 2]], axis=-1)

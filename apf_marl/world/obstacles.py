@@ -26,28 +26,32 @@ CYLINDER, BOX, U_SHAPE = 0, 1, 2
 KIND_NAMES = ("cylinder", "box", "u_shape")
 
 
-def u_shape_boxes(
-    width: float, depth: float, thickness: float, height: float
-) -> tuple[np.ndarray, np.ndarray]:
-    """Local centres and half sizes of a U-shape's three boxes, before yaw.
+def u_shape_boxes(width, depth, thickness, height) -> tuple[np.ndarray, np.ndarray]:
+    """Local centres and half sizes of U-shapes' three boxes (base, +y arm, −y arm), before yaw.
 
-    The U's bounding box is centred at the origin, ``depth`` along x and ``width`` along y.  At
-    yaw 0 it opens toward +x: the base lies at the −x end, the two arms run along x.
+    Scalars give ``(3, 3)`` arrays, arrays of k U-shapes ``(k, 3, 3)``.  The U's bounding box is
+    centred at the origin, ``depth`` along x and ``width`` along y; at yaw 0 it opens toward +x:
+    the base lies at the −x end, the two arms run along x.
     """
-    arm_length = depth - thickness
-    centers = np.array(
+    w, d, t, h = (np.asarray(x, dtype=float) for x in (width, depth, thickness, height))
+    w, d, t, h = np.broadcast_arrays(w, d, t, h)
+    zero = np.zeros_like(w)
+    centers = np.stack(
         [
-            [-depth / 2 + thickness / 2, 0.0, 0.0],
-            [thickness / 2, width / 2 - thickness / 2, 0.0],
-            [thickness / 2, -width / 2 + thickness / 2, 0.0],
-        ]
+            np.stack([-d / 2 + t / 2, zero, zero], axis=-1),
+            np.stack([t / 2, w / 2 - t / 2, zero], axis=-1),
+            np.stack([t / 2, -w / 2 + t / 2, zero], axis=-1),
+        ],
+        axis=-2,
     )
-    halves = np.array(
+    arm = (d - t) / 2
+    halves = np.stack(
         [
-            [thickness / 2, width / 2, height / 2],
-            [arm_length / 2, thickness / 2, height / 2],
-            [arm_length / 2, thickness / 2, height / 2],
-        ]
+            np.stack([t / 2, w / 2, h / 2], axis=-1),
+            np.stack([arm, t / 2, h / 2], axis=-1),
+            np.stack([arm, t / 2, h / 2], axis=-1),
+        ],
+        axis=-2,
     )
     return centers, halves
 
@@ -79,34 +83,27 @@ class ObstacleField:
         self._cyl_owner = cyl
         self._cyl_radius = self.size[cyl, 0] / 2
         self._cyl_half_h = self.size[cyl, 2] / 2
-        offsets, halves, yaws, owners = [], [], [], []
-        for i in np.flatnonzero(self.kind != CYLINDER):
-            if self.kind[i] == BOX:
-                local_c, local_h = np.zeros((1, 3)), self.size[i][None, :] / 2
-            else:
-                depth, width, height = self.size[i]
-                local_c, local_h = u_shape_boxes(width, depth, self.thickness[i], height)
-            offsets.append(rotate_z(local_c, self.yaw[i]))
-            halves.append(local_h)
-            yaws.append(np.full(len(local_c), self.yaw[i]))
-            owners.append(np.full(len(local_c), i))
-        if owners:
-            self._box_offset = np.concatenate(offsets)
-            self._box_half = np.concatenate(halves)
-            self._box_yaw = np.concatenate(yaws)
-            self._box_owner = np.concatenate(owners)
-        else:
-            self._box_offset = np.zeros((0, 3))
-            self._box_half = np.zeros((0, 3))
-            self._box_yaw = np.zeros(0)
-            self._box_owner = np.zeros(0, dtype=int)
+        # Box primitives, vectorised: a box is one, a U-shape three (base, +y arm, −y arm).
+        ids = np.flatnonzero(self.kind != CYLINDER)
+        depth, width, height = self.size[ids, 0], self.size[ids, 1], self.size[ids, 2]
+        t = self.thickness[ids]
+        local_c, local_h = u_shape_boxes(width, depth, t, height)  # (k, 3, 3) each
+        is_box = self.kind[ids] == BOX
+        local_c[is_box, 0] = 0.0
+        local_h[is_box, 0] = self.size[ids[is_box]] / 2
+        keep = np.ones((ids.size, 3), dtype=bool)
+        keep[is_box, 1:] = False
+        yaw_k = np.broadcast_to(self.yaw[ids][:, None], keep.shape)
+        self._box_offset = rotate_z(local_c, yaw_k)[keep].reshape(-1, 3)
+        self._box_half = local_h[keep].reshape(-1, 3)
+        self._box_yaw = yaw_k[keep]
+        self._box_owner = np.broadcast_to(ids[:, None], keep.shape)[keep]
         # Pad the box primitives of each obstacle into a (n_box_obstacles, G) gather table.
         box_obs, starts, counts = np.unique(self._box_owner, return_index=True, return_counts=True)
         group = int(counts.max()) if counts.size else 1
         self._box_obs = box_obs
-        self._box_gather = np.full((box_obs.size, group), -1, dtype=int)
-        for g, (s, c) in enumerate(zip(starts, counts)):
-            self._box_gather[g, :c] = np.arange(s, s + c)
+        j = np.arange(group)[None, :]
+        self._box_gather = np.where(j < counts[:, None], starts[:, None] + j, -1)
         self._box_pad = self._box_gather < 0
         self._box_gather_ext = np.where(self._box_pad, self._box_owner.size, self._box_gather)
         self._box_cos, self._box_sin = np.cos(self._box_yaw), np.sin(self._box_yaw)

@@ -1,0 +1,249 @@
+"""Negotiated improved APF of seed 000: its seven-step flow, vectorised over agents.
+
+Step 1  conflict detection and warning from latency-compensated data (§2.1 dead reckoning,
+        §2.2.1 UAV–UAV: distance, velocity-obstacle cone, t_c < τ; §2.2.2 UAV–obstacle: the
+        predicted path sampled over τ).
+Step 2–3 a LOW warning with other UAVs starts criticality negotiation (§2.3.5): threat R_ij,
+        criticality E_i = Σ R_ij, broadcast every step.  A UAV yields (keeps its course, no
+        repulsion from that neighbour) to a neighbour that reports a higher E_j; it resolves
+        the conflict itself when it is the most critical.  Until the neighbour has answered
+        (its reported E_j is still 0) it waits, but only while the time left before the HIGH
+        threshold exceeds a round trip (twice the packet age plus one step): the negotiation
+        rounds are bounded by the predicted collision time with the cumulative latency
+        compensated.
+Step 4  a HIGH warning, or a conflict with an obstacle, is resolved at once.
+Step 5  total force: attraction, the goal-distance-weighted repulsion with λ1 and the adaptive
+        gains (§2.3.2), the regulating force (§2.3.3) and, for U-shaped traps, attraction to a
+        virtual target point (§2.3.4).
+Step 6  force → bounded [v, ω, μ] (shared ``forces.force_to_action``).
+Step 7  repeat every step (the env loop).
+
+The negotiation travels in the action's message slots over the env's link (same latency, loss
+and range as the state broadcasts): slot 0 = tanh(E_i / criticality_scale), slot 1 = intent
+(+1 resolving a UAV conflict, −1 not), slot 2 = a priority token drawn per agent at reset that
+breaks ties of E (ours: seed 000 gives no tie rule, and a two-UAV conflict always ties because
+R_ij = R_ji).
+
+Normalisation of the exponential gains (seed 000 gives k_rep·exp(ρ_min) with ρ_min in metres,
+which overflows): k_rep^obs = k_rep · exp(min(ρ_min, d¹)/d¹), i.e. ρ_min in units of the
+threshold d¹, so the gain grows from k_rep to e·k_rep as the nearest obstacle recedes to d¹.
+All force distances are in units of ρ0 (see ``forces``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from apf_marl.controllers import forces
+from apf_marl.controllers.base import Controller
+from apf_marl.controllers.params import ControllerError
+from apf_marl.controllers.perception import Perception
+from apf_marl.world.obstacles import U_SHAPE
+
+__all__ = ["NegotiatedApf", "NegotiatedApfParams", "u_cavity_mask"]
+
+
+@dataclass(frozen=True)
+class NegotiatedApfParams:
+    """Seed 000 §3 values and our documented choices (configs/apf_seed000.yaml)."""
+
+    k_att: float
+    k_rep: float
+    influence_obstacle: float
+    influence_uav: float
+    safe_distance: float
+    force_saturation: float
+    tau: float
+    d1_obstacle: float
+    d1_uav: float
+    goal_exponent: float
+    regulating_epsilon: float
+    regulating_side: float
+    virtual_target_step_deg: float
+    high_warning_time: float
+    path_samples: float
+    criticality_scale: float
+    virtual_target_release: float
+
+    def check(self, section: str) -> None:
+        if self.goal_exponent < 1.0:
+            raise ControllerError(f"{section}.goal_exponent: must be >= 1 (F2 diverges at the goal otherwise), got {self.goal_exponent}")
+        if self.tau <= 0 or self.path_samples < 2:
+            raise ControllerError(f"{section}: tau must be > 0 and path_samples >= 2")
+        if self.regulating_side not in (-1.0, 1.0):
+            raise ControllerError(f"{section}.regulating_side: must be +1 or -1, got {self.regulating_side}")
+
+
+def u_cavity_mask(points: np.ndarray, p: Perception) -> np.ndarray:
+    """Whether relative points ``(N, S, 3)`` lie inside the cavity of a sensed U-shape: ``(N, S)``.
+
+    The cavity is the region enclosed by the U's three walls (within its height).
+    """
+    g = p.obstacles
+    is_u = g.valid & (g.kind == U_SHAPE)  # (N, M)
+    if not is_u.any():
+        return np.zeros(points.shape[:2], dtype=bool)
+    rel = points[:, :, None, :] - g.center[:, None, :, :]  # (N, S, M, 3)
+    c, s = g.box_cos[:, None, :, 0], g.box_sin[:, None, :, 0]
+    lx = c * rel[..., 0] + s * rel[..., 1]
+    ly = c * rel[..., 1] - s * rel[..., 0]
+    depth = 2.0 * (g.box_half[:, :, 1, 0] + g.box_half[:, :, 0, 0])  # arm length + base thickness
+    width = 2.0 * g.box_half[:, :, 0, 1]
+    thick = 2.0 * g.box_half[:, :, 0, 0]
+    height = g.half_height
+    inside = (
+        (lx > (-depth / 2 + thick)[:, None]) & (lx < (depth / 2)[:, None])
+        & (np.abs(ly) < (width / 2 - thick)[:, None]) & (np.abs(rel[..., 2]) <= height[:, None])
+    )
+    return (inside & is_u[:, None, :]).any(axis=-1)
+
+
+class NegotiatedApf(Controller):
+    """Seed 000's negotiated improved APF (the project's flagship baseline)."""
+
+    name = "negotiated_apf"
+    Params = NegotiatedApfParams
+
+    def __init__(self, env=None, **kwargs) -> None:
+        super().__init__(env, **kwargs)
+        if self.layout.message_size < 3:
+            raise ControllerError(
+                f"negotiated_apf needs link.message_size >= 3 (criticality, intent, priority), "
+                f"got {self.layout.message_size}"
+            )
+
+    # -- memory ---------------------------------------------------------------------------------
+    def _agent_memory(self, agents: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Priority tokens, virtual targets (absolute) and whether one is active, per agent."""
+        for a in agents:
+            if a not in self.memory:
+                self.memory[a] = {"token": float(self.rng.uniform(-1.0, 1.0)), "target": None}
+        token = np.array([self.memory[a]["token"] for a in agents])
+        active = np.array([self.memory[a]["target"] is not None for a in agents])
+        target = np.array([self.memory[a]["target"] if self.memory[a]["target"] is not None else np.zeros(3) for a in agents])
+        return token, target, active
+
+    # -- the flow -------------------------------------------------------------------------------
+    def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
+        c = self.params
+        p = Perception.from_batch(observations, self.layout, compensate=True)
+        n = observations.shape[0]
+        token, vt_abs, vt_active = self._agent_memory(agents)
+        scale = c.influence_obstacle
+        u_goal, _ = forces.unit(p.goal)
+        speed_now = np.maximum(p.speed, 1e-6)
+
+        # Step 1: conflict detection.  Obstacles: the predicted path, sampled over τ but not past the goal.
+        times = np.linspace(0.0, c.tau, int(c.path_samples))
+        path = p.velocity[:, None, :] * times[None, :, None]  # (N, S, 3) relative
+        beyond_goal = (speed_now[:, None] * times[None, :]) > p.goal_distance[:, None] + c.safe_distance
+        clear_path = p.obstacles.distance(path)  # (N, S, M)
+        clear_path = np.where(beyond_goal[..., None], np.inf, clear_path)
+        obs_conflict, obs_tc = forces.obstacle_conflicts(clear_path, times, c.safe_distance)
+        uav_conflict, uav_tc, _ = forces.uav_conflicts(
+            p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, c.safe_distance, c.tau
+        )
+
+        # Steps 2–4: warning levels and criticality negotiation.
+        high = uav_conflict & (uav_tc <= c.high_warning_time)
+        low = uav_conflict & ~high
+        d = -p.nb_position  # ξ_i − ξ_j
+        v_rel = p.velocity[:, None, :] - p.nb_velocity
+        dv = (d * v_rel).sum(axis=-1)
+        threat = np.where(dv < 0.0, np.sqrt((d * d).sum(axis=-1)) - dv, 0.0)  # R_ij (seed 000 §2.3.5)
+        criticality = (threat * uav_conflict).sum(axis=1)  # E_i
+        e_msg = np.tanh(criticality / c.criticality_scale)
+        nb_e, nb_intent, nb_token = p.nb_message[..., 0], p.nb_message[..., 1], p.nb_message[..., 2]
+        engaged = nb_e > 0.0  # the neighbour has detected conflicts and told us its E_j
+        tie = np.abs(nb_e - e_msg[:, None]) <= 1e-3
+        outranked = engaged & ((nb_e > e_msg[:, None] + 1e-3) | (tie & (nb_token > token[:, None])))
+        round_trip = 2.0 * (p.nb_age + self.dt)
+        can_wait = (uav_tc - c.high_warning_time) > round_trip
+        # LOW: yield to a more critical neighbour; wait for one that has not answered yet while
+        # the rounds left before the HIGH threshold allow it; otherwise resolve.
+        yield_to = low & (outranked | (~engaged & can_wait))
+        resolve = uav_conflict & ~yield_to
+        intent = np.where(resolve.any(axis=1), 1.0, -1.0)
+
+        # Step 5: forces.  Virtual target for U-shaped traps (§2.3.4).
+        vt_rel = vt_abs - p.position
+        reached_vt = vt_active & (np.sqrt((vt_rel * vt_rel).sum(axis=1)) <= c.virtual_target_release)
+        vt_active = vt_active & ~reached_vt
+        trap = ~vt_active & u_cavity_mask(path, p).any(axis=1)
+        if trap.any():
+            new_vt, _ = self._scan_virtual_target(p, trap)
+            vt_rel = np.where(trap[:, None], new_vt, vt_rel)
+            vt_active = vt_active | trap
+        for i, a in enumerate(agents):
+            self.memory[a]["target"] = (p.position[i] + vt_rel[i]) if vt_active[i] else None
+        target = np.where(vt_active[:, None], vt_rel, p.goal)
+        t_dist = np.sqrt((target * target).sum(axis=1))
+        u_target = target / np.maximum(t_dist, 1e-12)[:, None]
+        f_att = forces.attraction(target, c.k_att, scale)
+
+        clearance, closest = p.obstacles.closest()
+        away, _ = forces.unit(-closest)
+        lam_obs = forces.conflict_coefficient(obs_tc, c.tau, obs_conflict)
+        rho_min = np.min(clearance, axis=1, initial=np.inf)
+        k_obs = c.k_rep * np.exp(np.minimum(rho_min, c.d1_obstacle) / c.d1_obstacle)
+        f1o, f2o = forces.goal_weighted_repulsion(
+            away, clearance, u_target[:, None, :], t_dist[:, None], k_obs[:, None] * lam_obs,
+            c.influence_obstacle, c.goal_exponent, scale,
+        )
+        f_rep1, f_rep2 = f1o.sum(axis=1), f2o.sum(axis=1)
+        if p.nb_position.shape[1]:
+            away_nb, dist_nb = forces.unit(-p.nb_position)
+            dist_nb = np.where(p.nb_valid, dist_nb, np.inf)
+            rho_min_u = np.min(dist_nb, axis=1, initial=np.inf)
+            k_uav = c.k_rep * np.exp(np.minimum(rho_min_u, c.d1_uav) / c.d1_uav)
+            lam_uav = forces.conflict_coefficient(uav_tc, c.tau, resolve)
+            f1u, f2u = forces.goal_weighted_repulsion(
+                away_nb, dist_nb, u_target[:, None, :], t_dist[:, None], k_uav[:, None] * lam_uav,
+                c.influence_uav, c.goal_exponent, scale,
+            )
+            f_rep1, f_rep2 = f_rep1 + f1u.sum(axis=1), f_rep2 + f2u.sum(axis=1)
+        f_ct = forces.regulating_force(f_rep1, f_att, c.regulating_epsilon, np.full(n, c.regulating_side))
+        total = f_att + f_rep1 + f_rep2 + f_ct
+
+        # Step 6: bounded command.
+        out = np.zeros((n, self.action_size), dtype=np.float32)
+        out[:, :3] = forces.force_to_action(
+            total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt, c.force_saturation
+        )
+        out[:, 3] = e_msg
+        out[:, 4] = intent
+        out[:, 5] = token
+        return out
+
+    def _scan_virtual_target(self, p: Perception, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """§2.3.4 sector scan: radius = the largest distance to the sensed obstacles' far sides."""
+        c = self.params
+        g = p.obstacles
+        far = np.where(g.valid, np.sqrt((g.center * g.center).sum(axis=-1)) + _bounding_radius(g), 0.0)
+        radius = np.maximum(far.max(axis=1), c.influence_obstacle * 0.25)
+
+        def clearance_of(points: np.ndarray) -> np.ndarray:
+            # a candidate counts only if the straight segment to it stays clear of every obstacle
+            frac = np.linspace(0.1, 1.0, 10)
+            seg = points[:, :, None, :] * frac[None, None, :, None]  # (N, S, F, 3)
+            n_, s_, f_, _ = seg.shape
+            d_seg = g.distance(seg.reshape(n_, s_ * f_, 3)).min(axis=-1).reshape(n_, s_, f_)
+            end_clear = d_seg[..., -1]
+            blocked = d_seg.min(axis=-1) < 2.0 * c.safe_distance
+            return np.where(blocked, -np.inf, end_clear)
+
+        targets, found = forces.virtual_target_scan(
+            p.heading, radius, clearance_of, c.influence_obstacle, c.virtual_target_step_deg
+        )
+        return targets, found
+
+
+def _bounding_radius(g) -> np.ndarray:
+    """Half the diagonal of each slot's bounding box, ``(N, M)``."""
+    u_half = np.stack([g.box_half[..., 1, 0] + g.box_half[..., 0, 0], g.box_half[..., 0, 1], g.box_half[..., 0, 2]], axis=-1)
+    box_half = np.where((g.kind == U_SHAPE)[..., None], u_half, g.box_half[..., 0, :])
+    cyl_half = np.stack([g.cyl_radius, g.cyl_radius, g.half_height], axis=-1)
+    half = np.where(g.is_cyl[..., None], cyl_half, box_half)
+    return np.sqrt((half * half).sum(axis=-1))

@@ -1,0 +1,49 @@
+"""Controller parameters: the sections of ``configs/apf_seed000.yaml`` plus keyword overrides."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+from importlib import resources
+from typing import Any
+
+import yaml
+
+__all__ = ["ControllerError", "load_params"]
+
+
+class ControllerError(ValueError):
+    """Unknown controller, unknown or out-of-range parameter."""
+
+
+def _config(name: str = "apf_seed000") -> dict[str, Any]:
+    text = (resources.files("apf_marl.configs") / f"{name}.yaml").read_text()
+    return yaml.safe_load(text) or {}
+
+
+def load_params(cls: type, section: str, overrides: dict[str, Any], config: str = "apf_seed000"):
+    """Build the frozen dataclass ``cls`` from the config's ``common`` and ``section`` entries,
+    then ``overrides``; unknown keys and non-finite or negative numbers raise ControllerError."""
+    data = _config(config)
+    fields = {f.name for f in dataclasses.fields(cls)}
+    merged: dict[str, Any] = {}
+    for source in (data.get("common", {}), data.get(section, {}) or {}):
+        merged.update({k: v for k, v in source.items() if k in fields})
+    unknown = sorted(set(overrides) - fields)
+    if unknown:
+        raise ControllerError(
+            f"{section}: unknown parameter(s) {unknown}; allowed: {', '.join(sorted(fields))}"
+        )
+    merged.update(overrides)
+    for key, value in merged.items():
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ControllerError(f"{section}.{key}: expected a number, got {value!r}")
+        if not math.isfinite(value):
+            raise ControllerError(f"{section}.{key}: must be finite, got {value!r}")
+        if value < 0 and key not in ("regulating_side",):
+            raise ControllerError(f"{section}.{key}: must be >= 0, got {value!r}")
+    params = cls(**merged)
+    check = getattr(params, "check", None)
+    if check is not None:
+        check(section)
+    return params

@@ -1,0 +1,128 @@
+"""What a controller rebuilds from a batch of observations: own state, neighbours, obstacles.
+
+Everything here reads only the observation vector (see docs/observation.md), for all agents at
+once: arrays have a leading agent axis.  Positions are relative to the observing UAV (it sits at
+the origin), world frame, metres.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from apf_marl.environment.observation import ObservationLayout, decode
+from apf_marl.world.geometry import box_closest_rel, box_distance_rel, cylinder_closest_rel, cylinder_distance_rel
+from apf_marl.world.obstacles import BOX, CYLINDER, U_SHAPE, u_shape_boxes
+
+__all__ = ["Perception", "SlotGeometry", "dead_reckoning"]
+
+
+def dead_reckoning(rel_position: np.ndarray, velocity: np.ndarray, age: np.ndarray) -> np.ndarray:
+    """Neighbour positions compensated for link latency and loss (seed 000 §2.1).
+
+    ξ_j(t) = ξ_j(t − t_delay) + ξ̇_j(t − t_delay) · t_delay, with t_delay the packet's age (for a
+    lost packet, the time since the last received update).
+    """
+    return rel_position + velocity * age[..., None]
+
+
+class SlotGeometry:
+    """The obstacles of each agent's obstacle slots, rebuilt exactly from the observation.
+
+    Every slot is evaluated as a cylinder and as up to three boxes (a box uses the first, a
+    U-shape all three); the slot's type selects the answer.  Shapes ``(N, M)``.
+    """
+
+    def __init__(self, obstacles: dict[str, np.ndarray]) -> None:
+        kind = obstacles["type"]
+        self.valid = obstacles["valid"]
+        self.center = obstacles["rel_center"].astype(float)  # (N, M, 3)
+        size = obstacles["size"].astype(float)
+        self.velocity = obstacles["velocity"].astype(float)
+        self.kind = kind
+        self.is_cyl = self.valid & (kind == CYLINDER)
+        yaw = obstacles["yaw"].astype(float)
+        self.cyl_radius = size[..., 0] / 2
+        self.half_height = size[..., 2] / 2
+        local_c, local_h = u_shape_boxes(size[..., 1], size[..., 0], obstacles["thickness"].astype(float), size[..., 2])
+        is_box = kind == BOX
+        local_c[is_box] = 0.0
+        local_h[is_box, 0] = size[is_box] / 2
+        self.box_used = np.ones(kind.shape + (3,), dtype=bool)
+        self.box_used[is_box, 1:] = False
+        self.box_used &= (self.valid & ((kind == BOX) | (kind == U_SHAPE)))[..., None]
+        c, s = np.cos(yaw)[..., None], np.sin(yaw)[..., None]
+        self.box_cos, self.box_sin = c, s
+        # box centres relative to the slot centre, rotated by the slot's yaw: (N, M, 3, 3)
+        self.box_offset = np.stack(
+            [c * local_c[..., 0] - s * local_c[..., 1], s * local_c[..., 0] + c * local_c[..., 1], local_c[..., 2]], axis=-1
+        )
+        self.box_half = local_h
+
+    def distance(self, points: np.ndarray) -> np.ndarray:
+        """Signed distance from points ``(N, S, 3)`` (relative to each agent) to its slots: ``(N, S, M)``."""
+        rel = points[:, :, None, :] - self.center[:, None, :, :]  # (N, S, M, 3)
+        d_cyl = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
+        rel_b = rel[..., None, :] - self.box_offset[:, None]  # (N, S, M, 3, 3)
+        d_box = box_distance_rel(rel_b, self.box_half[:, None], self.box_cos[:, None], self.box_sin[:, None])
+        d_box = np.where(self.box_used[:, None], d_box, np.inf).min(axis=-1)
+        d = np.where(self.is_cyl[:, None], d_cyl, d_box)
+        return np.where(self.valid[:, None], d, np.inf)
+
+    def closest(self) -> tuple[np.ndarray, np.ndarray]:
+        """Clearance ``(N, M)`` of each agent to its slots, and the closest surface points
+        ``(N, M, 3)`` relative to the agent (inf / 0 for invalid slots)."""
+        rel = -self.center  # the agent sits at the origin
+        d_cyl, q_cyl = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
+        rel_b = rel[..., None, :] - self.box_offset
+        d_box, q_box = box_closest_rel(rel_b, self.box_half, self.box_cos, self.box_sin)
+        d_box = np.where(self.box_used, d_box, np.inf)
+        best = d_box.argmin(axis=-1)[..., None]
+        q_box = np.take_along_axis(q_box + self.box_offset, best[..., None], axis=-2)[..., 0, :]
+        d_box = np.take_along_axis(d_box, best, axis=-1)[..., 0]
+        d = np.where(self.is_cyl, d_cyl, d_box)
+        q = np.where(self.is_cyl[..., None], q_cyl, q_box) + self.center
+        return np.where(self.valid, d, np.inf), np.where(self.valid[..., None], q, 0.0)
+
+
+@dataclass
+class Perception:
+    """One step's observations of N agents, decoded and with neighbours dead-reckoned."""
+
+    position: np.ndarray  # (N, 3) absolute
+    velocity: np.ndarray  # (N, 3)
+    speed: np.ndarray
+    heading: np.ndarray
+    gamma: np.ndarray
+    goal: np.ndarray  # (N, 3) relative
+    goal_distance: np.ndarray
+    nb_position: np.ndarray  # (N, K, 3) relative, latency-compensated
+    nb_velocity: np.ndarray
+    nb_message: np.ndarray  # (N, K, m)
+    nb_age: np.ndarray
+    nb_valid: np.ndarray
+    obstacles: SlotGeometry
+
+    @classmethod
+    def from_batch(cls, obs: np.ndarray, layout: ObservationLayout, compensate: bool = True) -> "Perception":
+        f = decode(np.asarray(obs, dtype=np.float64), layout)
+        nb = f["neighbors"]
+        rel = nb["rel_position"]
+        if compensate:
+            rel = dead_reckoning(rel, nb["velocity"], nb["age"])
+        return cls(
+            position=f["position"],
+            velocity=f["velocity"],
+            speed=f["speed"],
+            heading=f["heading"],
+            gamma=f["gamma"],
+            goal=f["goal_vector"],
+            goal_distance=f["goal_distance"],
+            nb_position=rel,
+            nb_velocity=nb["velocity"],
+            nb_message=nb["message"],
+            nb_age=nb["age"],
+            nb_valid=nb["valid"],
+            obstacles=SlotGeometry(f["obstacles"]),
+        )

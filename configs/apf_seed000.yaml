@@ -1,0 +1,23 @@
+# Controller parameters of seed 000 §3 ("Key parameters are set as follows"), one section per
+# controller; `common` applies to all. Values marked "ours" are not given by the seed and are
+# this project's choices (docs/controllers/*.md says why).
+common:
+  k_att: 1.0                 # attractive gain
+  k_rep: 40.0                # base repulsive gain
+  influence_obstacle: 400.0  # rho0, m
+  influence_uav: 400.0       # rho1, m
+  safe_distance: 10.0        # L_safe = L_safe^obs, m
+  force_saturation: 0.5      # ours: |F| at which the UAV flies at v_max (normalised units)
+t_apf: {}
+negotiated_apf:
+  tau: 20.0                  # look-ahead time, s
+  d1_obstacle: 100.0         # d1_obs, m
+  d1_uav: 100.0              # d1_uav, m
+  goal_exponent: 1.0         # ours: n of rho_g^n (seed: "a positive constant")
+  regulating_epsilon: 0.1    # ours: epsilon of pi - theta_F <= epsilon, rad
+  regulating_side: 1.0       # ours: +1 turns left of F_rep1, -1 right
+  virtual_target_step_deg: 3.0
+  high_warning_time: 5.0     # ours: t_c at or below this is a HIGH warning, s
+  path_samples: 21           # ours: samples of the predicted path over tau
+  criticality_scale: 1000.0  # ours: E_i is sent as tanh(E_i / scale)
+  virtual_target_release: 30.0  # ours: a virtual target counts as reached within this, m

@@ -1,0 +1,20 @@
+name: collinear
+description: >
+  Seed 000 §3.2b: start, obstacle and goal on one line, so attraction and repulsion are exactly
+  opposite and plain APF settles in the force equilibrium in front of the obstacle.
+dt: 0.1
+max_steps: 6000
+bounds: {min: [-1000.0, -1000.0, 0.0], max: [1000.0, 1000.0, 400.0]}
+uav:
+  speed: [0.0, 20.0]
+  turn_rate: [-0.5, 0.5]
+  climb_rate: [-0.5, 0.5]
+  radius: 1.0
+  safe_distance: 10.0
+  goal_radius: 10.0
+  sensing_range: 400.0
+link: {delay: 0.1, drop: 0.0, range: null, message_size: 4}
+agents:
+  - {start: [-700.0, 0.0, 100.0], goal: [700.0, 0.0, 100.0]}
+obstacles:
+  - {type: cylinder, center: [0.0, 0.0], radius: 80.0, height: [0.0, 300.0]}

@@ -1,0 +1,151 @@
+"""Scripted APF baselines on seed 000's scenarios (§3.1–3.4), with its parameters and 100 ms latency."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import apf_marl
+from apf_marl import controllers
+from apf_marl.controllers import ControllerError
+from apf_marl.rollout import Episode, run_episode
+from conftest import scenario
+
+L_SAFE = 10.0
+
+
+def fly(name: str, scen: str, max_steps: int | None = None, seed: int = 0, **overrides) -> Episode:
+    env = apf_marl.parallel_env(scen, **overrides)
+    assert env.scenario.link.delay == 0.1
+    return run_episode(env, controllers.make(name, env), seed=seed, max_steps=max_steps)
+
+
+def maneuvering(ep: Episode) -> int:
+    """UAVs whose largest lateral deviation from their start–goal line exceeds L_safe (seed 000 §3.1)."""
+    count = 0
+    for i in range(len(ep.agents)):
+        a, b = ep.starts[i], ep.goals[i]
+        u = (b - a) / np.linalg.norm(b - a)
+        r = ep.positions[:, i] - a
+        lateral = np.linalg.norm(r - np.outer(r @ u, u), axis=1)
+        count += bool(np.nanmax(lateral) > L_SAFE)
+    return count
+
+
+def stalled(ep: Episode, agent: int = 0, window_s: float = 20.0) -> bool:
+    """Not at the goal, no collision, and stuck: under 5 m of net motion over the last window
+    (v_max would cover 400 m), whether hovering or dithering in place."""
+    k = int(window_s / ep.dt)
+    tail = ep.positions[-k:, agent]
+    moved = np.linalg.norm(tail[-1] - tail[0])
+    return ep.events[ep.agents[agent]] in (None, "truncated") and moved < 5.0
+
+
+def test_registry_and_bad_names():
+    assert {"t_apf", "negotiated_apf"} <= set(controllers.names())
+    env = apf_marl.parallel_env()
+    with pytest.raises(ControllerError, match="unknown controller 'apf'; allowed: .*negotiated_apf"):
+        controllers.make("apf", env)
+    with pytest.raises(ControllerError, match="unknown parameter.*'taus'.*allowed: .*tau"):
+        controllers.make("negotiated_apf", env, taus=3)
+    with pytest.raises(ControllerError, match="negotiated_apf.k_rep: must be >= 0"):
+        controllers.make("negotiated_apf", env, k_rep=-1.0)
+    with pytest.raises(ControllerError, match="must be finite"):
+        controllers.make("t_apf", env, k_att=float("nan"))
+    with pytest.raises(ControllerError, match="message_size >= 3"):
+        controllers.make("negotiated_apf", apf_marl.parallel_env(link={"message_size": 2}))
+
+
+def test_parameters_come_from_the_seed_config_and_can_be_overridden():
+    env = apf_marl.parallel_env()
+    c = controllers.make("negotiated_apf", env, tau=15.0)
+    assert (c.params.k_att, c.params.k_rep, c.params.influence_obstacle, c.params.tau) == (1.0, 40.0, 400.0, 15.0)
+    assert (c.params.d1_obstacle, c.params.safe_distance) == (100.0, 10.0)
+
+
+def test_crossing_negotiated_reaches_goals_with_fewer_maneuvers_than_t_apf():
+    neg = fly("negotiated_apf", "crossing_3uav")
+    assert neg.success
+    assert neg.min_separation >= L_SAFE
+    tap = fly("t_apf", "crossing_3uav")
+    assert maneuvering(neg) < maneuvering(tap)
+    assert maneuvering(tap) == 3
+
+
+@pytest.mark.parametrize("scen, steps", [
+    ("target_near_obstacle", 1500),  # stops ~390 m short: repulsion outweighs the attraction
+    ("local_min_single", 3000),      # gets round the obstacle, settles ~320 m beyond the goal
+    ("local_min_multi", 1500),       # stops in front of the gap
+    ("u_trap", 1500),                # stops in front of the U's mouth
+])
+def test_t_apf_stalls_where_seed_000_says_it_fails(scen, steps):
+    ep = fly("t_apf", scen, max_steps=steps)
+    assert stalled(ep), (ep.events, ep.speeds[-5:])
+    assert ep.collisions == 0
+
+
+def test_t_apf_in_the_collinear_case_stalls_in_the_force_equilibrium():
+    """Finding: T-APF stops in the equilibrium and turns in place there; the turn breaks the
+    symmetry and it escapes after a long stall (seed 000 says it stays stuck)."""
+    ep = fly("t_apf", "collinear", max_steps=600)
+    assert stalled(ep, window_s=30.0)
+
+
+@pytest.mark.parametrize("scen", ["target_near_obstacle", "collinear", "local_min_single", "local_min_multi", "u_trap"])
+def test_negotiated_apf_reaches_the_goal_without_collision(scen):
+    ep = fly("negotiated_apf", scen)
+    assert ep.success, ep.events
+    assert ep.min_clearance > 1.0
+
+
+def head_on(distance_apart: float = 0.0):
+    return scenario(agents=[{"start": [-300.0, 0.0, 100.0], "goal": [300.0, 0.0, 100.0]},
+                            {"start": [300.0, distance_apart, 100.0], "goal": [-300.0, distance_apart, 100.0]}],
+                    link={"delay": 0.1})
+
+
+@pytest.mark.parametrize("name", ["t_apf", "negotiated_apf"])
+def test_actions_are_finite_and_in_space_in_degenerate_states(name):
+    # two UAVs at the same point, and a UAV exactly on its goal
+    agents = [{"start": [0.0, 0.0, 100.0], "goal": [0.0, 0.0, 100.0]},
+              {"start": [50.0, 0.0, 100.0], "goal": [400.0, 0.0, 100.0]}]
+    env = apf_marl.parallel_env(scenario(agents=agents))
+    obs, _ = env.reset(seed=0)
+    ctrl = controllers.make(name, env)
+    coincide = {a: o.copy() for a, o in obs.items()}
+    sl = env.layout.neighbor_slice
+    coincide["uav_1"][sl.start:sl.start + 3] = 0.0  # neighbour reported at distance 0
+    for o in (obs, coincide):
+        acts = ctrl.act(o)
+        for a, act in acts.items():
+            assert act.dtype == np.float32 and np.all(np.isfinite(act))
+            assert env.action_space(a).contains(act)
+    f = env.decode(obs["uav_0"])
+    assert f["goal_distance"] == 0.0
+
+
+@pytest.mark.parametrize("name", ["t_apf", "negotiated_apf"])
+def test_predict_is_the_sb3_seam(name):
+    env = apf_marl.parallel_env("u_trap")
+    obs, _ = env.reset(seed=0)
+    ctrl = controllers.make(name, env)
+    single, state = ctrl.predict(obs["uav_0"], deterministic=True)
+    assert single.shape == env.action_space("uav_0").shape and state is None
+    batch, _ = ctrl.predict(np.stack([obs["uav_0"]] * 3), episode_start=np.array([True, False, True]))
+    assert batch.shape == (3,) + single.shape
+    np.testing.assert_array_equal(batch[0][:3], single[:3])  # the command; tokens are per agent
+
+
+def test_negotiation_travels_over_the_link():
+    """With every packet lost, no UAV hears a neighbour: the message slots it sends change nothing
+    it receives, and the run equals one where messages are zeroed before they are sent."""
+    env = apf_marl.parallel_env("crossing_3uav", link={"drop": 1.0})
+    obs, _ = env.reset(seed=0)
+    for a in obs:
+        assert not env.decode(obs[a])["neighbors"]["valid"].any()
+    ctrl = controllers.make("negotiated_apf", env)
+    for _ in range(50):
+        acts = ctrl.act(obs)
+        obs, *_ = env.step(acts)
+        for a in obs:
+            assert not env.decode(obs[a])["neighbors"]["valid"].any()

@@ -83,7 +83,7 @@ def u_cavity_mask(points: np.ndarray, p: Perception) -> np.ndarray:
     """
     g = p.obstacles
     is_u = g.valid & (g.kind == U_SHAPE)  # (N, M)
-    if not is_u.any():
+    if not g.any or not is_u.any():
         return np.zeros(points.shape[:2], dtype=bool)
     rel = points[:, :, None, :] - g.center[:, None, :, :]  # (N, S, M, 3)
     c, s = g.box_cos[:, None, :, 0], g.box_sin[:, None, :, 0]

@@ -37,10 +37,13 @@ class SlotGeometry:
     def __init__(self, obstacles: dict[str, np.ndarray]) -> None:
         kind = obstacles["type"]
         self.valid = obstacles["valid"]
+        self.kind = kind
+        self.any = bool(self.valid.any())
+        if not self.any:  # nothing sensed: every query answers "far away" without work
+            return
         self.center = obstacles["rel_center"].astype(float)  # (N, M, 3)
         size = obstacles["size"].astype(float)
         self.velocity = obstacles["velocity"].astype(float)
-        self.kind = kind
         self.is_cyl = self.valid & (kind == CYLINDER)
         yaw = obstacles["yaw"].astype(float)
         self.cyl_radius = size[..., 0] / 2
@@ -62,6 +65,8 @@ class SlotGeometry:
 
     def distance(self, points: np.ndarray) -> np.ndarray:
         """Signed distance from points ``(N, S, 3)`` (relative to each agent) to its slots: ``(N, S, M)``."""
+        if not self.any:
+            return np.full(points.shape[:2] + self.valid.shape[1:], np.inf)
         rel = points[:, :, None, :] - self.center[:, None, :, :]  # (N, S, M, 3)
         d_cyl = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
         rel_b = rel[..., None, :] - self.box_offset[:, None]  # (N, S, M, 3, 3)
@@ -73,6 +78,8 @@ class SlotGeometry:
     def closest(self) -> tuple[np.ndarray, np.ndarray]:
         """Clearance ``(N, M)`` of each agent to its slots, and the closest surface points
         ``(N, M, 3)`` relative to the agent (inf / 0 for invalid slots)."""
+        if not self.any:
+            return np.full(self.valid.shape, np.inf), np.zeros(self.valid.shape + (3,))
         rel = -self.center  # the agent sits at the origin
         d_cyl, q_cyl = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
         rel_b = rel[..., None, :] - self.box_offset

@@ -8,6 +8,7 @@ common:
   influence_uav: 400.0       # rho1, m
   safe_distance: 10.0        # L_safe = L_safe^obs, m
   force_saturation: 0.5      # ours: |F| at which the UAV flies at v_max (normalised units)
+  length_scale: 100.0        # ours: distances in the force formulas are in units of d1 = 100 m
 t_apf: {}
 negotiated_apf:
   tau: 20.0                  # look-ahead time, s
@@ -21,3 +22,12 @@ negotiated_apf:
   path_samples: 21           # ours: samples of the predicted path over tau
   criticality_scale: 1000.0  # ours: E_i is sent as tanh(E_i / scale)
   virtual_target_release: 30.0  # ours: a virtual target counts as reached within this, m
+a_apf: &escape                # our re-implementation (APF_NOTES.md); no readable original
+  stall_force: 0.02          # ours: |F_total| below this is a local minimum (normalised units)
+  stall_window: 10.0         # ours: N steps of the motion test, as seconds
+  stall_distance: 10.0       # ours: delta, m moved over the window
+  escape_distance: 300.0     # ours: d of V = p +- d n (A-APF) / hexagon radius R (B-APF), m
+  waypoint_reach: 30.0       # ours: a virtual target or vertex counts as reached within this, m
+  release_clearance: 50.0    # ours: leave the escape when the segment to the goal keeps this clearance, m
+  goal_exponent: 1.0         # B-APF's n of rho_g^n (ours, n >= 1)
+b_apf: *escape

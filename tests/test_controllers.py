@@ -42,7 +42,7 @@ def stalled(ep: Episode, agent: int = 0, window_s: float = 20.0) -> bool:
 
 
 def test_registry_and_bad_names():
-    assert {"t_apf", "negotiated_apf"} <= set(controllers.names())
+    assert set(controllers.names()) == {"t_apf", "negotiated_apf", "a_apf", "b_apf"}
     env = apf_marl.parallel_env()
     with pytest.raises(ControllerError, match="unknown controller 'apf'; allowed: .*negotiated_apf"):
         controllers.make("apf", env)
@@ -84,11 +84,22 @@ def test_t_apf_stalls_where_seed_000_says_it_fails(scen, steps):
     assert ep.collisions == 0
 
 
-def test_t_apf_in_the_collinear_case_stalls_in_the_force_equilibrium():
-    """Finding: T-APF stops in the equilibrium and turns in place there; the turn breaks the
-    symmetry and it escapes after a long stall (seed 000 says it stays stuck)."""
-    ep = fly("t_apf", "collinear", max_steps=600)
-    assert stalled(ep, window_s=30.0)
+def test_t_apf_in_the_collinear_case_halts_in_the_force_equilibrium_then_breaks_out():
+    """Finding (seed 000 §3.2b says T-APF stays stuck): T-APF halts on the line in the force
+    equilibrium, turns in place there, and the non-holonomic turn breaks the symmetry, so it
+    escapes round the obstacle after a stall of several seconds."""
+    def halted_on_line(e: Episode, window_s: float = 8.0) -> bool:
+        k = int(window_s / e.dt)
+        p = e.positions[: e.end_step["uav_0"], 0]
+        moved = np.linalg.norm(p[k:] - p[:-k], axis=1)
+        on_line = np.abs(p[k:, 1]) < 1e-3
+        return bool(np.any((moved < 0.5) & on_line))
+
+    ep = fly("t_apf", "collinear")
+    neg = fly("negotiated_apf", "collinear")
+    assert halted_on_line(ep)  # stood still on the start–obstacle–goal line for 8 s
+    assert not halted_on_line(neg)  # the regulating force takes negotiated APF off the line
+    assert ep.success and neg.success
 
 
 @pytest.mark.parametrize("scen", ["target_near_obstacle", "collinear", "local_min_single", "local_min_multi", "u_trap"])
@@ -104,7 +115,7 @@ def head_on(distance_apart: float = 0.0):
                     link={"delay": 0.1})
 
 
-@pytest.mark.parametrize("name", ["t_apf", "negotiated_apf"])
+@pytest.mark.parametrize("name", ["t_apf", "negotiated_apf", "a_apf", "b_apf"])
 def test_actions_are_finite_and_in_space_in_degenerate_states(name):
     # two UAVs at the same point, and a UAV exactly on its goal
     agents = [{"start": [0.0, 0.0, 100.0], "goal": [0.0, 0.0, 100.0]},
@@ -124,7 +135,7 @@ def test_actions_are_finite_and_in_space_in_degenerate_states(name):
     assert f["goal_distance"] == 0.0
 
 
-@pytest.mark.parametrize("name", ["t_apf", "negotiated_apf"])
+@pytest.mark.parametrize("name", ["t_apf", "negotiated_apf", "a_apf", "b_apf"])
 def test_predict_is_the_sb3_seam(name):
     env = apf_marl.parallel_env("u_trap")
     obs, _ = env.reset(seed=0)
@@ -149,3 +160,12 @@ def test_negotiation_travels_over_the_link():
         obs, *_ = env.step(acts)
         for a in obs:
             assert not env.decode(obs[a])["neighbors"]["valid"].any()
+
+
+def test_complex_u_clutter_t_apf_fails_and_the_improved_methods_succeed():
+    tap = fly("t_apf", "complex_u_clutter", max_steps=2500)
+    assert stalled(tap) and tap.collisions == 0  # trapped at the U
+    for name in ("negotiated_apf", "a_apf", "b_apf"):
+        ep = fly(name, "complex_u_clutter")
+        assert ep.success, (name, ep.events)
+        assert ep.min_clearance > 1.0

@@ -10,6 +10,7 @@ from __future__ import annotations
 from typing import Any
 
 from apf_marl.controllers.base import Controller
+from apf_marl.controllers.escape_apf import AApf, BApf
 from apf_marl.controllers.negotiated_apf import NegotiatedApf
 from apf_marl.controllers.params import ControllerError
 from apf_marl.controllers.t_apf import TraditionalApf
@@ -19,6 +20,8 @@ __all__ = ["Controller", "ControllerError", "make", "names"]
 _REGISTRY: dict[str, type[Controller]] = {
     "t_apf": TraditionalApf,
     "negotiated_apf": NegotiatedApf,
+    "a_apf": AApf,
+    "b_apf": BApf,
 }
 
 

@@ -2,14 +2,16 @@
 
 All functions are vectorised over a leading agent axis and, where it applies, a slot axis
 (neighbours K or obstacles M).  Normalisation used by every force here: distances are divided
-by the influence range ρ0 (``scale``), so ρ̃ = ρ/ρ0 ∈ (0, 1] inside the field and the gains of
-seed 000 §3 (k_att = 1, k_rep = 40) act on dimensionless distances.  Forces are then
+by one length scale (``scale``; configs: ``length_scale`` = 100 m, seed 000's threshold d¹), so
+the gains of seed 000 §3 (k_att = 1, k_rep = 40) act on dimensionless distances.  Forces are then
 dimensionless too; only their direction and their size relative to each other matter.
 """
 
 from __future__ import annotations
 
 import numpy as np
+
+from apf_marl._fast import clip
 
 __all__ = [
     "attraction",
@@ -80,7 +82,7 @@ def goal_weighted_repulsion(
 
 def conflict_coefficient(t_c: np.ndarray, tau: float, conflict: np.ndarray) -> np.ndarray:
     """λ1 = cos(π/2 · t_c/τ) when a conflict is predicted, else 0 (seed 000 eq. λ1)."""
-    return np.where(conflict, np.cos(0.5 * np.pi * np.clip(t_c / tau, 0.0, 1.0)), 0.0)
+    return np.where(conflict, np.cos(0.5 * np.pi * clip(t_c / tau, 0.0, 1.0)), 0.0)
 
 
 def uav_conflicts(
@@ -188,12 +190,12 @@ def force_to_action(
     u, mag = unit(force)
     horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
     phi_d = np.where(horiz > _TINY, np.arctan2(u[..., 1], u[..., 0]), heading)
-    gamma_d = np.clip(np.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
+    gamma_d = clip(np.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
     gamma_d = np.where(mag > _TINY, gamma_d, 0.0)
     err = np.mod(phi_d - heading + np.pi, 2 * np.pi) - np.pi
-    omega = np.clip(err / dt, low[1], high[1])
-    mu = np.clip((gamma_d - gamma) / dt, low[2], high[2])
-    v = np.clip(high[0] * np.minimum(1.0, mag / force_saturation) * np.maximum(np.cos(err), 0.0), low[0], high[0])
+    omega = clip(err / dt, low[1], high[1])
+    mu = clip((gamma_d - gamma) / dt, low[2], high[2])
+    v = clip(high[0] * np.minimum(1.0, mag / force_saturation) * np.maximum(np.cos(err), 0.0), low[0], high[0])
     zeta = np.stack([v, omega, mu], axis=-1)
     span = np.where(high > low, high - low, 1.0)
-    return np.clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)
+    return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)

@@ -27,7 +27,7 @@ R_ij = R_ji).
 Normalisation of the exponential gains (seed 000 gives k_rep·exp(ρ_min) with ρ_min in metres,
 which overflows): k_rep^obs = k_rep · exp(min(ρ_min, d¹)/d¹), i.e. ρ_min in units of the
 threshold d¹, so the gain grows from k_rep to e·k_rep as the nearest obstacle recedes to d¹.
-All force distances are in units of ρ0 (see ``forces``).
+All force distances are in units of ``length_scale`` = d¹ = 100 m (see ``forces``).
 """
 
 from __future__ import annotations
@@ -35,6 +35,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+
+from apf_marl._fast import clip
 
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
@@ -55,6 +57,7 @@ class NegotiatedApfParams:
     influence_uav: float
     safe_distance: float
     force_saturation: float
+    length_scale: float
     tau: float
     d1_obstacle: float
     d1_uav: float
@@ -131,7 +134,7 @@ class NegotiatedApf(Controller):
         p = Perception.from_batch(observations, self.layout, compensate=True)
         n = observations.shape[0]
         token, vt_abs, vt_active = self._agent_memory(agents)
-        scale = c.influence_obstacle
+        scale = c.length_scale
         u_goal, _ = forces.unit(p.goal)
         speed_now = np.maximum(p.speed, 1e-6)
 

@@ -30,6 +30,7 @@ class TApfParams:
     influence_uav: float
     safe_distance: float
     force_saturation: float
+    length_scale: float
 
 
 class TraditionalApf(Controller):
@@ -41,7 +42,7 @@ class TraditionalApf(Controller):
     def forces(self, p: Perception) -> np.ndarray:
         """The resultant force (seed 002 eq. 10) for every agent, normalised by ρ0."""
         c = self.params
-        scale = c.influence_obstacle
+        scale = c.length_scale
         f = forces.attraction(p.goal, c.k_att, scale)
         clearance, closest = p.obstacles.closest()
         away, _ = forces.unit(-closest)

@@ -5,6 +5,8 @@ from __future__ import annotations
 from typing import Any
 
 import numpy as np
+
+from apf_marl._fast import clip
 from gymnasium import spaces
 from gymnasium.utils import seeding
 from pettingzoo import ParallelEnv
@@ -159,7 +161,7 @@ class UavSwarmEnv(ParallelEnv):
             [a.heading if a.heading is not None else np.arctan2(d[1], d[0]) for a, d in zip(agents, to_goal)]
         )
         speed = np.array([a.speed if a.speed is not None else s.uav.speed[1] for a in agents])
-        speed = np.clip(speed, *s.uav.speed)
+        speed = clip(speed, *s.uav.speed)
         m = s.link.message_size
         link = DataLink(len(agents), 6 + m, s.dt, s.link.delay, s.link.drop, s.link.range, s.link.max_age)
         return World(
@@ -232,7 +234,7 @@ class UavSwarmEnv(ParallelEnv):
             events.reached,
             events.failed,
             min_sep < s.uav.safe_distance,
-            np.clip(action[:, 1:3], -1.0, 1.0),
+            clip(action[:, 1:3], -1.0, 1.0),
         )
         truncate = bool(world.steps >= s.max_steps)
         obs = self.layout.encode(world, s.uav.sensing_range)

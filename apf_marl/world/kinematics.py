@@ -16,6 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from apf_marl._fast import clip
+
 __all__ = ["UavLimits", "command_from_action", "integrate"]
 
 
@@ -51,7 +53,7 @@ def command_from_action(action: np.ndarray, limits: UavLimits) -> np.ndarray:
     −1 gives the lower bound and +1 the upper one; values outside [-1, 1] are clipped first.
     """
     low, high = limits.low(), limits.high()
-    return low + (np.clip(action, -1.0, 1.0) + 1.0) * (0.5 * (high - low))
+    return low + (clip(action, -1.0, 1.0) + 1.0) * (0.5 * (high - low))
 
 
 def integrate(
@@ -75,11 +77,11 @@ def integrate(
     if limits.max_acceleration is None:
         v_new = v_mean = v_cmd
     else:
-        dv = np.clip(v_cmd - speed, -limits.max_acceleration * dt, limits.max_acceleration * dt)
+        dv = clip(v_cmd - speed, -limits.max_acceleration * dt, limits.max_acceleration * dt)
         v_new = speed + dv
         v_mean = speed + 0.5 * dv
     g_lo, g_hi = limits.flight_path_angle
-    gamma_new = np.clip(gamma + mu * dt, g_lo, g_hi)
+    gamma_new = clip(gamma + mu * dt, g_lo, g_hi)
     mu_eff = (gamma_new - gamma) / dt
     # cos γ cos φ = ½[cos(φ+γ) + cos(φ−γ)],  cos γ sin φ = ½[sin(φ+γ) + sin(φ−γ)], and
     # ∫₀^dt cos(a + b t) dt = dt · sinc(b dt / 2) · cos(a + b dt / 2)  (same for sin).

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from apf_marl._fast import clip
+
 from apf_marl.world.kinematics import UavLimits, command_from_action, integrate
 from apf_marl.world.link import DataLink
 from apf_marl.world.obstacles import ObstacleField
@@ -159,7 +161,7 @@ class World:
         self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx] = pos, speed, heading, gamma
         self.command[idx] = command
         if self.message_size:
-            self.message[idx] = np.clip(action[idx, 3:], -1.0, 1.0)
+            self.message[idx] = clip(action[idx, 3:], -1.0, 1.0)
         obstacle_start = self.obstacles.center.copy() if self.obstacles.moving else None
         self.obstacles.advance(self.dt, self.bounds_min, self.bounds_max)
         self.clearance = self.obstacles.clearance_within(self.position, self.clearance_horizon)
@@ -223,7 +225,7 @@ class World:
         with np.errstate(divide="ignore", invalid="ignore"):
             s_hi = np.where(b > self.bounds_max, (self.bounds_max - a) / d, NO_EVENT)
             s_lo = np.where(b < self.bounds_min, (self.bounds_min - a) / d, NO_EVENT)
-        return np.clip(np.minimum(s_hi, s_lo).min(axis=1), 0.0, 1.0)
+        return clip(np.minimum(s_hi, s_lo).min(axis=1), 0.0, 1.0)
 
     def _swept_obstacles(
         self,

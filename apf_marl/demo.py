@@ -1,53 +1,41 @@
-"""``make demo``: fly the default scenario with a goal-pointing pilot and print a summary.
+"""``make demo``: the four APF baselines on seed 000's scenarios, as a results table.
 
-The pilot turns toward the goal at the largest rate the bounds allow and ignores everything
-else; it is a smoke check of the env, not a collision-avoidance baseline.
+Each controller flies each scenario once (seed 0, 100 ms latency, at most 3000 steps = 300 s);
+rows print as they finish.  The full Monte Carlo evaluation comes with ``apf-marl eval``.
 """
 
 from __future__ import annotations
 
 import time
 
-import numpy as np
-
 import apf_marl
+from apf_marl import controllers
+from apf_marl.rollout import run_episode
+
+SCENARIOS = ["crossing_3uav", "target_near_obstacle", "collinear", "local_min_single",
+             "local_min_multi", "u_trap", "complex_u_clutter"]
+LABELS = {"a_apf": "a_apf*", "b_apf": "b_apf*"}
 
 
-def goal_pointing_actions(env: apf_marl.UavSwarmEnv, observations: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
-    """Full speed, turn and climb toward the goal (normalised actions)."""
-    s = env.scenario.uav
-    actions = {}
-    for agent in env.agents:
-        obs = observations[agent]
-        f = env.decode(obs)
-        g = f["goal_vector"]
-        heading_err = np.angle(np.exp(1j * (np.arctan2(g[1], g[0]) - f["heading"])))
-        gamma_err = np.arctan2(g[2], np.hypot(g[0], g[1])) - f["gamma"]
-        omega = np.clip(heading_err / env.scenario.dt, *s.turn_rate)
-        mu = np.clip(gamma_err / env.scenario.dt, *s.climb_rate)
-        a = np.zeros(env.action_space(agent).shape, dtype=np.float32)
-        a[0] = 1.0
-        a[1] = 2 * (omega - s.turn_rate[0]) / (s.turn_rate[1] - s.turn_rate[0]) - 1
-        a[2] = 2 * (mu - s.climb_rate[0]) / (s.climb_rate[1] - s.climb_rate[0]) - 1
-        actions[agent] = a
-    return actions
-
-
-def main() -> None:
-    env = apf_marl.parallel_env("crossing_3uav")
-    observations, _ = env.reset(seed=0)
-    events: dict[str, str] = {}
-    steps, t0 = 0, time.perf_counter()
-    while env.agents:
-        observations, _, term, trunc, infos = env.step(goal_pointing_actions(env, observations))
-        steps += 1
-        for a in term:
-            if term[a] or trunc[a]:
-                events[a] = infos[a]["event"] or "truncated"
-    wall = time.perf_counter() - t0
-    summary = ", ".join(f"{a}: {e}" for a, e in sorted(events.items()))
-    print(f"crossing_3uav, goal-pointing pilot (no avoidance): {steps} steps, "
-          f"{env.world.time:.1f} s simulated in {wall:.2f} s wall; {summary}")
+def main(max_steps: int = 3000) -> None:
+    print(f"{'scenario':<22}{'controller':<16}{'result':<12}{'time [s]':>9}{'min clear [m]':>15}{'min sep [m]':>13}{'wall [s]':>10}")
+    for scen in SCENARIOS:
+        for name in ("t_apf", "negotiated_apf", "a_apf", "b_apf"):
+            env = apf_marl.parallel_env(scen)
+            t0 = time.perf_counter()
+            ep = run_episode(env, controllers.make(name, env), seed=0, max_steps=max_steps)
+            wall = time.perf_counter() - t0
+            if ep.success:
+                result = "success"
+            elif ep.collisions:
+                result = "collision"
+            else:
+                result = "stuck"
+            t = max(ep.end_step.values(), default=max_steps) * ep.dt if ep.success else max_steps * ep.dt
+            clear = f"{ep.min_clearance:.1f}" if ep.min_clearance < 1e9 else "-"
+            sep = f"{ep.min_separation:.1f}" if ep.min_separation < 1e9 else "-"
+            print(f"{scen:<22}{LABELS.get(name, name):<16}{result:<12}{t:>9.1f}{clear:>15}{sep:>13}{wall:>10.1f}", flush=True)
+    print("* our re-implementations (seed 000 does not describe A-APF and B-APF; see docs/controllers)")
 
 
 if __name__ == "__main__":

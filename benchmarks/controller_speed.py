@@ -1,0 +1,60 @@
+"""Controller ``act`` time per step, and its share of env step + act.
+
+    python benchmarks/controller_speed.py [--steps 300]
+
+For 3 UAVs (crossing_3uav) and 30 UAVs (30 lanes among 30 obstacles, as in
+step_throughput.py), every registered controller flies the env; the env step and the
+controller's act are timed separately over the same steps.  The goal for 3 UAVs is env step +
+negotiated act within 150 µs per step.
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+
+import apf_marl
+from apf_marl import controllers
+
+from step_throughput import benchmark_scenario
+
+
+def measure(env, name: str, steps: int) -> tuple[float, float]:
+    ctrl = controllers.make(name, env)
+    obs, _ = env.reset(seed=0)
+    ctrl.reset(seed=0)
+    t_act = t_env = 0.0
+    n = 0
+    while n < steps:
+        if not env.agents:
+            obs, _ = env.reset()
+            ctrl.reset()
+        t0 = time.perf_counter()
+        actions = ctrl.act({a: obs[a] for a in env.agents})
+        t1 = time.perf_counter()
+        obs, *_ = env.step(actions)
+        t2 = time.perf_counter()
+        t_act += t1 - t0
+        t_env += t2 - t1
+        n += 1
+    return t_act / n * 1e6, t_env / n * 1e6
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--steps", type=int, default=300)
+    args = parser.parse_args()
+    cases = [("crossing_3uav", lambda: apf_marl.parallel_env("crossing_3uav")),
+             ("30 UAVs, 30 obstacles", lambda: apf_marl.parallel_env(benchmark_scenario(30)))]
+    print(f"{'case':<24}{'controller':<16}{'act us/step':>13}{'env us/step':>13}{'act share':>11}{'total us':>10}")
+    for label, make in cases:
+        for name in controllers.names():
+            act, env_t = measure(make(), name, args.steps)
+            print(f"{label:<24}{name:<16}{act:>13.0f}{env_t:>13.0f}{act / (act + env_t):>10.0%}{act + env_t:>10.0f}")
+    act, env_t = measure(apf_marl.parallel_env("crossing_3uav"), "negotiated_apf", args.steps)
+    total = act + env_t
+    print(f"goal: 3 UAVs, env step + negotiated act <= 150 us: {total:.0f} us -> {'met' if total <= 150 else 'NOT met'}")
+
+
+if __name__ == "__main__":
+    main()

@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+import time
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -12,57 +13,117 @@ __all__ = ["Episode", "run_episode"]
 
 @dataclass
 class Episode:
-    """A recorded episode: positions ``(T + 1, N, 3)`` (NaN after an agent ended), events."""
+    """A recorded episode.  Per-step arrays have shape ``(T + 1, N, ...)``; entries after an
+    agent ended are NaN (its final state, at its end step, is kept).
 
+    ``events[agent]`` is ``"goal"``, ``"obstacle"``, ``"uav"``, ``"out_of_bounds"``,
+    ``"truncated"`` or ``None`` (still flying when the recording stopped).
+    """
+
+    scenario: str
     agents: list[str]
     positions: np.ndarray
+    velocities: np.ndarray
     speeds: np.ndarray
+    headings: np.ndarray
+    gammas: np.ndarray
     events: dict[str, str | None]
     end_step: dict[str, int]
-    min_separation: float
-    min_clearance: float
+    min_separation_agent: np.ndarray
+    min_clearance_agent: np.ndarray
     starts: np.ndarray
     goals: np.ndarray
     dt: float
-    infos: list[dict[str, Any]] = field(default_factory=list)
+    safe_distance: float
+    uav_kind: str
+    act_time: float
+    wall_time: float
+    steps: int
 
     @property
     def success(self) -> bool:
+        """Seed 000's criterion: every agent reached its goal, none collided, within max_steps."""
         return all(e == "goal" for e in self.events.values())
 
     @property
     def collisions(self) -> int:
         return sum(e in ("obstacle", "uav", "out_of_bounds") for e in self.events.values())
 
+    @property
+    def min_separation(self) -> float:
+        return float(np.min(self.min_separation_agent, initial=np.inf))
+
+    @property
+    def min_clearance(self) -> float:
+        return float(np.min(self.min_clearance_agent, initial=np.inf))
+
 
 def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: int | None = None) -> Episode:
-    """Reset ``env`` with ``seed``, fly ``controller`` until every agent ended (or ``max_steps``)."""
+    """Reset ``env`` with ``seed``, fly ``controller`` until every agent ended (or ``max_steps``).
+
+    ``act_time`` is the controller's mean compute time per step (s), ``wall_time`` the whole
+    mission's wall time (s), both measured here.
+    """
+    t_start = time.perf_counter()
     observations, _ = env.reset(seed=seed)
     controller.reset(seed=seed)
     world = env.world
-    names = env.possible_agents
-    pos = [world.position.copy()]
-    spd = [world.speed.copy()]
+    names = list(env.possible_agents)
+    index = {a: i for i, a in enumerate(names)}
+    n = len(names)
+    rec: dict[str, list[np.ndarray]] = {k: [] for k in ("p", "v", "s", "h", "g")}
+
+    def record(live: np.ndarray) -> None:
+        mask = ~live
+        for key, arr in (("p", world.position), ("v", world.velocity), ("s", world.speed),
+                         ("h", world.heading), ("g", world.gamma)):
+            a = np.array(arr, dtype=float)
+            a[mask] = np.nan
+            rec[key].append(a)
+
+    record(np.ones(n, dtype=bool))
     events: dict[str, str | None] = {a: None for a in names}
     end_step: dict[str, int] = {}
-    min_sep, min_clear = np.inf, np.inf
-    steps = 0
+    min_sep = np.full(n, np.inf)
+    min_clear = np.full(n, np.inf)
+    if world.obstacles.n:
+        min_clear = np.minimum(min_clear, world.clearance.min(axis=1))
+    steps, act_time = 0, 0.0
     while env.agents and (max_steps is None or steps < max_steps):
+        t0 = time.perf_counter()
         actions = controller.act({a: observations[a] for a in env.agents})
+        act_time += time.perf_counter() - t0
         observations, _, term, trunc, infos = env.step(actions)
         steps += 1
-        p = world.position.copy()
-        p[~world.active & ~np.isin(np.arange(world.n), [names.index(a) for a in infos])] = np.nan
-        pos.append(p)
-        spd.append(world.speed.copy())
+        live = np.zeros(n, dtype=bool)
+        live[[index[a] for a in infos]] = True
+        record(live)
         for a, info in infos.items():
-            min_sep = min(min_sep, info["min_separation"])
+            i = index[a]
+            min_sep[i] = min(min_sep[i], info["min_separation"])
             if term[a] or trunc[a]:
                 events[a] = info["event"] if term[a] else "truncated"
                 end_step[a] = steps
         if world.obstacles.n:
-            live = np.array([names.index(a) for a in infos])
-            min_clear = min(min_clear, float(world.clearance[live].min()))
-    starts = np.array([a.start for a in env.field_agents])
-    goals = np.array([a.goal for a in env.field_agents])
-    return Episode(names, np.array(pos), np.array(spd), events, end_step, float(min_sep), float(min_clear), starts, goals, env.scenario.dt)
+            min_clear[live] = np.minimum(min_clear[live], world.clearance[live].min(axis=1))
+    return Episode(
+        scenario=env.scenario.name,
+        agents=names,
+        positions=np.array(rec["p"]),
+        velocities=np.array(rec["v"]),
+        speeds=np.array(rec["s"]),
+        headings=np.array(rec["h"]),
+        gammas=np.array(rec["g"]),
+        events=events,
+        end_step=end_step,
+        min_separation_agent=min_sep,
+        min_clearance_agent=min_clear,
+        starts=np.array([a.start for a in env.field_agents], dtype=float),
+        goals=np.array([a.goal for a in env.field_agents], dtype=float),
+        dt=env.scenario.dt,
+        safe_distance=env.scenario.uav.safe_distance,
+        uav_kind=env.scenario.uav.kind,
+        act_time=act_time / max(steps, 1),
+        wall_time=time.perf_counter() - t_start,
+        steps=steps,
+    )

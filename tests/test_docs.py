@@ -12,6 +12,7 @@ def test_readme_example_runs(capsys):
     text = (ROOT / "README.md").read_text()
     blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
     assert blocks, "README has no python example"
-    for code in blocks:
-        exec(compile(code, "README.md", "exec"), {})
+    namespace: dict = {}
+    for code in blocks:  # run in order in one namespace, as a reader would
+        exec(compile(code, "README.md", "exec"), namespace)
     assert "from its goal" in capsys.readouterr().out

@@ -1,0 +1,223 @@
+"""``apf-marl``: evaluate controllers, list scenarios, render a replay.
+
+    apf-marl eval --controllers t_apf,negotiated_apf,a_apf,b_apf --scenario monte_carlo_5km \\
+                  --episodes 300 --seed 0 --workers 2 --out results/ [--resume]
+    apf-marl scenarios
+    apf-marl render --scenario u_trap --controller negotiated_apf --out u_trap.gif
+
+Bad input (unknown controller or scenario, episodes <= 0, an unwritable --out, a malformed
+scenario file) prints one line and exits with status 2.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+__all__ = ["main"]
+
+RE_IMPLEMENTED = {"a_apf", "b_apf"}
+
+
+def _label(name: str) -> str:
+    return f"{name}*" if name in RE_IMPLEMENTED else name
+
+
+def _positive_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a positive integer, got {text!r}") from None
+    if value <= 0:
+        raise argparse.ArgumentTypeError(f"must be > 0, got {value}")
+    return value
+
+
+def _non_negative_int(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a non-negative integer, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be >= 0, got {value}")
+    return value
+
+
+def _parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="apf-marl", description="3D UAV collision-avoidance benchmark")
+    sub = p.add_subparsers(dest="command", required=True)
+    ev = sub.add_parser("eval", help="score controllers on a scenario's fields")
+    ev.add_argument("--controllers", required=True, help="comma-separated controller names")
+    ev.add_argument("--scenario", required=True, help="a bundled scenario name or a scenario file")
+    ev.add_argument("--episodes", type=_positive_int, default=20)
+    ev.add_argument("--seed", type=_non_negative_int, default=0)
+    ev.add_argument("--workers", type=_positive_int, default=1)
+    ev.add_argument("--out", required=True, help="output folder (episodes.csv, summary.*, plots)")
+    ev.add_argument("--resume", action="store_true", help="complete an interrupted run in --out")
+    ev.add_argument("--max-steps", type=_positive_int, default=None, help="override the scenario's max_steps")
+    ev.add_argument("--executor", default="local", choices=["local"], help="where episodes run")
+    ev.add_argument("--no-plots", action="store_true")
+    ev.add_argument("--trajectories", type=_non_negative_int, default=3, help="episodes to plot")
+    sub.add_parser("scenarios", help="list the bundled scenarios")
+    rd = sub.add_parser("render", help="record a replay as a GIF")
+    rd.add_argument("--scenario", required=True)
+    rd.add_argument("--controller", required=True)
+    rd.add_argument("--out", required=True)
+    rd.add_argument("--seed", type=_non_negative_int, default=0)
+    rd.add_argument("--every", type=_positive_int, default=20, help="render every k-th step")
+    rd.add_argument("--max-steps", type=_positive_int, default=3000)
+    return p
+
+
+def _check_out(parser: argparse.ArgumentParser, out: str, is_dir: bool = True) -> Path:
+    path = Path(out)
+    folder = path if is_dir else path.parent
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+        probe = folder / ".apf-marl-write-test"
+        probe.write_text("")
+        probe.unlink()
+    except OSError as e:
+        parser.error(f"--out {out!r} is not writable: {e.strerror or e}")
+    return path
+
+
+def _load_scenario(parser: argparse.ArgumentParser, name: str) -> Any:
+    from apf_marl import scenarios
+
+    try:
+        return scenarios.load(name)
+    except ValueError as e:
+        parser.error(" ".join(str(e).split()))
+
+
+def _table(summary: list[dict[str, Any]]) -> str:
+    head = f"{'controller':<16}{'episodes':>9}{'success %':>11}{'95 % CI':>16}{'path length [m]':>17}{'mission wall [s]':>18}"
+    lines = [head]
+    for s in summary:
+        ci = f"[{100 * s['success_ci_low']:.1f}, {100 * s['success_ci_high']:.1f}]"
+        lines.append(f"{_label(s['controller']):<16}{s['episodes']:>9}{100 * s['success_rate']:>11.1f}{ci:>16}"
+                     f"{s['path_length_mean']:>17.1f}{s['wall_time_mean']:>18.2f}")
+    return "\n".join(lines)
+
+
+def _markdown(summary: list[dict[str, Any]], scenario: str, episodes: int, seed: int) -> str:
+    rows = ["| controller | episodes | success rate (95 % Wilson CI) | mean path length, successes (95 % bootstrap CI) [m] | mean mission wall time [s] | median [s] | collisions |",
+            "|---|---|---|---|---|---|---|"]
+    for s in summary:
+        rows.append(
+            f"| {_label(s['controller'])} | {s['episodes']} | {100 * s['success_rate']:.1f} % "
+            f"[{100 * s['success_ci_low']:.1f}, {100 * s['success_ci_high']:.1f}] | {s['path_length_mean']:.1f} "
+            f"[{s['path_length_ci_low']:.1f}, {s['path_length_ci_high']:.1f}] | {s['wall_time_mean']:.2f} | "
+            f"{s['wall_time_median']:.2f} | {s['collisions']} |"
+        )
+    note = ("\n\\* our re-implementations (seed 000 does not describe A-APF and B-APF; docs/controllers/escape_apf.md)\n"
+            if any(s["controller"] in RE_IMPLEMENTED for s in summary) else "\n")
+    return f"# {scenario}: {episodes} episodes, seed {seed}\n\n" + "\n".join(rows) + "\n" + note
+
+
+def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    from apf_marl import controllers, evaluation
+
+    names = [c.strip() for c in args.controllers.split(",") if c.strip()]
+    unknown = [c for c in names if c not in controllers.names()]
+    if not names or unknown:
+        parser.error(f"unknown controller(s) {unknown or names}; allowed: {', '.join(controllers.names())}")
+    scenario = _load_scenario(parser, args.scenario)
+    source: Any = args.scenario if Path(args.scenario).is_file() else scenario.name
+    out = _check_out(parser, args.out)
+    try:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(names) * args.episodes, unit="episode", desc=f"eval {scenario.name}", file=sys.stderr)
+    except ImportError:  # pragma: no cover
+        bar = None
+
+    def progress(done: int, total: int) -> None:
+        if bar is not None:
+            bar.n = done
+            bar.refresh()
+
+    t0 = time.perf_counter()
+    rows = evaluation.evaluate(names, source, args.episodes, seed=args.seed, workers=args.workers, out=out,
+                               resume=args.resume, max_steps=args.max_steps, progress=progress)
+    if bar is not None:
+        bar.close()
+    summary = evaluation.summarize(rows)
+    _write_summary(out, summary)
+    (out / "summary.md").write_text(_markdown(summary, scenario.name, args.episodes, args.seed))
+    print(_table(summary))
+    print(f"wall time {time.perf_counter() - t0:.1f} s on {args.workers} worker(s); results in {out}/")
+    if not args.no_plots:
+        try:
+            from apf_marl import plots
+
+            plots.summary_plots(summary, out)
+            plots.trajectory_plots(names, source, args.seed, args.trajectories, out, args.max_steps)
+        except ImportError:
+            print("plots skipped: matplotlib is not installed (pip install 'apf-marl[viz]')", file=sys.stderr)
+    return 0
+
+
+def _write_summary(out: Path, summary: list[dict[str, Any]]) -> None:
+    import csv
+
+    keys = list(summary[0]) if summary else []
+    with (out / "summary.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys)
+        w.writeheader()
+        for s in summary:
+            w.writerow(s)
+
+
+def _render(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    import apf_marl
+    from apf_marl import controllers
+
+    scenario = _load_scenario(parser, args.scenario)
+    if args.controller not in controllers.names():
+        parser.error(f"unknown controller {args.controller!r}; allowed: {', '.join(controllers.names())}")
+    out = _check_out(parser, args.out, is_dir=False)
+    try:
+        import imageio.v2 as imageio
+    except ImportError:
+        parser.error("render needs imageio and matplotlib: pip install 'apf-marl[viz]'")
+    env = apf_marl.parallel_env(scenario, render_mode="rgb_array")
+    ctrl = controllers.make(args.controller, env)
+    obs, _ = env.reset(seed=args.seed)
+    ctrl.reset(seed=args.seed)
+    frames = [env.render()]
+    steps = 0
+    while env.agents and steps < args.max_steps:
+        obs, *_ = env.step(ctrl.act({a: obs[a] for a in env.agents}))
+        steps += 1
+        if steps % args.every == 0 or not env.agents:
+            frames.append(env.render())
+    env.close()
+    imageio.mimsave(out, frames, duration=0.1, loop=0)
+    print(f"{len(frames)} frames of {steps} steps written to {out}")
+    return 0
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = _parser()
+    args = parser.parse_args(argv)
+    if args.command == "scenarios":
+        from apf_marl import scenarios
+
+        for name in scenarios.names():
+            s = scenarios.load(name)
+            desc = " ".join(s.description.split())
+            print(f"{name:<22} {desc[:100]}")
+        return 0
+    if args.command == "eval":
+        return _eval(args, parser)
+    return _render(args, parser)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,244 @@
+"""Monte Carlo evaluation: every controller scored by the same metrics on the same fields.
+
+``evaluate(controllers, scenario, episodes, seed, workers)`` runs controller × episode jobs in
+worker processes.  Episode k of a run with seed s resets the env with ``episode_seed(s, k)``, so
+every controller meets the same field, and the results do not depend on the number of workers.
+Rows stream to ``episodes.csv`` as they finish (an interrupted run loses only the episodes in
+flight; ``resume=True`` completes it without duplicates); at the end the file is rewritten in
+(controller, episode) order.
+"""
+
+from __future__ import annotations
+
+import csv
+import math
+import os
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+__all__ = [
+    "COLUMNS",
+    "TIMING_COLUMNS",
+    "episode_seed",
+    "evaluate",
+    "summarize",
+    "wilson_interval",
+    "bootstrap_interval",
+]
+
+COLUMNS = [
+    "controller", "scenario", "episode", "seed", "success", "collisions", "collisions_obstacle",
+    "collisions_uav", "out_of_bounds", "path_length", "steps", "time_to_goal", "min_separation",
+    "min_clearance", "energy", "heading_change", "heading_change_max", "heading_changes",
+    "climb_change", "rmse", "maneuvering_agents", "act_time", "wall_time",
+]
+TIMING_COLUMNS = ("act_time", "wall_time")
+
+
+def episode_seed(seed: int, episode: int) -> int:
+    """The reset seed of episode ``episode`` of a run seeded ``seed`` (independent streams)."""
+    return int(np.random.SeedSequence([seed, episode]).generate_state(1, dtype=np.uint32)[0])
+
+
+@dataclass(frozen=True)
+class Job:
+    controller: str
+    scenario: Any  # a name, a path or a dict: picklable
+    episode: int
+    seed: int
+    max_steps: int | None = None
+
+
+def run_job(job: Job) -> dict[str, Any]:
+    """Fly one controller × episode and return its episodes.csv row (runs in a worker)."""
+    import apf_marl
+    from apf_marl import controllers, metrics
+    from apf_marl.rollout import run_episode
+
+    env = apf_marl.parallel_env(job.scenario) if job.max_steps is None else apf_marl.parallel_env(job.scenario, max_steps=job.max_steps)
+    ctrl = controllers.make(job.controller, env)
+    ep = run_episode(env, ctrl, seed=episode_seed(job.seed, job.episode))
+    row = {"controller": job.controller, "scenario": env.scenario.name, "episode": job.episode, "seed": job.seed}
+    row.update(metrics.episode_metrics(ep).row())
+    return row
+
+
+def _read_rows(path: Path) -> list[dict[str, str]]:
+    if not path.exists():
+        return []
+    with path.open(newline="") as f:
+        return [r for r in csv.DictReader(f) if r.get("controller")]
+
+
+def _fmt(value: Any) -> str:
+    """Exact, numpy-free text of a cell (floats round-trip through repr)."""
+    if isinstance(value, (bool, np.bool_)):
+        return str(bool(value))
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        return repr(float(value))
+    return str(value)
+
+
+def evaluate(
+    controllers: Iterable[str],
+    scenario: Any,
+    episodes: int,
+    seed: int = 0,
+    workers: int = 1,
+    out: str | Path | None = None,
+    resume: bool = False,
+    max_steps: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
+    executor: str = "local",
+) -> list[dict[str, Any]]:
+    """Run every controller on ``episodes`` fields of ``scenario``; return the rows (sorted).
+
+    ``out``: a folder for ``episodes.csv`` (streamed, resumable).  ``progress(done, total)`` is
+    called after each finished episode.  ``executor``: ``"local"`` (processes on this machine).
+    """
+    from apf_marl import controllers as registry
+
+    names = list(controllers)
+    unknown = [c for c in names if c not in registry.names()]
+    if unknown:
+        raise ValueError(f"unknown controller(s) {unknown}; allowed: {', '.join(registry.names())}")
+    if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes <= 0:
+        raise ValueError(f"episodes must be a positive integer, got {episodes!r}")
+    if executor != "local":
+        raise ValueError(f"executor {executor!r} is not available; allowed: 'local'")
+    jobs = [Job(c, scenario, k, seed, max_steps) for c in names for k in range(episodes)]
+    path = Path(out) / "episodes.csv" if out is not None else None
+    done: dict[tuple[str, int], dict[str, Any]] = {}
+    if path is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        if resume:
+            for r in _read_rows(path):
+                if int(r["seed"]) == seed and r["controller"] in names:
+                    done[(r["controller"], int(r["episode"]))] = r
+        elif path.exists():
+            path.unlink()
+    todo = [j for j in jobs if (j.controller, j.episode) not in done]
+    writer_file = None
+    writer = None
+    if path is not None:
+        fresh = not path.exists() or path.stat().st_size == 0
+        writer_file = path.open("a", newline="")
+        writer = csv.DictWriter(writer_file, fieldnames=COLUMNS)
+        if fresh:
+            writer.writeheader()
+            writer_file.flush()
+    results: dict[tuple[str, int], dict[str, Any]] = dict(done)
+    total = len(jobs)
+
+    def finish(row: dict[str, Any]) -> None:
+        results[(row["controller"], row["episode"])] = row
+        if writer is not None:
+            writer.writerow({k: _fmt(row[k]) for k in COLUMNS})
+            writer_file.flush()
+            os.fsync(writer_file.fileno())
+        if progress is not None:
+            progress(len(results), total)
+
+    try:
+        if progress is not None:
+            progress(len(results), total)
+        if workers <= 1:
+            for job in todo:
+                finish(run_job(job))
+        else:
+            with ProcessPoolExecutor(max_workers=workers) as pool:
+                pending: set[Future] = {pool.submit(run_job, j) for j in todo}
+                while pending:
+                    finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                    for fut in finished:
+                        finish(fut.result())
+    finally:
+        if writer_file is not None:
+            writer_file.close()
+    order = {c: i for i, c in enumerate(names)}
+    rows = sorted(results.values(), key=lambda r: (order[r["controller"]], int(r["episode"])))
+    rows = [_typed(r) for r in rows]
+    if path is not None:
+        tmp = path.with_suffix(".csv.tmp")
+        with tmp.open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS)
+            w.writeheader()
+            for r in rows:
+                w.writerow({k: _fmt(r[k]) for k in COLUMNS})
+        tmp.replace(path)
+    return rows
+
+
+_INT = {"episode", "seed", "collisions", "collisions_obstacle", "collisions_uav", "out_of_bounds",
+        "steps", "heading_changes", "maneuvering_agents"}
+
+
+def _typed(row: dict[str, Any]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k in COLUMNS:
+        v = row[k]
+        if isinstance(v, str):
+            if k in ("controller", "scenario"):
+                out[k] = v
+            elif k == "success":
+                out[k] = v == "True"
+            elif k in _INT:
+                out[k] = int(v)
+            else:
+                out[k] = float(v)
+        else:
+            out[k] = v
+    return out
+
+
+def wilson_interval(successes: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
+    """95 % Wilson score interval of a binomial rate."""
+    if n == 0:
+        return (float("nan"), float("nan"))
+    p = successes / n
+    denom = 1 + z**2 / n
+    centre = (p + z**2 / (2 * n)) / denom
+    half = z * math.sqrt(p * (1 - p) / n + z**2 / (4 * n**2)) / denom
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def bootstrap_interval(values: np.ndarray, n_boot: int = 2000, seed: int = 0) -> tuple[float, float]:
+    """95 % percentile-bootstrap interval of the mean (seeded, so summaries are reproducible)."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return (float("nan"), float("nan"))
+    rng = np.random.default_rng(seed)
+    means = rng.choice(v, size=(n_boot, v.size), replace=True).mean(axis=1)
+    return (float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5)))
+
+
+def summarize(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Per controller: success rate with its Wilson CI; mean, std and bootstrap CI of path
+    length (successful episodes, as seed 000's table), mission wall time and other metrics."""
+    out = []
+    for name in dict.fromkeys(r["controller"] for r in rows):
+        rs = [r for r in rows if r["controller"] == name]
+        n = len(rs)
+        ok = [r for r in rs if r["success"]]
+        lo, hi = wilson_interval(len(ok), n)
+        entry: dict[str, Any] = {"controller": name, "episodes": n, "success_rate": len(ok) / n,
+                                 "success_ci_low": lo, "success_ci_high": hi,
+                                 "collisions": sum(r["collisions"] for r in rs)}
+        for key, subset in (("path_length", ok), ("wall_time", rs), ("energy", ok), ("time_to_goal", ok),
+                            ("heading_change", ok), ("rmse", ok), ("min_clearance", rs), ("act_time", rs)):
+            vals = np.array([r[key] for r in subset], dtype=float)
+            vals = vals[np.isfinite(vals)]
+            entry[f"{key}_mean"] = float(vals.mean()) if vals.size else float("nan")
+            entry[f"{key}_std"] = float(vals.std(ddof=1)) if vals.size > 1 else float("nan")
+            ci = bootstrap_interval(vals)
+            entry[f"{key}_ci_low"], entry[f"{key}_ci_high"] = ci
+        entry["wall_time_median"] = float(np.median([r["wall_time"] for r in rs]))
+        out.append(entry)
+    return out

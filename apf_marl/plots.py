@@ -1,0 +1,103 @@
+"""Plots of an evaluation: success rate and path length per controller, trajectories (``viz``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["summary_plots", "trajectory_plots"]
+
+
+def _plt():
+    import matplotlib
+
+    matplotlib.use("Agg", force=True)
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def summary_plots(summary: list[dict[str, Any]], out: Path) -> None:
+    """``success_rate.png`` (with 95 % Wilson CIs) and ``path_length.png`` (95 % bootstrap CIs)."""
+    plt = _plt()
+    names = [s["controller"] + ("*" if s["controller"] in ("a_apf", "b_apf") else "") for s in summary]
+    x = np.arange(len(summary))
+    for key, ylabel, fname, scale in (("success", "success rate [%]", "success_rate.png", 100.0),
+                                      ("path_length", "mean path length of successes [m]", "path_length.png", 1.0)):
+        mean = np.array([s["success_rate"] if key == "success" else s["path_length_mean"] for s in summary]) * scale
+        lo = np.array([s[f"{key}_ci_low"] for s in summary]) * scale
+        hi = np.array([s[f"{key}_ci_high"] for s in summary]) * scale
+        fig, ax = plt.subplots(figsize=(6, 4))
+        ax.bar(x, mean, color="tab:blue", alpha=0.8)
+        ax.errorbar(x, mean, yerr=[np.maximum(mean - lo, 0), np.maximum(hi - mean, 0)], fmt="none", ecolor="k", capsize=4)
+        ax.set_xticks(x, names)
+        ax.set_ylabel(ylabel)
+        ax.set_title(ylabel + " (95 % CI)")
+        fig.tight_layout()
+        fig.savefig(out / fname, dpi=100)
+        plt.close(fig)
+
+
+def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes: int, out: Path,
+                     max_steps: int | None = None) -> None:
+    """``trajectories_top.png`` and ``trajectories_3d.png``: the first episodes of each controller."""
+    if episodes <= 0:
+        return
+    import apf_marl
+    from apf_marl import controllers as registry
+    from apf_marl.evaluation import episode_seed
+    from apf_marl.rollout import run_episode
+    from mpl_toolkits.mplot3d import Axes3D  # noqa: F401
+
+    plt = _plt()
+    fig_top, axes = plt.subplots(1, episodes, figsize=(5 * episodes, 5), squeeze=False)
+    fig_3d = plt.figure(figsize=(5 * episodes, 5))
+    colors = plt.cm.tab10(np.arange(len(controllers)) % 10)
+    for k in range(episodes):
+        ax = axes[0, k]
+        ax3 = fig_3d.add_subplot(1, episodes, k + 1, projection="3d")
+        for c, name in enumerate(controllers):
+            env = apf_marl.parallel_env(scenario) if max_steps is None else apf_marl.parallel_env(scenario, max_steps=max_steps)
+            ep = run_episode(env, registry.make(name, env), seed=episode_seed(seed, k))
+            if c == 0:
+                _draw_obstacles_top(ax, env.field_obstacles)
+                ax.plot(*ep.starts[:, :2].T, "ko", ms=4)
+                ax.plot(*ep.goals[:, :2].T, "k*", ms=8)
+            for i in range(len(ep.agents)):
+                p = ep.positions[:, i]
+                ax.plot(p[:, 0], p[:, 1], color=colors[c], lw=1.2, label=name if i == 0 else None)
+                ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=colors[c], lw=1.0)
+        ax.set_aspect("equal")
+        ax.set_title(f"episode {k} (from above)")
+        ax3.set_title(f"episode {k}")
+        if k == 0:
+            ax.legend(fontsize=8)
+    fig_top.tight_layout()
+    fig_top.savefig(out / "trajectories_top.png", dpi=90)
+    fig_3d.savefig(out / "trajectories_3d.png", dpi=90)
+    plt.close(fig_top)
+    plt.close(fig_3d)
+
+
+def _draw_obstacles_top(ax: Any, specs: list[Any]) -> None:
+    import matplotlib.patches as mpatches
+
+    from apf_marl.world.geometry import rotate_z
+    from apf_marl.world.obstacles import u_shape_boxes
+
+    for s in specs:
+        if s.type == "cylinder":
+            ax.add_patch(mpatches.Circle(s.center, s.radius, color="0.6"))
+            continue
+        if s.type == "box":
+            centers, halves = np.zeros((1, 3)), np.array([s.size]) / 2
+            origin = np.array(s.center[:2])
+        else:
+            centers, halves = u_shape_boxes(s.width, s.depth, s.thickness, 1.0)
+            origin = np.array(s.center)
+        for c, h in zip(rotate_z(centers, np.float64(s.yaw)), halves):
+            corners = np.array([[-h[0], -h[1], 0], [h[0], -h[1], 0], [h[0], h[1], 0], [-h[0], h[1], 0]])
+            xy = rotate_z(corners, np.float64(s.yaw))[:, :2] + c[:2] + origin
+            ax.add_patch(mpatches.Polygon(xy, color="0.45"))

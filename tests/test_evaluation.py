@@ -1,0 +1,127 @@
+"""The evaluation harness: worker-count independence, resumption after a kill, the CLI's errors."""
+
+from __future__ import annotations
+
+import csv
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+import yaml
+
+from apf_marl import evaluation
+from apf_marl.cli import main
+
+LOSSY = {
+    "name": "eval_test",
+    "dt": 0.1,
+    "max_steps": 150,
+    "bounds": {"min": [-600.0, -600.0, 0.0], "max": [600.0, 600.0, 300.0]},
+    "agents": [{"start": [-150.0, 0.0, 100.0], "goal": [150.0, 0.0, 100.0]},
+               {"start": [0.0, -150.0, 100.0], "goal": [0.0, 150.0, 100.0]}],
+    "obstacles": [{"type": "cylinder", "center": [60.0, 60.0], "radius": 20.0, "height": [0.0, 200.0]}],
+    "link": {"delay": 0.2, "drop": 0.3},
+}
+
+
+def rows_without_timing(path: Path) -> list[dict[str, str]]:
+    with path.open(newline="") as f:
+        return [{k: v for k, v in r.items() if k not in evaluation.TIMING_COLUMNS} for r in csv.DictReader(f)]
+
+
+@pytest.fixture
+def scenario_file(tmp_path):
+    path = tmp_path / "eval_test.yaml"
+    path.write_text(yaml.safe_dump(LOSSY))
+    return str(path)
+
+
+def test_same_seed_same_csv_with_one_and_two_workers(tmp_path, scenario_file):
+    for w in (1, 2):
+        evaluation.evaluate(["t_apf", "negotiated_apf"], scenario_file, 4, seed=3, workers=w, out=tmp_path / f"w{w}")
+    one, two = rows_without_timing(tmp_path / "w1" / "episodes.csv"), rows_without_timing(tmp_path / "w2" / "episodes.csv")
+    assert len(one) == 8 and one == two
+    assert set(evaluation.COLUMNS) <= set(one[0]) | set(evaluation.TIMING_COLUMNS)
+
+
+def test_killed_run_resumes_to_exactly_the_uninterrupted_rows(tmp_path, scenario_file):
+    ref = tmp_path / "ref"
+    evaluation.evaluate(["negotiated_apf", "t_apf"], scenario_file, 6, seed=1, workers=1, out=ref)
+    out = tmp_path / "killed"
+    cmd = [sys.executable, "-m", "apf_marl.cli", "eval", "--controllers", "negotiated_apf,t_apf", "--scenario",
+           scenario_file, "--episodes", "6", "--seed", "1", "--out", str(out), "--no-plots"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    csv_path = out / "episodes.csv"
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if csv_path.exists() and len(csv_path.read_text().strip().splitlines()) >= 4:  # header + 3 rows
+            break
+        time.sleep(0.05)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    partial = rows_without_timing(csv_path)
+    assert 3 <= len(partial) < 12, "the kill should land mid-run"
+    assert main(cmd[3:] + ["--resume"]) == 0
+    assert rows_without_timing(csv_path) == rows_without_timing(ref / "episodes.csv")
+
+
+def test_summary_intervals():
+    lo, hi = evaluation.wilson_interval(298, 300)
+    assert 0.97 < lo < 0.99 < hi <= 1.0
+    assert evaluation.wilson_interval(0, 10)[0] == 0.0
+    ci = evaluation.bootstrap_interval([1.0, 2.0, 3.0, 4.0])
+    assert 1.0 <= ci[0] < 2.5 < ci[1] <= 4.0
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--controllers", "t_apf,nope"], "unknown controller(s) ['nope']"),
+    (["--scenario", "no_such_scenario"], "unknown scenario 'no_such_scenario'"),
+    (["--episodes", "0"], "--episodes: must be > 0"),
+    (["--episodes", "-3"], "--episodes: must be > 0"),
+    (["--out", "/proc/apf-marl-cannot-write"], "is not writable"),
+])
+def test_cli_bad_input_is_one_line_and_exit_code_2(args, message, scenario_file, tmp_path):
+    base = {"--controllers": "t_apf", "--scenario": scenario_file, "--episodes": "1", "--out": str(tmp_path / "o")}
+    for k, v in zip(args[::2], args[1::2]):
+        base[k] = v
+    argv = [sys.executable, "-m", "apf_marl.cli", "eval", "--no-plots"] + [x for kv in base.items() for x in kv]
+    res = subprocess.run(argv, capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2
+    err = res.stderr.strip().splitlines()
+    assert message in res.stderr and "Traceback" not in res.stderr
+    assert len([line for line in err if not line.startswith("usage:") and not line.startswith("  ")]) == 1
+
+
+def test_cli_malformed_scenario_file(tmp_path):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("name: x\ndt: -1\nbounds: {min: [0, 0, 0], max: [1, 1, 1]}\nagents: [{start: [0, 0, 0], goal: [1, 1, 1]}]\n")
+    res = subprocess.run([sys.executable, "-m", "apf_marl.cli", "eval", "--controllers", "t_apf", "--scenario", str(bad),
+                          "--out", str(tmp_path / "o")], capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2 and "dt: Input should be greater than 0" in res.stderr and "Traceback" not in res.stderr
+
+
+def test_cli_scenarios_lists_the_bundled_ones(capsys):
+    assert main(["scenarios"]) == 0
+    out = capsys.readouterr().out
+    assert "monte_carlo_5km" in out and "u_trap" in out and "crossing_3uav" in out
+
+
+def test_cli_eval_writes_tables_and_plots(tmp_path, scenario_file, capsys):
+    assert main(["eval", "--controllers", "t_apf,negotiated_apf", "--scenario", scenario_file, "--episodes", "2",
+                 "--out", str(tmp_path), "--trajectories", "1"]) == 0
+    out = capsys.readouterr().out
+    assert "success %" in out and "negotiated_apf" in out
+    for f in ("episodes.csv", "summary.csv", "summary.md", "success_rate.png", "path_length.png",
+              "trajectories_top.png", "trajectories_3d.png"):
+        assert (tmp_path / f).stat().st_size > 0, f
+
+
+def test_cli_render_writes_a_gif(tmp_path):
+    out = tmp_path / "replay.gif"
+    assert main(["render", "--scenario", "u_trap", "--controller", "negotiated_apf", "--out", str(out),
+                 "--max-steps", "60", "--every", "30"]) == 0
+    assert out.stat().st_size > 1000

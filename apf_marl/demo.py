@@ -1,41 +1,43 @@
-"""``make demo``: the four APF baselines on seed 000's scenarios, as a results table.
+"""``make demo``: the four APF baselines on a 20-field Monte Carlo and on seed 000's scenarios.
 
-Each controller flies each scenario once (seed 0, 100 ms latency, at most 3000 steps = 300 s);
-rows print as they finish.  The full Monte Carlo evaluation comes with ``apf-marl eval``.
+Runs ``apf_marl.evaluation`` on two worker processes: 20 ``monte_carlo_5km`` fields (seed 0)
+per controller, then one episode of each seed 000 scenario (§3.1–3.5) per controller, and
+prints both tables.  Results land in ``results/demo/``.  A/B-APF are our re-implementations.
 """
 
 from __future__ import annotations
 
 import time
+from pathlib import Path
 
-import apf_marl
-from apf_marl import controllers
-from apf_marl.rollout import run_episode
+from apf_marl import evaluation
+from apf_marl.cli import _markdown, _table
 
+CONTROLLERS = ["t_apf", "negotiated_apf", "a_apf", "b_apf"]
 SCENARIOS = ["crossing_3uav", "target_near_obstacle", "collinear", "local_min_single",
              "local_min_multi", "u_trap", "complex_u_clutter"]
-LABELS = {"a_apf": "a_apf*", "b_apf": "b_apf*"}
 
 
-def main(max_steps: int = 3000) -> None:
-    print(f"{'scenario':<22}{'controller':<16}{'result':<12}{'time [s]':>9}{'min clear [m]':>15}{'min sep [m]':>13}{'wall [s]':>10}")
+def main(episodes: int = 20, workers: int = 2, out: str = "results/demo") -> None:
+    t0 = time.perf_counter()
+    root = Path(out)
+    print(f"monte_carlo_5km: {episodes} fields x {len(CONTROLLERS)} controllers on {workers} workers ...", flush=True)
+    rows = evaluation.evaluate(CONTROLLERS, "monte_carlo_5km", episodes, seed=0, workers=workers, out=root / "monte_carlo_5km")
+    summary = evaluation.summarize(rows)
+    (root / "monte_carlo_5km" / "summary.md").write_text(_markdown(summary, "monte_carlo_5km", episodes, 0))
+    print(_table(summary))
+    print()
+    print(f"seed 000 scenarios (one episode each, 100 ms latency):")
+    print(f"{'scenario':<22}" + "".join(f"{c + ('*' if c in ('a_apf', 'b_apf') else ''):>16}" for c in CONTROLLERS))
     for scen in SCENARIOS:
-        for name in ("t_apf", "negotiated_apf", "a_apf", "b_apf"):
-            env = apf_marl.parallel_env(scen)
-            t0 = time.perf_counter()
-            ep = run_episode(env, controllers.make(name, env), seed=0, max_steps=max_steps)
-            wall = time.perf_counter() - t0
-            if ep.success:
-                result = "success"
-            elif ep.collisions:
-                result = "collision"
-            else:
-                result = "stuck"
-            t = max(ep.end_step.values(), default=max_steps) * ep.dt if ep.success else max_steps * ep.dt
-            clear = f"{ep.min_clearance:.1f}" if ep.min_clearance < 1e9 else "-"
-            sep = f"{ep.min_separation:.1f}" if ep.min_separation < 1e9 else "-"
-            print(f"{scen:<22}{LABELS.get(name, name):<16}{result:<12}{t:>9.1f}{clear:>15}{sep:>13}{wall:>10.1f}", flush=True)
+        res = evaluation.evaluate(CONTROLLERS, scen, 1, seed=0, workers=workers, out=root / scen)
+        cells = []
+        for r in res:
+            outcome = "success" if r["success"] else ("collision" if r["collisions"] else "stuck")
+            cells.append(f"{outcome} {r['steps'] * 0.1:.0f}s")
+        print(f"{scen:<22}" + "".join(f"{c:>16}" for c in cells), flush=True)
     print("* our re-implementations (seed 000 does not describe A-APF and B-APF; see docs/controllers)")
+    print(f"demo wall time {time.perf_counter() - t0:.0f} s; episodes.csv and summaries in {root}/")
 
 
 if __name__ == "__main__":

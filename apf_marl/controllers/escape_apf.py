@@ -19,23 +19,17 @@ import numpy as np
 
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
-from apf_marl.controllers.negotiated_apf import _bounding_radius
+from apf_marl.controllers.params import ApfParams
 from apf_marl.controllers.perception import Perception
+from apf_marl.controllers.t_apf import khatib_field
 
 __all__ = ["AApf", "BApf", "EscapeParams"]
 
 
 @dataclass(frozen=True)
-class EscapeParams:
+class EscapeParams(ApfParams):
     """Seed 000 §3 values plus the trap-escape settings (ours; configs/apf_seed000.yaml)."""
 
-    k_att: float
-    k_rep: float
-    influence_obstacle: float
-    influence_uav: float
-    safe_distance: float
-    force_saturation: float
-    length_scale: float
     stall_force: float
     stall_window: float
     stall_distance: float
@@ -104,17 +98,6 @@ class TrapEscapeApf(Controller):
         return out
 
     # -- shared helpers -------------------------------------------------------------------------
-    def _khatib(self, p: Perception) -> np.ndarray:
-        c = self.params
-        clearance, closest = p.obstacles.closest()
-        away, _ = forces.unit(-closest)
-        f = forces.khatib_repulsion(away, clearance, c.k_rep, c.influence_obstacle, c.length_scale).sum(axis=1)
-        if p.nb_position.shape[1]:
-            away_nb, dist_nb = forces.unit(-p.nb_position)
-            dist_nb = np.where(p.nb_valid, dist_nb, np.inf)
-            f = f + forces.khatib_repulsion(away_nb, dist_nb, c.k_rep, c.influence_uav, c.length_scale).sum(axis=1)
-        return f
-
     def _reachable(self, p: Perception, i: int, rel_points: np.ndarray) -> np.ndarray:
         """Whether the straight segment from agent ``i`` to each relative point keeps 2 L_safe clearance."""
         frac = np.linspace(0.05, 1.0, 20)
@@ -143,7 +126,7 @@ class AApf(TrapEscapeApf):
 
     def base_forces(self, p: Perception, target: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         c = self.params
-        return forces.attraction(target, c.k_att, c.length_scale), self._khatib(p)
+        return forces.attraction(target, c.k_att, c.length_scale), khatib_field(p, c)
 
     def plan(self, p: Perception, i: int, f_rep: np.ndarray, mem: dict) -> list[np.ndarray]:
         c = self.params
@@ -212,7 +195,7 @@ class BApf(TrapEscapeApf):
         centre[2] = 0.0
         laps = mem.get("laps", 0)
         mem["laps"] = laps + 1
-        radius = (_bounding_radius(g)[i, k] + c.escape_distance) * (1.5**laps)
+        radius = (g.bounding_radius()[i, k] + c.escape_distance) * (1.5**laps)
         to_goal = p.goal[i] - centre
         to_goal[2] = 0.0
         e1 = to_goal / max(np.linalg.norm(to_goal), 1e-9)

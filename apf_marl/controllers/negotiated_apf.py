@@ -40,7 +40,7 @@ from apf_marl._fast import clip
 
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
-from apf_marl.controllers.params import ControllerError
+from apf_marl.controllers.params import ApfParams, ControllerError
 from apf_marl.controllers.perception import Perception
 from apf_marl.world.obstacles import U_SHAPE
 
@@ -48,16 +48,9 @@ __all__ = ["NegotiatedApf", "NegotiatedApfParams", "u_cavity_mask"]
 
 
 @dataclass(frozen=True)
-class NegotiatedApfParams:
+class NegotiatedApfParams(ApfParams):
     """Seed 000 §3 values and our documented choices (configs/apf_seed000.yaml)."""
 
-    k_att: float
-    k_rep: float
-    influence_obstacle: float
-    influence_uav: float
-    safe_distance: float
-    force_saturation: float
-    length_scale: float
     tau: float
     d1_obstacle: float
     d1_uav: float
@@ -224,7 +217,7 @@ class NegotiatedApf(Controller):
         """§2.3.4 sector scan: radius = the largest distance to the sensed obstacles' far sides."""
         c = self.params
         g = p.obstacles
-        far = np.where(g.valid, np.sqrt((g.center * g.center).sum(axis=-1)) + _bounding_radius(g), 0.0)
+        far = np.where(g.valid, np.sqrt((g.center * g.center).sum(axis=-1)) + g.bounding_radius(), 0.0)
         radius = np.maximum(far.max(axis=1), c.influence_obstacle * 0.25)
 
         def clearance_of(points: np.ndarray) -> np.ndarray:
@@ -241,12 +234,3 @@ class NegotiatedApf(Controller):
             p.heading, radius, clearance_of, c.influence_obstacle, c.virtual_target_step_deg
         )
         return targets, found
-
-
-def _bounding_radius(g) -> np.ndarray:
-    """Half the diagonal of each slot's bounding box, ``(N, M)``."""
-    u_half = np.stack([g.box_half[..., 1, 0] + g.box_half[..., 0, 0], g.box_half[..., 0, 1], g.box_half[..., 0, 2]], axis=-1)
-    box_half = np.where((g.kind == U_SHAPE)[..., None], u_half, g.box_half[..., 0, :])
-    cyl_half = np.stack([g.cyl_radius, g.cyl_radius, g.half_height], axis=-1)
-    half = np.where(g.is_cyl[..., None], cyl_half, box_half)
-    return np.sqrt((half * half).sum(axis=-1))

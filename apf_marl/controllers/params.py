@@ -9,11 +9,24 @@ from typing import Any
 
 import yaml
 
-__all__ = ["ControllerError", "load_params"]
+__all__ = ["ApfParams", "ControllerError", "load_params"]
 
 
 class ControllerError(ValueError):
     """Unknown controller, unknown or out-of-range parameter."""
+
+
+@dataclasses.dataclass(frozen=True)
+class ApfParams:
+    """The ``common`` section of configs/apf_seed000.yaml (seed 000 §3), shared by every APF."""
+
+    k_att: float
+    k_rep: float
+    influence_obstacle: float
+    influence_uav: float
+    safe_distance: float
+    force_saturation: float
+    length_scale: float
 
 
 def _config(name: str = "apf_seed000") -> dict[str, Any]:

@@ -63,6 +63,15 @@ class SlotGeometry:
         )
         self.box_half = local_h
 
+    def bounding_radius(self) -> np.ndarray:
+        """Half the diagonal of each slot's bounding box, ``(N, M)``."""
+        u_half = np.stack([self.box_half[..., 1, 0] + self.box_half[..., 0, 0], self.box_half[..., 0, 1],
+                           self.box_half[..., 0, 2]], axis=-1)
+        box_half = np.where((self.kind == U_SHAPE)[..., None], u_half, self.box_half[..., 0, :])
+        cyl_half = np.stack([self.cyl_radius, self.cyl_radius, self.half_height], axis=-1)
+        half = np.where(self.is_cyl[..., None], cyl_half, box_half)
+        return np.sqrt((half * half).sum(axis=-1))
+
     def distance(self, points: np.ndarray) -> np.ndarray:
         """Signed distance from points ``(N, S, 3)`` (relative to each agent) to its slots: ``(N, S, M)``."""
         if not self.any:

@@ -15,22 +15,29 @@ import numpy as np
 
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
+from apf_marl.controllers.params import ApfParams
 from apf_marl.controllers.perception import Perception
 
-__all__ = ["TraditionalApf", "TApfParams"]
+__all__ = ["TraditionalApf", "TApfParams", "khatib_field"]
 
 
 @dataclass(frozen=True)
-class TApfParams:
+class TApfParams(ApfParams):
     """Seed 000 §3 values (configs/apf_seed000.yaml)."""
 
-    k_att: float
-    k_rep: float
-    influence_obstacle: float
-    influence_uav: float
-    safe_distance: float
-    force_saturation: float
-    length_scale: float
+
+
+def khatib_field(p: Perception, c: ApfParams) -> np.ndarray:
+    """Σ Khatib repulsion (seed 002 eqs 6–10) of every sensed obstacle within ρ0 and every
+    received neighbour within ρ1, in units of ``length_scale``."""
+    clearance, closest = p.obstacles.closest()
+    away, _ = forces.unit(-closest)
+    f = forces.khatib_repulsion(away, clearance, c.k_rep, c.influence_obstacle, c.length_scale).sum(axis=1)
+    if p.nb_position.shape[1]:
+        away_nb, dist_nb = forces.unit(-p.nb_position)
+        dist_nb = np.where(p.nb_valid, dist_nb, np.inf)
+        f = f + forces.khatib_repulsion(away_nb, dist_nb, c.k_rep, c.influence_uav, c.length_scale).sum(axis=1)
+    return f
 
 
 class TraditionalApf(Controller):
@@ -40,18 +47,9 @@ class TraditionalApf(Controller):
     Params = TApfParams
 
     def forces(self, p: Perception) -> np.ndarray:
-        """The resultant force (seed 002 eq. 10) for every agent, normalised by ρ0."""
+        """The resultant force (seed 002 eq. 10) for every agent."""
         c = self.params
-        scale = c.length_scale
-        f = forces.attraction(p.goal, c.k_att, scale)
-        clearance, closest = p.obstacles.closest()
-        away, _ = forces.unit(-closest)
-        f = f + forces.khatib_repulsion(away, clearance, c.k_rep, c.influence_obstacle, scale).sum(axis=1)
-        if p.nb_position.shape[1]:
-            away_nb, dist_nb = forces.unit(-p.nb_position)
-            dist_nb = np.where(p.nb_valid, dist_nb, np.inf)
-            f = f + forces.khatib_repulsion(away_nb, dist_nb, c.k_rep, c.influence_uav, scale).sum(axis=1)
-        return f
+        return forces.attraction(p.goal, c.k_att, c.length_scale) + khatib_field(p, c)
 
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
         p = Perception.from_batch(observations, self.layout, compensate=False)

@@ -59,7 +59,7 @@ def _parser() -> argparse.ArgumentParser:
     ev.add_argument("--out", required=True, help="output folder (episodes.csv, summary.*, plots)")
     ev.add_argument("--resume", action="store_true", help="complete an interrupted run in --out")
     ev.add_argument("--max-steps", type=_positive_int, default=None, help="override the scenario's max_steps")
-    ev.add_argument("--executor", default="local", choices=["local"], help="where episodes run")
+    ev.add_argument("--executor", default="local", choices=["local", "ray"], help="where episodes run (ray: the ray extra)")
     ev.add_argument("--no-plots", action="store_true")
     ev.add_argument("--trajectories", type=_non_negative_int, default=3, help="episodes to plot")
     sub.add_parser("scenarios", help="list the bundled scenarios")
@@ -143,8 +143,14 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             bar.refresh()
 
     t0 = time.perf_counter()
-    rows = evaluation.evaluate(names, source, args.episodes, seed=args.seed, workers=args.workers, out=out,
-                               resume=args.resume, max_steps=args.max_steps, progress=progress)
+    try:
+        rows = evaluation.evaluate(names, source, args.episodes, seed=args.seed, workers=args.workers, out=out,
+                                   resume=args.resume, max_steps=args.max_steps, progress=progress,
+                                   executor=args.executor)
+    except ValueError as e:
+        if bar is not None:
+            bar.close()
+        parser.error(str(e))
     if bar is not None:
         bar.close()
     summary = evaluation.summarize(rows)

@@ -100,7 +100,8 @@ def evaluate(
     """Run every controller on ``episodes`` fields of ``scenario``; return the rows (sorted).
 
     ``out``: a folder for ``episodes.csv`` (streamed, resumable).  ``progress(done, total)`` is
-    called after each finished episode.  ``executor``: ``"local"`` (processes on this machine).
+    called after each finished episode.  ``executor``: ``"local"`` (processes on this machine)
+    or ``"ray"`` (Ray tasks; the ``ray`` extra).
     """
     from apf_marl import controllers as registry
 
@@ -110,8 +111,8 @@ def evaluate(
         raise ValueError(f"unknown controller(s) {unknown}; allowed: {', '.join(registry.names())}")
     if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes <= 0:
         raise ValueError(f"episodes must be a positive integer, got {episodes!r}")
-    if executor != "local":
-        raise ValueError(f"executor {executor!r} is not available; allowed: 'local'")
+    if executor not in EXECUTORS:
+        raise ValueError(f"unknown executor {executor!r}; allowed: {', '.join(EXECUTORS)}")
     jobs = [Job(c, scenario, k, seed, max_steps) for c in names for k in range(episodes)]
     path = Path(out) / "episodes.csv" if out is not None else None
     done: dict[tuple[str, int], dict[str, Any]] = {}
@@ -148,16 +149,7 @@ def evaluate(
     try:
         if progress is not None:
             progress(len(results), total)
-        if workers <= 1:
-            for job in todo:
-                finish(run_job(job))
-        else:
-            with ProcessPoolExecutor(max_workers=workers) as pool:
-                pending: set[Future] = {pool.submit(run_job, j) for j in todo}
-                while pending:
-                    finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-                    for fut in finished:
-                        finish(fut.result())
+        EXECUTORS[executor](todo, workers, finish)
     finally:
         if writer_file is not None:
             writer_file.close()
@@ -174,6 +166,51 @@ def evaluate(
         tmp.replace(path)
     return rows
 
+
+def run_local(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], None]) -> None:
+    """Run jobs in this process (workers = 1) or in a pool of worker processes."""
+    if workers <= 1:
+        for job in jobs:
+            finish(run_job(job))
+        return
+    with ProcessPoolExecutor(max_workers=workers) as pool:
+        pending: set[Future] = {pool.submit(run_job, j) for j in jobs}
+        while pending:
+            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+            for fut in finished:
+                finish(fut.result())
+
+
+def run_ray(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], None]) -> None:
+    """Run jobs as Ray tasks (the ``ray`` extra): a local Ray instance with ``workers`` CPUs,
+    or the cluster named by ``RAY_ADDRESS``.  Results are the same as the local executor's."""
+    try:
+        import ray
+    except ImportError:
+        raise ValueError("executor 'ray' needs Ray: pip install 'apf-marl[ray]'") from None
+    started = not ray.is_initialized()
+    if started:
+        address = os.environ.get("RAY_ADDRESS")
+        kwargs: dict[str, Any] = {"include_dashboard": False, "log_to_driver": False}
+        if address:
+            ray.init(address=address, **kwargs)
+        else:
+            ray.init(num_cpus=max(1, workers), **kwargs)
+    try:
+        task = ray.remote(run_job)
+        pending = [task.remote(j) for j in jobs]
+        while pending:
+            done, pending = ray.wait(pending, num_returns=1)
+            finish(ray.get(done[0]))
+    finally:
+        if started:
+            ray.shutdown()
+
+
+EXECUTORS: dict[str, Callable[[list[Job], int, Callable[[dict[str, Any]], None]], None]] = {
+    "local": run_local,
+    "ray": run_ray,
+}
 
 _INT = {"episode", "seed", "collisions", "collisions_obstacle", "collisions_uav", "out_of_bounds",
         "steps", "heading_changes", "maneuvering_agents"}

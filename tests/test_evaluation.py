@@ -125,3 +125,25 @@ def test_cli_render_writes_a_gif(tmp_path):
     assert main(["render", "--scenario", "u_trap", "--controller", "negotiated_apf", "--out", str(out),
                  "--max-steps", "60", "--every", "30"]) == 0
     assert out.stat().st_size > 1000
+
+
+def test_executors_share_one_interface_and_give_the_same_rows(tmp_path, scenario_file, monkeypatch):
+    """Every executor gets (jobs, workers, finish); a custom one plugged in gives the local rows."""
+    calls = []
+
+    def recording(jobs, workers, finish):
+        calls.append(len(jobs))
+        for job in reversed(jobs):  # a different completion order must not matter
+            finish(evaluation.run_job(job))
+
+    monkeypatch.setitem(evaluation.EXECUTORS, "recording", recording)
+    a = evaluation.evaluate(["t_apf"], scenario_file, 3, seed=5, out=tmp_path / "a")
+    b = evaluation.evaluate(["t_apf"], scenario_file, 3, seed=5, out=tmp_path / "b", executor="recording")
+    assert calls == [3]
+    def strip(rows):  # NaN-aware: NaN (no time to goal) compares equal to NaN here
+        return [{k: (None if isinstance(v, float) and v != v else v) for k, v in r.items()
+                 if k not in evaluation.TIMING_COLUMNS} for r in rows]
+
+    assert strip(a) == strip(b)
+    with pytest.raises(ValueError, match="unknown executor 'dask'; allowed: local, ray"):
+        evaluation.evaluate(["t_apf"], scenario_file, 1, executor="dask")

@@ -71,7 +71,8 @@ def _read_rows(path: Path) -> list[dict[str, str]]:
     if not path.exists():
         return []
     with path.open(newline="") as f:
-        return [r for r in csv.DictReader(f) if r.get("controller")]
+        # a row cut short by a kill mid-write has empty trailing cells: drop it, it will rerun
+        return [r for r in csv.DictReader(f) if all(r.get(k) not in (None, "") for k in COLUMNS)]
 
 
 def _fmt(value: Any) -> str:
@@ -119,9 +120,11 @@ def evaluate(
     if path is not None:
         path.parent.mkdir(parents=True, exist_ok=True)
         if resume:
-            for r in _read_rows(path):
+            kept = _read_rows(path)
+            for r in kept:
                 if int(r["seed"]) == seed and r["controller"] in names:
                     done[(r["controller"], int(r["episode"]))] = r
+            _write_rows(path, kept)  # drop a row cut short by a kill before appending after it
         elif path.exists():
             path.unlink()
     todo = [j for j in jobs if (j.controller, j.episode) not in done]
@@ -157,14 +160,19 @@ def evaluate(
     rows = sorted(results.values(), key=lambda r: (order[r["controller"]], int(r["episode"])))
     rows = [_typed(r) for r in rows]
     if path is not None:
-        tmp = path.with_suffix(".csv.tmp")
-        with tmp.open("w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=COLUMNS)
-            w.writeheader()
-            for r in rows:
-                w.writerow({k: _fmt(r[k]) for k in COLUMNS})
-        tmp.replace(path)
+        _write_rows(path, rows)
     return rows
+
+
+def _write_rows(path: Path, rows: list[dict[str, Any]]) -> None:
+    """Atomically replace ``path`` with a header and ``rows``."""
+    tmp = path.with_suffix(".csv.tmp")
+    with tmp.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=COLUMNS)
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: _fmt(r[k]) for k in COLUMNS})
+    tmp.replace(path)
 
 
 def run_local(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], None]) -> None:

@@ -147,3 +147,16 @@ def test_executors_share_one_interface_and_give_the_same_rows(tmp_path, scenario
     assert strip(a) == strip(b)
     with pytest.raises(ValueError, match="unknown executor 'dask'; allowed: local, ray"):
         evaluation.evaluate(["t_apf"], scenario_file, 1, executor="dask")
+
+
+def test_resume_ignores_a_row_cut_short_by_a_kill(tmp_path, scenario_file):
+    ref = evaluation.evaluate(["t_apf"], scenario_file, 3, seed=2, out=tmp_path / "ref")
+    out = tmp_path / "cut"
+    evaluation.evaluate(["t_apf"], scenario_file, 2, seed=2, out=out)
+    path = out / "episodes.csv"
+    lines = path.read_text().splitlines()
+    path.write_text("\n".join(lines + [lines[-1][: len(lines[-1]) // 2]]))  # a half-written row, no newline
+    rows = evaluation.evaluate(["t_apf"], scenario_file, 3, seed=2, out=out, resume=True)
+    assert [r["episode"] for r in rows] == [0, 1, 2]
+    assert rows_without_timing(path) == rows_without_timing(tmp_path / "ref" / "episodes.csv")
+    assert len(ref) == 3

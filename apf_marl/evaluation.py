@@ -114,7 +114,8 @@ def evaluate(
         raise ValueError(f"episodes must be a positive integer, got {episodes!r}")
     if executor not in EXECUTORS:
         raise ValueError(f"unknown executor {executor!r}; allowed: {', '.join(EXECUTORS)}")
-    jobs = [Job(c, scenario, k, seed, max_steps) for c in names for k in range(episodes)]
+    # episode-major, so that a partial run holds comparable episodes of every controller
+    jobs = [Job(c, scenario, k, seed, max_steps) for k in range(episodes) for c in names]
     path = Path(out) / "episodes.csv" if out is not None else None
     done: dict[tuple[str, int], dict[str, Any]] = {}
     if path is not None:

@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test bench clean install
+.PHONY: demo test bench baselines clean install
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -19,6 +19,11 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# The 300-field Monte Carlo of seed 000 §3.5 (about an hour on 2 cores; resumable).
+baselines: $(STAMP)
+	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,a_apf,b_apf --scenario monte_carlo_5km \
+		--episodes 300 --seed 0 --workers 2 --out baselines/monte_carlo_5km --resume
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/step_throughput.py

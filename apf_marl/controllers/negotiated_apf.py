@@ -128,7 +128,6 @@ class NegotiatedApf(Controller):
         n = observations.shape[0]
         token, vt_abs, vt_active = self._agent_memory(agents)
         scale = c.length_scale
-        u_goal, _ = forces.unit(p.goal)
         speed_now = np.maximum(p.speed, 1e-6)
 
         # Step 1: conflict detection.  Obstacles: the predicted path, sampled over τ but not past the goal.

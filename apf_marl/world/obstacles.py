@@ -13,10 +13,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from apf_marl.world.geometry import (
+    box_closest_rel,
     box_distance_rel,
-    box_signed_distance,
+    cylinder_closest_rel,
     cylinder_distance_rel,
-    cylinder_signed_distance,
     rotate_z,
 )
 
@@ -178,33 +178,25 @@ class ObstacleField:
 
         With ``with_closest`` also the closest surface point of each obstacle, ``(N, n, 3)``.
         """
-        n_pts = points.shape[0]
         if not with_closest:
             return self._distance_only(points), None
+        n_pts = points.shape[0]
         dist = np.empty((n_pts, self.n))
-        closest = np.empty((n_pts, self.n, 3)) if with_closest else None
+        closest = np.empty((n_pts, self.n, 3))
         if self._cyl_owner.size:
             c = self.center[self._cyl_owner]
-            d, q = cylinder_signed_distance(
-                points,
-                c[:, :2],
-                self._cyl_radius,
-                c[:, 2] - self._cyl_half_h,
-                c[:, 2] + self._cyl_half_h,
-                with_closest,
-            )
+            d, q = cylinder_closest_rel(points[:, None, :] - c[None], self._cyl_radius, self._cyl_half_h)
             dist[:, self._cyl_owner] = d
-            if with_closest:
-                closest[:, self._cyl_owner] = q
+            closest[:, self._cyl_owner] = q + c[None]
         if self._box_owner.size:
             centers = self.center[self._box_owner] + self._box_offset
-            d, q = box_signed_distance(points, centers, self._box_half, self._box_yaw, with_closest)
+            d, q = box_closest_rel(points[:, None, :] - centers[None], self._box_half, self._box_cos, self._box_sin)
+            q = q + centers[None]
             grouped = np.where(self._box_pad[None], np.inf, d[:, self._box_gather])
             best = grouped.argmin(axis=-1)  # (N, n_box_obstacles)
             prim = self._box_gather[np.arange(self._box_obs.size)[None, :], best]
             dist[:, self._box_obs] = np.take_along_axis(d, prim, axis=1)
-            if with_closest:
-                closest[:, self._box_obs] = np.take_along_axis(q, prim[..., None], axis=1)
+            closest[:, self._box_obs] = np.take_along_axis(q, prim[..., None], axis=1)
         return dist, closest
 
     def _distance_only(self, points: np.ndarray) -> np.ndarray:

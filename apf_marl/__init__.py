@@ -9,11 +9,17 @@ from __future__ import annotations
 
 from typing import Any
 
+import gymnasium
+
 from apf_marl import scenarios
 from apf_marl.environment import UavSwarmEnv, decode
 
 __version__ = "0.1.0"
 __all__ = ["UavSwarmEnv", "decode", "env", "parallel_env", "scenarios", "__version__"]
+
+# The single-UAV Gymnasium env: gymnasium.make("apf_marl/SingleUav-v0", scenario="u_trap")
+if "apf_marl/SingleUav-v0" not in gymnasium.registry:
+    gymnasium.register(id="apf_marl/SingleUav-v0", entry_point="apf_marl.environment.single:SingleUavEnv")
 
 
 def parallel_env(scenario: Any = "crossing_3uav", render_mode: str | None = None, **overrides: Any) -> UavSwarmEnv:

@@ -2,5 +2,6 @@
 
 from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.environment.parallel import UavSwarmEnv
+from apf_marl.environment.single import SingleUavEnv
 
-__all__ = ["ObservationLayout", "UavSwarmEnv", "decode"]
+__all__ = ["ObservationLayout", "SingleUavEnv", "UavSwarmEnv", "decode"]

@@ -22,6 +22,8 @@ negotiated_apf:
   path_samples: 21           # ours: samples of the predicted path over tau
   criticality_scale: 1000.0  # ours: E_i is sent as tanh(E_i / scale)
   virtual_target_release: 30.0  # ours: a virtual target counts as reached within this, m
+  stall_window: 10.0         # ours: a UAV that moved less than stall_distance over this (s) ...
+  stall_distance: 10.0       # ours: ... is in a potential well: a new virtual-target scan, m
 a_apf: &escape                # our re-implementation (APF_NOTES.md); no readable original
   stall_force: 0.02          # ours: |F_total| below this is a local minimum (normalised units)
   stall_window: 10.0         # ours: N steps of the motion test, as seconds

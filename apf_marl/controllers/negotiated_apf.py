@@ -14,7 +14,7 @@ Step 2–3 a LOW warning with other UAVs starts criticality negotiation (§2.3.5
 Step 4  a HIGH warning, or a conflict with an obstacle, is resolved at once.
 Step 5  total force: attraction, the goal-distance-weighted repulsion with λ1 and the adaptive
         gains (§2.3.2), the regulating force (§2.3.3) and, for U-shaped traps, attraction to a
-        virtual target point (§2.3.4).
+        virtual target point (§2.3.4); a UAV that stalls (ours) scans for a new virtual target.
 Step 6  force → bounded [v, ω, μ] (shared ``forces.force_to_action``).
 Step 7  repeat every step (the env loop).
 
@@ -62,6 +62,8 @@ class NegotiatedApfParams(ApfParams):
     path_samples: float
     criticality_scale: float
     virtual_target_release: float
+    stall_window: float
+    stall_distance: float
 
     def check(self, section: str) -> None:
         if self.goal_exponent < 1.0:
@@ -111,11 +113,27 @@ class NegotiatedApf(Controller):
             )
 
     # -- memory ---------------------------------------------------------------------------------
+    def _stalled(self, agents: list[str], position: np.ndarray) -> np.ndarray:
+        """Per agent: moved less than ``stall_distance`` over the last ``stall_window`` (ours:
+        a force equilibrium the regulating force did not break, or a virtual target out of
+        reach, is a potential well too, and triggers a new sector scan)."""
+        window = max(1, int(round(self.params.stall_window / self.dt)))
+        out = np.zeros(len(agents), dtype=bool)
+        for i, a in enumerate(agents):
+            mem = self.memory[a]
+            if mem.get("anchor") is None:
+                mem["anchor"], mem["age"] = position[i].copy(), 0
+            mem["age"] += 1
+            if mem["age"] >= window:
+                out[i] = np.linalg.norm(position[i] - mem["anchor"]) < self.params.stall_distance
+                mem["anchor"], mem["age"] = position[i].copy(), 0
+        return out
+
     def _agent_memory(self, agents: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         """Priority tokens, virtual targets (absolute) and whether one is active, per agent."""
         for a in agents:
             if a not in self.memory:
-                self.memory[a] = {"token": float(self.rng.uniform(-1.0, 1.0)), "target": None}
+                self.memory[a] = {"token": float(self.rng.uniform(-1.0, 1.0)), "target": None, "anchor": None}
         token = np.array([self.memory[a]["token"] for a in agents])
         active = np.array([self.memory[a]["target"] is not None for a in agents])
         target = np.array([self.memory[a]["target"] if self.memory[a]["target"] is not None else np.zeros(3) for a in agents])
@@ -166,9 +184,10 @@ class NegotiatedApf(Controller):
         vt_rel = vt_abs - p.position
         reached_vt = vt_active & (np.sqrt((vt_rel * vt_rel).sum(axis=1)) <= c.virtual_target_release)
         vt_active = vt_active & ~reached_vt
-        trap = ~vt_active & u_cavity_mask(path, p).any(axis=1)
+        trap = (~vt_active & u_cavity_mask(path, p).any(axis=1)) | self._stalled(agents, p.position)
         if trap.any():
             new_vt, _ = self._scan_virtual_target(p, trap)
+            vt_active = vt_active & ~trap
             vt_rel = np.where(trap[:, None], new_vt, vt_rel)
             vt_active = vt_active | trap
         for i, a in enumerate(agents):

@@ -235,15 +235,18 @@ class NegotiatedApf(Controller):
         """§2.3.4 sector scan: radius = the largest distance to the sensed obstacles' far sides."""
         c = self.params
         g = p.obstacles
-        far = np.where(g.valid, np.sqrt((g.center * g.center).sum(axis=-1)) + g.bounding_radius(), 0.0)
-        radius = np.maximum(far.max(axis=1), c.influence_obstacle * 0.25)
+        if g.any:
+            far = np.where(g.valid, np.sqrt((g.center * g.center).sum(axis=-1)) + g.bounding_radius(), 0.0)
+            radius = np.maximum(far.max(axis=1), c.influence_obstacle * 0.25)
+        else:  # nothing sensed (a stall among UAVs): a target a quarter of ρ0 ahead
+            radius = np.full(p.position.shape[0], c.influence_obstacle * 0.25)
 
         def clearance_of(points: np.ndarray) -> np.ndarray:
             # a candidate counts only if the straight segment to it stays clear of every obstacle
             frac = np.linspace(0.1, 1.0, 10)
             seg = points[:, :, None, :] * frac[None, None, :, None]  # (N, S, F, 3)
             n_, s_, f_, _ = seg.shape
-            d_seg = g.distance(seg.reshape(n_, s_ * f_, 3)).min(axis=-1).reshape(n_, s_, f_)
+            d_seg = np.min(g.distance(seg.reshape(n_, s_ * f_, 3)), axis=-1, initial=np.inf).reshape(n_, s_, f_)
             end_clear = d_seg[..., -1]
             blocked = d_seg.min(axis=-1) < 2.0 * c.safe_distance
             return np.where(blocked, -np.inf, end_clear)

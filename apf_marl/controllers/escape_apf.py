@@ -74,7 +74,8 @@ class TrapEscapeApf(Controller):
             hist.append(p.position[i].copy())
             del hist[:-window]
             wps = mem["waypoints"]
-            if wps and self._segment_clear(p, i, p.goal[i]):
+            blocked = not self._segment_clear(p, i, p.goal[i])
+            if wps and not blocked and not mem.get("stall_plan"):
                 wps.clear()  # the way to the goal is open: leave the escape
             reached = False
             while wps and np.linalg.norm(wps[0] - p.position[i]) <= c.waypoint_reach:
@@ -84,8 +85,14 @@ class TrapEscapeApf(Controller):
             stuck = mag[i] < c.stall_force or moved < c.stall_distance
             if stuck and wps:
                 wps.pop(0)  # stalled short of this waypoint: it is out of reach, skip it
-            if (stuck or reached) and not wps and not self._segment_clear(p, i, p.goal[i]):
+            if stuck and not wps:
+                # a local minimum: plan an escape even if the straight way looks open (the
+                # balance of attraction and repulsion, not a wall, may be what holds the UAV)
                 wps.extend(self.plan(p, i, f_rep[i], mem))
+                mem["stall_plan"] = not blocked
+            elif reached and not wps and blocked:
+                wps.extend(self.plan(p, i, f_rep[i], mem))  # keep walking round the obstacle
+                mem["stall_plan"] = False
             if stuck:
                 mem["history"] = hist[-1:]
             if wps:
@@ -189,6 +196,8 @@ class BApf(TrapEscapeApf):
     def plan(self, p: Perception, i: int, f_rep: np.ndarray, mem: dict) -> list[np.ndarray]:
         c = self.params
         g = p.obstacles
+        if not g.any:
+            return []  # nothing sensed to walk round
         clearance, _ = g.closest()
         k = int(np.argmin(clearance[i]))
         centre = g.center[i, k].copy()

@@ -73,10 +73,10 @@ def test_crossing_negotiated_reaches_goals_with_fewer_maneuvers_than_t_apf():
 
 
 @pytest.mark.parametrize("scen, steps", [
-    ("target_near_obstacle", 1500),  # stops ~390 m short: repulsion outweighs the attraction
-    ("local_min_single", 3000),      # gets round the obstacle, settles ~320 m beyond the goal
-    ("local_min_multi", 1500),       # stops in front of the gap
-    ("u_trap", 1500),                # stops in front of the U's mouth
+    ("target_near_obstacle", 1500),  # stops ~185 m short: repulsion outweighs the attraction
+    ("local_min_single", 3000),      # gets round the obstacle, settles ~150 m beyond the goal
+    ("local_min_multi", 1500),       # stops ~170 m in front of the gap
+    ("u_trap", 1500),                # flies into the U and is held inside its pocket
 ])
 def test_t_apf_stalls_where_seed_000_says_it_fails(scen, steps):
     ep = fly("t_apf", scen, max_steps=steps)

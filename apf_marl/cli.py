@@ -2,6 +2,8 @@
 
     apf-marl eval --controllers t_apf,negotiated_apf,a_apf,b_apf --scenario monte_carlo_5km \\
                   --episodes 300 --seed 0 --workers 2 --out results/ [--resume]
+    apf-marl train --scenario monte_carlo_5km --residual negotiated_apf --timesteps 200000 --out runs/res
+    apf-marl eval --controllers negotiated_apf,residual:runs/res/model.zip --scenario monte_carlo_5km ...
     apf-marl scenarios
     apf-marl render --scenario u_trap --controller negotiated_apf --out u_trap.gif
 
@@ -62,6 +64,19 @@ def _parser() -> argparse.ArgumentParser:
     ev.add_argument("--executor", default="local", choices=["local", "ray"], help="where episodes run (ray: the ray extra)")
     ev.add_argument("--no-plots", action="store_true")
     ev.add_argument("--trajectories", type=_non_negative_int, default=3, help="episodes to plot")
+    tr = sub.add_parser("train", help="train a PPO or residual-PPO policy with Stable-Baselines3")
+    tr.add_argument("--config", default=None, help="a training config file (configs/*.yaml); flags override it")
+    tr.add_argument("--algo", default=None, choices=["ppo"])
+    tr.add_argument("--scenario", default=None, help="a bundled scenario name or a scenario file")
+    tr.add_argument("--residual", default=None, help="base controller of residual RL, e.g. negotiated_apf")
+    tr.add_argument("--alpha", type=float, default=None, help="residual scale of clip(base + alpha * r)")
+    tr.add_argument("--timesteps", type=_positive_int, default=None)
+    tr.add_argument("--seed", type=_non_negative_int, default=None)
+    tr.add_argument("--n-envs", type=_positive_int, default=None)
+    tr.add_argument("--max-steps", type=_positive_int, default=None, help="override the scenario's max_steps")
+    tr.add_argument("--out", required=True, help="run folder (model.zip, train_config.yaml, checkpoints/, logs/)")
+    tr.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
+    tr.add_argument("--no-progress", action="store_true")
     sub.add_parser("scenarios", help="list the bundled scenarios")
     rd = sub.add_parser("render", help="record a replay as a GIF")
     rd.add_argument("--scenario", required=True)
@@ -124,9 +139,13 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     from apf_marl import controllers, evaluation
 
     names = [c.strip() for c in args.controllers.split(",") if c.strip()]
-    unknown = [c for c in names if c not in controllers.names()]
-    if not names or unknown:
-        parser.error(f"unknown controller(s) {unknown or names}; allowed: {', '.join(controllers.names())}")
+    if not names:
+        parser.error(f"--controllers: give at least one; allowed: {', '.join(controllers.names())}")
+    for name in names:
+        try:
+            controllers.validate(name)
+        except controllers.ControllerError as e:
+            parser.error(f"--controllers: {e}")
     scenario = _load_scenario(parser, args.scenario)
     source: Any = args.scenario if Path(args.scenario).is_file() else scenario.name
     out = _check_out(parser, args.out)
@@ -185,8 +204,10 @@ def _render(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     from apf_marl import controllers
 
     scenario = _load_scenario(parser, args.scenario)
-    if args.controller not in controllers.names():
-        parser.error(f"unknown controller {args.controller!r}; allowed: {', '.join(controllers.names())}")
+    try:
+        controllers.validate(args.controller)
+    except controllers.ControllerError as e:
+        parser.error(f"--controller: {e}")
     out = _check_out(parser, args.out, is_dir=False)
     try:
         import imageio.v2 as imageio
@@ -209,6 +230,42 @@ def _render(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     return 0
 
 
+def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    from apf_marl import controllers
+
+    try:
+        from apf_marl.training.config import TrainConfig, TrainConfigError
+        import stable_baselines3  # noqa: F401
+    except ImportError:
+        parser.error("train needs the rl extra: pip install 'apf-marl[rl]'")
+    overrides = {"algo": args.algo, "scenario": args.scenario, "residual": args.residual, "alpha": args.alpha,
+                 "timesteps": args.timesteps, "seed": args.seed, "n_envs": args.n_envs, "max_steps": args.max_steps}
+    try:
+        if args.config is not None:
+            config = TrainConfig.from_file(args.config, **overrides)
+        else:
+            config = TrainConfig.parse({k: v for k, v in overrides.items() if v is not None}, "train")
+    except TrainConfigError as e:
+        parser.error(str(e))
+    _load_scenario(parser, config.scenario)
+    if config.residual is not None and config.residual not in controllers.names():
+        parser.error(f"--residual: unknown base controller {config.residual!r}; allowed: {', '.join(controllers.names())}")
+    out = _check_out(parser, args.out)
+    from apf_marl.training.trainer import train
+
+    t0 = time.perf_counter()
+    try:
+        path = train(config, out, resume=args.resume, progress=not args.no_progress)
+    except TrainConfigError as e:
+        parser.error(str(e))
+    wall = time.perf_counter() - t0
+    print(f"trained {config.timesteps} steps in {wall:.1f} s; model in {path}")
+    kind = "residual" if config.residual else config.algo
+    print(f"evaluate: apf-marl eval --controllers {config.residual or 'negotiated_apf'},{kind}:{path} "
+          f"--scenario {config.scenario} --episodes 20 --out {out}/eval")
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
@@ -222,6 +279,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if args.command == "eval":
         return _eval(args, parser)
+    if args.command == "train":
+        return _train(args, parser)
     return _render(args, parser)
 
 

@@ -107,9 +107,10 @@ def evaluate(
     from apf_marl import controllers as registry
 
     names = list(controllers)
-    unknown = [c for c in names if c not in registry.names()]
-    if unknown:
-        raise ValueError(f"unknown controller(s) {unknown}; allowed: {', '.join(registry.names())}")
+    if not names:
+        raise ValueError("controllers: give at least one controller")
+    for c in names:
+        registry.validate(c)  # ControllerError is a ValueError naming the allowed forms
     if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes <= 0:
         raise ValueError(f"episodes must be a positive integer, got {episodes!r}")
     if executor not in EXECUTORS:

@@ -78,7 +78,8 @@ def test_summary_intervals():
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--controllers", "t_apf,nope"], "unknown controller(s) ['nope']"),
+    (["--controllers", "t_apf,nope"], "--controllers: unknown controller 'nope'; allowed: a_apf"),
+    (["--controllers", "t_apf,sac:x.zip"], "unknown controller 'sac:x.zip'"),
     (["--scenario", "no_such_scenario"], "unknown scenario 'no_such_scenario'"),
     (["--episodes", "0"], "--episodes: must be > 0"),
     (["--episodes", "-3"], "--episodes: must be > 0"),

@@ -3,10 +3,13 @@
     >>> from apf_marl import controllers
     >>> ctrl = controllers.make("negotiated_apf", env, tau=15.0)
     >>> actions = ctrl.act(observations)
+    >>> ppo = controllers.make("ppo:runs/ppo_open/model.zip", env)          # a trained policy
+    >>> res = controllers.make("residual:runs/res/model.zip", env)          # base APF + residual
 """
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Any
 
 from apf_marl.controllers.base import Controller
@@ -15,7 +18,7 @@ from apf_marl.controllers.negotiated_apf import NegotiatedApf
 from apf_marl.controllers.params import ControllerError
 from apf_marl.controllers.t_apf import TraditionalApf
 
-__all__ = ["Controller", "ControllerError", "make", "names"]
+__all__ = ["Controller", "ControllerError", "make", "names", "validate"]
 
 _REGISTRY: dict[str, type[Controller]] = {
     "t_apf": TraditionalApf,
@@ -30,9 +33,33 @@ def names() -> list[str]:
     return sorted(_REGISTRY)
 
 
+def _allowed() -> str:
+    return f"{', '.join(names())}, or ppo:PATH / residual:PATH to a model.zip from `apf-marl train`"
+
+
+def validate(name: str) -> None:
+    """Raise :class:`ControllerError` unless ``name`` is a registered controller or a learned
+    policy spec (``ppo:PATH`` / ``residual:PATH``) whose model file exists."""
+    kind, sep, path = name.partition(":")
+    if sep:
+        from apf_marl.controllers.learned import LEARNED_KINDS
+
+        if kind not in LEARNED_KINDS:
+            raise ControllerError(f"unknown controller {name!r}; allowed: {_allowed()}")
+        if not Path(path).is_file():
+            raise ControllerError(f"controller {name!r}: no model file {path!r}")
+    elif name not in _REGISTRY:
+        raise ControllerError(f"unknown controller {name!r}; allowed: {_allowed()}")
+
+
 def make(name: str, env: Any = None, **params: Any) -> Controller:
     """Controller ``name`` for ``env`` (or ``scenario=`` and ``layout=``), parameters from
-    ``configs/apf_seed000.yaml`` overridden by ``params``."""
-    if name not in _REGISTRY:
-        raise ControllerError(f"unknown controller {name!r}; allowed: {', '.join(names())}")
+    ``configs/apf_seed000.yaml`` overridden by ``params``; ``ppo:PATH`` and ``residual:PATH``
+    load a trained policy (apf_marl.controllers.learned)."""
+    validate(name)
+    kind, sep, path = name.partition(":")
+    if sep:
+        from apf_marl.controllers.learned import LearnedPolicy
+
+        return LearnedPolicy(env, path=path, kind=kind, **params)
     return _REGISTRY[name](env, **params)

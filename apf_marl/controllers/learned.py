@@ -1,0 +1,102 @@
+"""A trained Stable-Baselines3 policy as a controller, scored by the same harness as the APFs.
+
+``controllers.make("ppo:runs/NAME/model.zip", env)`` flies a plain PPO policy;
+``controllers.make("residual:runs/NAME/model.zip", env)`` flies its base controller plus the
+learned residual (apf_marl.training.residual). The run's ``train_config.yaml``, written beside
+the model by ``apf-marl train``, says which algorithm, base controller and α produced it.
+"""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from apf_marl.controllers.base import Controller
+from apf_marl.controllers.params import ControllerError
+
+__all__ = ["LearnedPolicy", "LEARNED_KINDS", "run_config_path"]
+
+LEARNED_KINDS = ("ppo", "residual")
+
+
+def run_config_path(model_path: Path) -> Path | None:
+    """``train_config.yaml`` beside the model, or one folder up (for checkpoints/)."""
+    for folder in (model_path.parent, model_path.parent.parent):
+        candidate = folder / "train_config.yaml"
+        if candidate.is_file():
+            return candidate
+    return None
+
+
+@functools.lru_cache(maxsize=8)
+def _load(path: str, mtime: float) -> tuple[Any, Any]:
+    from apf_marl.training.config import TrainConfig, algorithm_class
+
+    model_path = Path(path)
+    cfg_path = run_config_path(model_path)
+    if cfg_path is None:
+        raise ControllerError(f"{path}: no train_config.yaml beside the model (written by `apf-marl train`)")
+    config = TrainConfig.from_file(cfg_path)
+    model = algorithm_class(config.algo).load(str(model_path), device="cpu")
+    return model, config
+
+
+class LearnedPolicy(Controller):
+    """``kind`` ``"ppo"`` or ``"residual"``; ``path`` a model.zip saved by ``apf-marl train``."""
+
+    name = "learned"
+
+    def __init__(self, env: Any = None, *, path: str, kind: str = "ppo", scenario: Any = None, layout: Any = None) -> None:
+        from apf_marl import controllers
+        from apf_marl.training.features import PolicyFeatures
+
+        if kind not in LEARNED_KINDS:
+            raise ControllerError(f"unknown learned-policy kind {kind!r}; allowed: {', '.join(LEARNED_KINDS)}")
+        model_path = Path(path)
+        if not model_path.is_file():
+            raise ControllerError(f"{kind}:{path}: no such model file")
+        try:
+            import torch
+
+            torch.set_num_threads(1)  # a small MLP per step: threads cost more than they give
+        except ImportError as e:  # pragma: no cover
+            raise ControllerError(f"{kind}:{path}: needs the rl extra (pip install 'apf-marl[rl]')") from e
+        self.base: Controller | None = None
+        super().__init__(env, scenario=scenario, layout=layout)
+        self.model, self.config = _load(str(model_path.resolve()), model_path.stat().st_mtime)
+        if (self.config.residual is not None) != (kind == "residual"):
+            trained = f"residual on {self.config.residual}" if self.config.residual else "plain ppo"
+            raise ControllerError(f"{kind}:{path}: the model was trained as {trained}; use "
+                                  f"{'residual' if self.config.residual else 'ppo'}:{path}")
+        self.name = f"{kind}:{path}"
+        if self.config.residual is not None:
+            self.base = controllers.make(self.config.residual, scenario=self.scenario, layout=self.layout)
+        self.features = PolicyFeatures(self.layout, self.scenario, extra=3 if self.base is not None else 0)
+        expected = self.model.observation_space.shape
+        if expected != self.features.space.shape:
+            raise ControllerError(f"{self.name}: the model expects observations of shape {expected}, this "
+                                  f"scenario gives {self.features.space.shape} (neighbour/obstacle slot counts differ)")
+
+    def reset(self, seed: int | None = None) -> None:
+        super().reset(seed)
+        if self.base is not None:
+            self.base.reset(seed)
+
+    def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
+        from apf_marl.training.residual import residual_command
+
+        if self.base is not None:
+            base = self.base.act_batch(observations, agents)
+            x = np.concatenate([observations, base[:, :3]], axis=1)
+        else:
+            x = observations
+        action, _ = self.model.predict(self.features(x), deterministic=True)
+        action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
+        if self.base is not None:
+            return residual_command(base, action, self.config.alpha)
+        out = np.zeros((len(agents), self.action_size), dtype=np.float32)
+        out[:, :3] = np.clip(action, -1.0, 1.0)
+        return out

@@ -1,0 +1,89 @@
+"""A training run's settings: one validated record, read from ``configs/*.yaml``, saved with the model."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+__all__ = ["TrainConfig", "TrainConfigError", "algorithm_class"]
+
+
+class TrainConfigError(ValueError):
+    """A bad training setting; the message names the field and what it allows."""
+
+
+def algorithm_class(name: str) -> Any:
+    """The Stable-Baselines3 class of ``algo`` (SB3 is the ``rl`` extra, imported here)."""
+    from stable_baselines3 import PPO
+
+    classes = {"ppo": PPO}
+    if name not in classes:
+        raise TrainConfigError(f"algo: unknown algorithm {name!r}; allowed: {', '.join(classes)}")
+    return classes[name]
+
+
+Positive = Annotated[float, Field(gt=0)]
+
+
+class TrainConfig(BaseModel):
+    """Everything that determines a training run (saved as ``train_config.yaml`` beside the model)."""
+
+    model_config = ConfigDict(extra="forbid", strict=True)
+
+    algo: Literal["ppo"] = "ppo"
+    scenario: str = "monte_carlo_5km"
+    """A bundled scenario name or a scenario file."""
+    max_steps: Annotated[int, Field(gt=0)] | None = None
+    """Override the scenario's episode limit (steps)."""
+    residual: str | None = None
+    """Base controller of residual RL (e.g. negotiated_apf); null: plain PPO."""
+    alpha: Annotated[float, Field(gt=0, le=2)] = 0.5
+    """Residual scale α of clip(base + α·r)."""
+    timesteps: Annotated[int, Field(gt=0)] = 100_000
+    """Agent-steps to train for (SB3's total_timesteps)."""
+    seed: Annotated[int, Field(ge=0)] = 0
+    n_envs: Annotated[int, Field(gt=0, le=256)] = 4
+    checkpoint_every: Annotated[int, Field(gt=0)] = 50_000
+    """Agent-steps between checkpoints."""
+    learning_rate: Positive = 3e-4
+    n_steps: Annotated[int, Field(gt=1)] = 512
+    """Rollout length per slot (PPO)."""
+    batch_size: Annotated[int, Field(gt=1)] = 256
+    n_epochs: Annotated[int, Field(gt=0)] = 10
+    gamma: Annotated[float, Field(gt=0, le=1)] = 0.99
+    gae_lambda: Annotated[float, Field(gt=0, le=1)] = 0.95
+    clip_range: Positive = 0.2
+    ent_coef: Annotated[float, Field(ge=0)] = 0.0
+    log_std_init: float = 0.0
+    """Initial log σ of the Gaussian policy (a residual starts quieter with a negative value)."""
+    net_arch: list[Annotated[int, Field(gt=0)]] = [64, 64]
+
+    @classmethod
+    def parse(cls, data: dict[str, Any], source: str = "config") -> "TrainConfig":
+        try:
+            return cls.model_validate(data)
+        except ValidationError as e:
+            first = e.errors()[0]
+            field = ".".join(str(p) for p in first["loc"]) or "(top level)"
+            allowed = ""
+            if first["type"] == "extra_forbidden":
+                allowed = f"; allowed fields: {', '.join(cls.model_fields)}"
+            raise TrainConfigError(f"{source}: {field}: {first['msg']}{allowed}") from None
+
+    @classmethod
+    def from_file(cls, path: str | Path, **overrides: Any) -> "TrainConfig":
+        path = Path(path)
+        try:
+            data = yaml.safe_load(path.read_text()) or {}
+        except (OSError, yaml.YAMLError) as e:
+            raise TrainConfigError(f"{path}: cannot read: {e}") from None
+        if not isinstance(data, dict):
+            raise TrainConfigError(f"{path}: expected a mapping of settings, got {type(data).__name__}")
+        data.update({k: v for k, v in overrides.items() if v is not None})
+        return cls.parse(data, str(path))
+
+    def dump(self, path: str | Path) -> None:
+        Path(path).write_text(yaml.safe_dump(self.model_dump(), sort_keys=False))

@@ -1,0 +1,115 @@
+"""What a learned policy sees: the env's observation, scaled and turned into the UAV's own frame.
+
+The env's observation is in world coordinates and SI units (docs/observation.md), fine for a
+scripted controller and poor for a neural network (a 5 km field puts positions in the
+thousands). :class:`PolicyFeatures` is a fixed, parameter-free transform, so a saved policy needs
+no running statistics (no ``VecNormalize``): horizontal vectors are rotated by −φ into the
+heading frame (x forward, y left), lengths are divided by the sensing range ρ0, velocities by
+v_max, and everything is clipped to [−5, 5]. Slots after the env's layout (the base command a
+:class:`~apf_marl.training.residual.ResidualEnv` appends) pass through unchanged.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from gymnasium import spaces
+
+from apf_marl.environment.observation import OBSTACLE_FIELDS, ObservationLayout
+from apf_marl.scenarios.spec import Scenario
+
+__all__ = ["PolicyFeatures"]
+
+CLIP = 5.0
+
+
+def _to_heading_frame(xy: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
+    """Rotate ``(..., 2)`` world vectors by −φ; ``cos``/``sin`` broadcast over the leading axes."""
+    x, y = xy[..., 0], xy[..., 1]
+    return np.stack([cos * x + sin * y, -sin * x + cos * y], axis=-1)
+
+
+class PolicyFeatures:
+    """``(N, obs_size + extra)`` raw observations → ``(N, size)`` float32 policy features.
+
+    Per agent: goal direction (3, unit, heading frame), goal distance as ``tanh(d/ρ0)`` and
+    ``min(d, ρ0)/ρ0``, normalised speed, γ/γ_max, climb rate v_z/v_max; per neighbour slot its
+    relative position/ρ0 and velocity/v_max (heading frame), message, age (s) and valid flag; per
+    obstacle slot the type one-hot, centre/ρ0 (heading frame), size/ρ0, thickness/ρ0, the yaw
+    relative to φ as (cos, sin), velocity/v_max, clearance/ρ0 and valid flag. Invalid slots stay 0.
+    """
+
+    def __init__(self, layout: ObservationLayout, scenario: Scenario, extra: int = 0) -> None:
+        self.layout = layout
+        self.extra = int(extra)
+        u = scenario.uav
+        self.reach = float(u.sensing_range)
+        self.v_min, self.v_max = float(u.speed[0]), float(u.speed[1])
+        self.gamma_max = float(max(abs(u.flight_path_angle[0]), abs(u.flight_path_angle[1])))
+        m = layout.message_size
+        self.neighbor_size = 6 + m + 2
+        self.obstacle_size = 3 + 3 + 3 + 1 + 2 + 3 + 1 + 1
+        self.size = 8 + layout.n_neighbors * self.neighbor_size + layout.n_obstacles * self.obstacle_size + self.extra
+
+    @property
+    def space(self) -> spaces.Box:
+        return spaces.Box(-CLIP, CLIP, (self.size,), dtype=np.float32)
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        obs = np.asarray(obs, dtype=np.float64)
+        single = obs.ndim == 1
+        if single:
+            obs = obs[None]
+        L = self.layout
+        if obs.shape[1] != L.size + self.extra:
+            raise ValueError(f"observation has {obs.shape[1]} slots, expected {L.size + self.extra}")
+        n = obs.shape[0]
+        heading = obs[:, 7]
+        cos, sin = np.cos(heading), np.sin(heading)
+        goal = obs[:, 9:12]
+        dist = obs[:, 12]
+        unit = goal / np.maximum(dist, 1e-9)[:, None]
+        unit_xy = _to_heading_frame(unit[:, :2], cos, sin)
+        span = max(self.v_max - self.v_min, 1e-9)
+        parts = [
+            unit_xy,
+            unit[:, 2:3],
+            np.tanh(dist / self.reach)[:, None],
+            (np.minimum(dist, self.reach) / self.reach)[:, None],
+            (2.0 * (obs[:, 6] - self.v_min) / span - 1.0)[:, None],
+            (obs[:, 8] / max(self.gamma_max, 1e-9))[:, None],
+            (obs[:, 5] / self.v_max)[:, None],
+        ]
+        K = L.n_neighbors
+        if K:
+            m = L.message_size
+            nb = obs[:, L.neighbor_slice].reshape(n, K, L.neighbor_size)
+            c, s = cos[:, None], sin[:, None]
+            rel = np.concatenate([_to_heading_frame(nb[..., 0:2], c, s), nb[..., 2:3]], axis=-1) / self.reach
+            vel = np.concatenate([_to_heading_frame(nb[..., 3:5], c, s), nb[..., 5:6]], axis=-1) / self.v_max
+            block = np.concatenate([rel, vel, nb[..., 6 : 6 + m], nb[..., 6 + m : 8 + m]], axis=-1)
+            parts.append((block * nb[..., 7 + m : 8 + m]).reshape(n, -1))
+        M = L.n_obstacles
+        if M:
+            ob = obs[:, L.obstacle_slice].reshape(n, M, len(OBSTACLE_FIELDS))
+            c, s = cos[:, None], sin[:, None]
+            centre = np.concatenate([_to_heading_frame(ob[..., 3:5], c, s), ob[..., 5:6]], axis=-1) / self.reach
+            rel_yaw = ob[..., 10] - heading[:, None]
+            vel = np.concatenate([_to_heading_frame(ob[..., 11:13], c, s), ob[..., 13:14]], axis=-1) / self.v_max
+            block = np.concatenate(
+                [
+                    ob[..., 0:3],
+                    centre,
+                    ob[..., 6:10] / self.reach,
+                    np.cos(rel_yaw)[..., None],
+                    np.sin(rel_yaw)[..., None],
+                    vel,
+                    ob[..., 14:15] / self.reach,
+                    ob[..., 15:16],
+                ],
+                axis=-1,
+            )
+            parts.append((block * ob[..., 15:16]).reshape(n, -1))
+        if self.extra:
+            parts.append(obs[:, L.size :])
+        out = np.clip(np.concatenate(parts, axis=1), -CLIP, CLIP).astype(np.float32)
+        return out[0] if single else out

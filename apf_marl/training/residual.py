@@ -1,0 +1,100 @@
+"""Residual RL: a learned, bounded correction on top of a scripted controller's command.
+
+:class:`ResidualEnv` wraps a ParallelEnv. Its action is a residual r ∈ [−1, 1]³ per agent; the
+wrapped env receives ``residual_command(base, r, α)``: ``clip(base + α·r, −1, 1)`` on the three
+command slots [v, ω, μ] and the base controller's own message slots untouched, so a negotiating
+base keeps negotiating. The observation is the env's, with the base command (3 slots) appended.
+With r = 0 the wrapped env flies exactly the base controller's trajectory (tests/test_training.py).
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+from gymnasium import spaces
+from pettingzoo import ParallelEnv
+
+__all__ = ["ResidualEnv", "residual_command"]
+
+
+def residual_command(base: np.ndarray, residual: np.ndarray, alpha: float) -> np.ndarray:
+    """``(…, 3 + m)`` base actions and ``(…, 3)`` residuals → actions: clip(base + α·r) on [v, ω, μ]."""
+    out = np.array(base, dtype=np.float32, copy=True)
+    r = np.clip(np.asarray(residual, dtype=np.float32), -1.0, 1.0)
+    out[..., :3] = np.clip(out[..., :3] + np.float32(alpha) * r, -1.0, 1.0)
+    return out
+
+
+class ResidualEnv(ParallelEnv):
+    """``env`` driven by ``base`` (a controller name or instance) plus an ``alpha``-scaled residual."""
+
+    def __init__(self, env: Any, base: Any = "negotiated_apf", alpha: float = 0.5, **base_params: Any) -> None:
+        from apf_marl import controllers
+
+        if not (isinstance(alpha, (int, float)) and 0.0 < float(alpha) <= 2.0):
+            raise ValueError(f"alpha must be a number in (0, 2], got {alpha!r}")
+        self.env = env
+        self.alpha = float(alpha)
+        self.base = controllers.make(base, env, **base_params) if isinstance(base, str) else base
+        self.metadata = getattr(env, "metadata", {})
+        self.possible_agents = list(env.possible_agents)
+        a0 = self.possible_agents[0]
+        raw = env.observation_space(a0)
+        low = np.concatenate([raw.low, -np.ones(3, dtype=np.float32)])
+        high = np.concatenate([raw.high, np.ones(3, dtype=np.float32)])
+        self._obs_space = spaces.Box(low, high, dtype=np.float32)
+        self._act_space = spaces.Box(-1.0, 1.0, (3,), dtype=np.float32)
+        self._base_actions: dict[str, np.ndarray] = {}
+
+    def __getattr__(self, name: str) -> Any:  # scenario, layout, world, field_agents, ...
+        if name == "env":
+            raise AttributeError(name)
+        return getattr(self.env, name)
+
+    @property
+    def agents(self) -> list[str]:  # type: ignore[override]
+        return self.env.agents
+
+    def observation_space(self, agent: str) -> spaces.Box:
+        return self._obs_space
+
+    def action_space(self, agent: str) -> spaces.Box:
+        return self._act_space
+
+    def _augment(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
+        live = [a for a in self.env.agents if a in obs]
+        self._base_actions = self.base.act({a: obs[a] for a in live}) if live else {}
+        zero = np.zeros(3, dtype=np.float32)
+        return {
+            a: np.concatenate([o, self._base_actions[a][:3] if a in self._base_actions else zero]).astype(np.float32)
+            for a, o in obs.items()
+        }
+
+    def reset(self, seed: int | None = None, options: dict[str, Any] | None = None):
+        obs, infos = self.env.reset(seed=seed, options=options)
+        self.base.reset(seed=seed)
+        return self._augment(obs), infos
+
+    def step(self, actions: dict[str, Any]):
+        unknown = [a for a in actions if a not in self._base_actions]
+        if unknown:
+            raise ValueError(f"actions for unknown or finished agents {unknown}; live agents: {self.env.agents}")
+        commands = {}
+        for a, r in actions.items():
+            r = np.asarray(r, dtype=np.float32)
+            if r.shape != (3,) or not np.isfinite(r).all():
+                raise ValueError(f"residual for {a!r} must be 3 finite numbers in [-1, 1], got {r!r}")
+            commands[a] = residual_command(self._base_actions[a], r, self.alpha)
+        obs, rew, term, trunc, infos = self.env.step(commands)
+        for a, c in commands.items():
+            if a in infos:
+                infos[a]["base_action"] = self._base_actions[a]
+                infos[a]["applied_action"] = c
+        return self._augment(obs), rew, term, trunc, infos
+
+    def render(self) -> Any:
+        return self.env.render()
+
+    def close(self) -> None:
+        self.env.close()

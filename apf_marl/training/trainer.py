@@ -1,0 +1,159 @@
+"""Parameter-shared multi-agent training with Stable-Baselines3 on any scenario or generator.
+
+    >>> from apf_marl.training import TrainConfig, train
+    >>> train(TrainConfig(scenario="monte_carlo_5km", residual="negotiated_apf", timesteps=200_000), "runs/res")
+
+writes ``runs/res/model.zip`` (the final policy), ``train_config.yaml`` (what produced it),
+``checkpoints/model_<steps>_steps.zip`` and ``logs/`` (``progress.csv`` and TensorBoard events).
+Every UAV of every sub-env is one slot of a :class:`SwarmVecEnv` driving one shared policy;
+training resets draw fields from the training seed range (apf_marl.training.splits).
+"""
+
+from __future__ import annotations
+
+import re
+import warnings
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from apf_marl.training.config import TrainConfig, TrainConfigError, algorithm_class
+from apf_marl.training.residual import ResidualEnv
+from apf_marl.training.vec_env import SwarmVecEnv
+
+__all__ = ["latest_checkpoint", "make_vec_env", "train"]
+
+CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
+
+
+def make_env(config: TrainConfig) -> Any:
+    """One ParallelEnv of the run: the scenario, wrapped in a ResidualEnv for residual RL."""
+    import apf_marl
+
+    overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
+    env = apf_marl.parallel_env(config.scenario, **overrides)
+    if config.residual is not None:
+        env = ResidualEnv(env, config.residual, alpha=config.alpha)
+    return env
+
+
+def make_vec_env(config: TrainConfig, seed: int | None = None) -> SwarmVecEnv:
+    """``config.n_envs`` envs as one SB3 VecEnv (one slot per UAV), reset seeds from ``seed``."""
+    return SwarmVecEnv([lambda: make_env(config)] * config.n_envs, seed=config.seed if seed is None else seed)
+
+
+def latest_checkpoint(out: Path) -> Path | None:
+    """The checkpoint of ``out`` with the most steps, or None."""
+    found = [(int(m.group(1)), p) for p in (out / "checkpoints").glob("model_*_steps.zip") if (m := CHECKPOINT.search(p.name))]
+    return max(found)[1] if found else None
+
+
+def _progress_callback(total: int, start: int) -> Any:
+    from stable_baselines3.common.callbacks import BaseCallback
+    from tqdm import tqdm
+
+    class Progress(BaseCallback):
+        def _on_training_start(self) -> None:
+            self.bar = tqdm(total=total, initial=start, unit="step", desc="train", dynamic_ncols=True)
+
+        def _on_step(self) -> bool:
+            self.bar.n = min(self.num_timesteps, total)
+            self.bar.refresh() if self.n_calls % 50 == 0 else None
+            return True
+
+        def _on_training_end(self) -> None:
+            self.bar.n = min(self.num_timesteps, total)
+            self.bar.close()
+
+    return Progress()
+
+
+def _logger(folder: Path) -> Any:
+    from stable_baselines3.common.logger import configure
+
+    formats = ["csv"]
+    try:
+        import tensorboard  # noqa: F401
+
+        formats.append("tensorboard")
+    except ImportError:  # pragma: no cover
+        warnings.warn("tensorboard is not installed: writing CSV logs only", stacklevel=2)
+    return configure(str(folder), formats)
+
+
+def train(
+    config: TrainConfig,
+    out: str | Path,
+    resume: bool = False,
+    progress: bool = True,
+    check_nan: bool = True,
+) -> Path:
+    """Train ``config`` into ``out``; return the path of the saved ``model.zip``.
+
+    ``resume``: continue from the newest checkpoint in ``out`` up to ``config.timesteps`` (the
+    run's other settings must be unchanged). ``check_nan``: wrap the env in SB3's
+    ``VecCheckNan(raise_exception=True)``.
+    """
+    import torch
+    from stable_baselines3.common.callbacks import CheckpointCallback
+    from stable_baselines3.common.vec_env import VecCheckNan
+
+    out = Path(out)
+    saved = out / "train_config.yaml"
+    checkpoint = latest_checkpoint(out) if resume else None
+    if resume:
+        if not saved.is_file() or checkpoint is None:
+            raise TrainConfigError(f"--resume: {out} holds no train_config.yaml and checkpoint to resume from")
+        before = TrainConfig.from_file(saved).model_dump(exclude={"timesteps"})
+        now = config.model_dump(exclude={"timesteps"})
+        changed = sorted(k for k in now if now[k] != before[k])
+        if changed:
+            raise TrainConfigError(f"--resume: settings differ from the saved run in {', '.join(changed)}")
+    elif saved.exists() or (out / "model.zip").exists():
+        raise TrainConfigError(f"--out {out}: already holds a run; pass --resume or choose another folder")
+    out.mkdir(parents=True, exist_ok=True)
+    config.dump(saved)
+    torch.set_num_threads(1)
+    algo = algorithm_class(config.algo)
+    start = 0
+    if checkpoint is not None:
+        start = int(CHECKPOINT.search(checkpoint.name).group(1))
+    # a resumed run draws fresh training fields rather than replaying the first ones
+    env_seed = config.seed if start == 0 else int(np.random.SeedSequence([config.seed, start]).generate_state(1)[0])
+    venv: Any = make_vec_env(config, seed=env_seed)
+    if check_nan:
+        venv = VecCheckNan(venv, raise_exception=True)
+    if checkpoint is not None:
+        model = algo.load(str(checkpoint), env=venv, device="cpu")
+    else:
+        model = algo(
+            "MlpPolicy",
+            venv,
+            learning_rate=config.learning_rate,
+            n_steps=config.n_steps,
+            batch_size=config.batch_size,
+            n_epochs=config.n_epochs,
+            gamma=config.gamma,
+            gae_lambda=config.gae_lambda,
+            clip_range=config.clip_range,
+            ent_coef=config.ent_coef,
+            policy_kwargs={"net_arch": list(config.net_arch), "log_std_init": config.log_std_init},
+            seed=config.seed,
+            device="cpu",
+            verbose=0,
+        )
+    model.set_logger(_logger(out / "logs"))
+    callbacks = [
+        CheckpointCallback(save_freq=max(config.checkpoint_every // venv.num_envs, 1), save_path=str(out / "checkpoints"),
+                           name_prefix="model"),
+    ]
+    if progress:
+        callbacks.append(_progress_callback(config.timesteps, start))
+    remaining = max(config.timesteps - start, 0)
+    if remaining:
+        model.learn(total_timesteps=remaining, callback=callbacks, reset_num_timesteps=checkpoint is None)
+    path = out / "model.zip"
+    model.save(str(path))
+    venv.close()
+    return path

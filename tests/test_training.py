@@ -1,0 +1,306 @@
+"""RL with Stable-Baselines3: the VecEnv adapter, residual RL, the train/eval split, training."""
+
+from __future__ import annotations
+
+import csv
+import hashlib
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+pytest.importorskip("stable_baselines3", reason="the rl extra is part of the dev install")
+
+from stable_baselines3.common.vec_env import VecCheckNan  # noqa: E402
+
+import apf_marl  # noqa: E402
+from apf_marl import controllers, evaluation  # noqa: E402
+from apf_marl.cli import main  # noqa: E402
+from apf_marl.rollout import run_episode  # noqa: E402
+from apf_marl.training import (  # noqa: E402
+    PolicyFeatures,
+    ResidualEnv,
+    SwarmVecEnv,
+    TrainConfig,
+    TrainConfigError,
+    is_train_seed,
+    residual_command,
+    train,
+    train_seed,
+)
+
+from conftest import scenario  # noqa: E402
+
+# three UAVs flying straight at full speed: uav_0 reaches its goal at step 45, uav_1 at step
+# 145, uav_2 is still flying when the 200-step limit truncates the episode
+STAGGERED = scenario(
+    name="staggered",
+    max_steps=200,
+    bounds={"min": [-3000.0, -3000.0, 0.0], "max": [3000.0, 3000.0, 500.0]},
+    agents=[
+        {"start": [0.0, 0.0, 100.0], "goal": [100.0, 0.0, 100.0]},
+        {"start": [0.0, 500.0, 100.0], "goal": [300.0, 500.0, 100.0]},
+        {"start": [0.0, -500.0, 100.0], "goal": [2500.0, -500.0, 100.0]},
+    ],
+    link={"delay": 0.1, "drop": 0.2},
+)
+
+
+def full_speed(n: int) -> np.ndarray:
+    return np.tile(np.array([1.0, 0.0, 0.0], dtype=np.float32), (n, 1))
+
+
+def raw_ends(seed: int, steps: int) -> list[tuple[int, str, bool, bool]]:
+    """(step, agent, terminated, truncated) of every agent end in the raw env."""
+    env = apf_marl.parallel_env(STAGGERED)
+    env.reset(seed=seed)
+    out = []
+    for t in range(1, steps + 1):
+        _, _, term, trunc, _ = env.step({a: np.array([1, 0, 0, 0, 0, 0, 0], dtype=np.float32) for a in env.agents})
+        out += [(t, a, term[a], trunc[a]) for a in term if term[a] or trunc[a]]
+        if not env.agents:
+            break
+    return out
+
+
+def test_vec_env_ends_at_the_raw_env_steps():
+    venv = VecCheckNan(SwarmVecEnv([lambda: apf_marl.parallel_env(STAGGERED)] * 2, seed=3), raise_exception=True)
+    inner = venv.venv
+    names = inner.agent_names
+    obs = venv.reset()
+    assert obs.shape == (6, inner.features.size)
+    ends: dict[int, list] = {0: [], 1: []}
+    padding_dones: dict[int, list] = {0: [], 1: []}
+    features = inner.features
+    for t in range(1, 201):
+        obs, rewards, dones, infos = venv.step(full_speed(6))
+        for j in np.flatnonzero(dones):
+            e, a = divmod(int(j), 3)
+            info = infos[j]
+            if info.get("padding"):
+                padding_dones[e].append((t, names[a]))
+                assert not info["TimeLimit.truncated"] and not info["terminal_observation"].any()
+                continue
+            truncated = info["TimeLimit.truncated"]
+            ends[e].append((t, names[a], not truncated, truncated))
+            assert info["terminal_observation"].shape == (features.size,)
+            assert info["episode"]["l"] == t
+        for j, info in enumerate(infos):
+            if info.get("padding") and not dones[j]:
+                assert rewards[j] == 0.0 and not obs[j].any()
+    for e in (0, 1):
+        seed = inner.reset_seeds_used[e][0]
+        assert is_train_seed(seed)
+        assert ends[e] == raw_ends(seed, 200)
+        assert [t for t, *_ in ends[e]] == [45, 145, 200]
+        assert [tr for *_, tr in ends[e]] == [False, False, True]
+        # the padding segments of the two finished agents close when the env resets
+        assert padding_dones[e] == [(200, "uav_0"), (200, "uav_1")]
+        assert len(inner.reset_seeds_used[e]) == 2  # reset again after step 200
+
+
+def test_vec_env_terminal_observation_and_rewards_match_the_raw_env():
+    venv = SwarmVecEnv([lambda: apf_marl.parallel_env(STAGGERED)], seed=5)
+    venv.reset()
+    env = apf_marl.parallel_env(STAGGERED)
+    raw_obs, _ = env.reset(seed=venv.reset_seeds_used[0][0])
+    action = {a: np.array([1, 0, 0, 0, 0, 0, 0], dtype=np.float32) for a in env.agents}
+    for t in range(1, 60):
+        obs, rewards, dones, infos = venv.step(full_speed(3))
+        raw_obs, raw_rew, term, trunc, _ = env.step({a: action[a] for a in env.agents})
+        for a, r in raw_rew.items():
+            j = venv.agent_names.index(a)
+            assert rewards[j] == np.float32(r)
+            expected = venv.features(raw_obs[a])
+            got = infos[j]["terminal_observation"] if dones[j] else obs[j]
+            np.testing.assert_array_equal(got, expected)
+
+
+def test_vec_env_seed_makes_runs_reproducible_and_rejects_nan():
+    def rollout(seed: int) -> np.ndarray:
+        venv = SwarmVecEnv([lambda: apf_marl.parallel_env(STAGGERED)], seed=None)
+        venv.seed(seed)
+        first = venv.reset()
+        for _ in range(30):
+            obs, *_ = venv.step(full_speed(3))
+        return np.concatenate([first, obs])
+
+    np.testing.assert_array_equal(rollout(1), rollout(1))
+    assert not np.array_equal(rollout(1), rollout(2))
+    venv = SwarmVecEnv([lambda: apf_marl.parallel_env(STAGGERED)], seed=0)
+    venv.reset()
+    bad = full_speed(3)
+    bad[1, 1] = np.nan
+    with pytest.raises(ValueError, match="non-finite actions in slots \\[1\\]"):
+        venv.step(bad)
+
+
+def _field_key(env) -> str:
+    parts = [np.array([a.start + a.goal for a in env.field_agents]).tobytes(),
+             repr([o.model_dump() for o in env.field_obstacles]).encode()]
+    return hashlib.sha256(b"".join(parts)).hexdigest()
+
+
+def test_training_fields_are_disjoint_from_evaluation_fields():
+    eval_seeds = {evaluation.episode_seed(s, k) for s in range(3) for k in range(300)}
+    assert all(0 <= x < 2**32 and not is_train_seed(x) for x in eval_seeds)
+    train_seeds = {train_seed(s, e, k) for s in range(3) for e in range(4) for k in range(100)}
+    assert all(is_train_seed(x) for x in train_seeds) and not train_seeds & eval_seeds
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    eval_fields = set()
+    for k in range(60):
+        env.reset(seed=evaluation.episode_seed(0, k))
+        eval_fields.add(_field_key(env))
+    venv = SwarmVecEnv([lambda: apf_marl.parallel_env("monte_carlo_5km")] * 3, seed=0)
+    venv.reset()
+    train_fields = {_field_key(e) for e in venv.envs}
+    assert len(eval_fields) == 60 and len(train_fields) == 3 and not train_fields & eval_fields
+
+
+def test_residual_command_bounds_and_message_slots():
+    base = np.array([[0.9, -0.2, 0.0, 0.3, -0.4, 0.5, 1.0]], dtype=np.float32)
+    out = residual_command(base, np.array([[1.0, 1.0, -3.0]]), alpha=0.5)
+    np.testing.assert_allclose(out[0, :3], [1.0, 0.3, -0.5], rtol=0, atol=1e-7)
+    np.testing.assert_array_equal(out[0, 3:], base[0, 3:])
+    np.testing.assert_array_equal(residual_command(base, np.zeros((1, 3)), 0.5), base)
+    with pytest.raises(ValueError, match="alpha"):
+        ResidualEnv(apf_marl.parallel_env("crossing_3uav"), "negotiated_apf", alpha=0.0)
+
+
+@pytest.mark.parametrize("name,link", [("crossing_3uav", {"delay": 0.25, "drop": 0.1}), ("u_trap", {})])
+def test_zero_residual_reproduces_the_base_controller_bit_for_bit(name, link):
+    steps = 400
+    env = apf_marl.parallel_env(name, max_steps=steps, link=link)
+    base = run_episode(env, controllers.make("negotiated_apf", env), seed=7)
+    wrapped = ResidualEnv(apf_marl.parallel_env(name, max_steps=steps, link=link), "negotiated_apf", alpha=0.7)
+    obs, _ = wrapped.reset(seed=7)
+    assert obs["uav_0"].shape == wrapped.observation_space("uav_0").shape
+    trail = [wrapped.world.position.copy()]
+    while wrapped.agents:
+        obs, *_ = wrapped.step({a: np.zeros(3, dtype=np.float32) for a in wrapped.agents})
+        trail.append(wrapped.world.position.copy())
+    live = ~np.isnan(base.positions)
+    np.testing.assert_array_equal(np.array(trail)[live], base.positions[live])
+    assert len(trail) == base.steps + 1
+
+
+def test_policy_features_are_bounded_and_rotation_invariant():
+    env = apf_marl.parallel_env("complex_u_clutter")
+    obs, _ = env.reset(seed=0)
+    f = PolicyFeatures(env.layout, env.scenario)
+    x = f(np.stack(list(obs.values())))
+    assert x.shape == (len(obs), f.size) and x.dtype == np.float32 and np.isfinite(x).all()
+    assert np.abs(x).max() <= 5.0
+    # the goal straight ahead reads (1, 0, 0) whatever the world heading
+    raw = np.zeros(env.layout.size, dtype=np.float32)
+    for heading in (-2.0, 0.3, 3.0):
+        raw[7] = heading
+        raw[9:12] = (100 * np.cos(heading), 100 * np.sin(heading), 0.0)
+        raw[12] = 100.0
+        np.testing.assert_allclose(f(raw)[:3], [1.0, 0.0, 0.0], atol=1e-6)
+
+
+def write_scenario(tmp_path: Path, spec: dict) -> str:
+    path = tmp_path / f"{spec['name']}.yaml"
+    path.write_text(yaml.safe_dump(spec))
+    return str(path)
+
+
+def test_smoke_ppo_and_residual_train_save_reload_evaluate(tmp_path):
+    """2048 PPO steps and 1024 residual steps, under VecCheckNan, saved, reloaded and scored."""
+    ppo = train(TrainConfig(scenario="single_uav_open", timesteps=2048, n_envs=2, n_steps=256, batch_size=256,
+                            n_epochs=2, checkpoint_every=1024), tmp_path / "ppo", progress=False)
+    crossing = write_scenario(tmp_path, scenario(
+        name="short_crossing", max_steps=120,
+        agents=[{"start": [-100.0, 0.0, 100.0], "goal": [100.0, 0.0, 100.0]},
+                {"start": [0.0, -100.0, 100.0], "goal": [0.0, 100.0, 100.0]}],
+        link={"delay": 0.1, "drop": 0.1}))
+    res = train(TrainConfig(scenario=crossing, residual="negotiated_apf", timesteps=1024, n_envs=1, n_steps=256,
+                            batch_size=128, n_epochs=2, log_std_init=-1.0), tmp_path / "res", progress=False)
+    for run in ("ppo", "res"):
+        assert (tmp_path / run / "train_config.yaml").is_file()
+        assert list((tmp_path / run / "logs").glob("events.out.tfevents.*"))
+        assert (tmp_path / run / "logs" / "progress.csv").stat().st_size > 0
+    assert sorted(p.name for p in (tmp_path / "ppo" / "checkpoints").iterdir()) == [
+        "model_1024_steps.zip", "model_2048_steps.zip"]
+    rows = evaluation.evaluate([f"ppo:{ppo}"], "single_uav_open", episodes=2, seed=0)
+    assert [r["controller"] for r in rows] == [f"ppo:{ppo}"] * 2
+    rows = evaluation.evaluate(["negotiated_apf", f"residual:{res}"], crossing, episodes=2, seed=0, workers=2)
+    assert len(rows) == 4 and all(np.isfinite(r["path_length"]) for r in rows)
+    with pytest.raises(controllers.ControllerError, match="trained as residual"):
+        controllers.make(f"ppo:{res}", apf_marl.parallel_env(crossing))
+    with pytest.raises(controllers.ControllerError, match="expects observations of shape"):
+        controllers.make(f"ppo:{ppo}", apf_marl.parallel_env("u_trap"))
+
+
+def test_ppo_learns_the_open_air_turn(tmp_path):
+    """Fixed seed: 30 000 PPO steps on single_uav_open beat a random policy clearly."""
+    config = TrainConfig(scenario="single_uav_open", timesteps=30_000, n_envs=8, n_steps=128, batch_size=256,
+                         learning_rate=1e-3, log_std_init=-0.5, checkpoint_every=100_000, seed=0)
+    model = train(config, tmp_path / "ppo", progress=False)
+    learned = evaluation.evaluate([f"ppo:{model}"], "single_uav_open", episodes=8, seed=0)
+    env = apf_marl.parallel_env("single_uav_open")
+    random_success = []
+    for k in range(8):
+        obs, _ = env.reset(seed=evaluation.episode_seed(0, k))
+        env.action_space("uav_0").seed(k)
+        while env.agents:
+            obs, _, term, _, infos = env.step({a: env.action_space(a).sample() for a in env.agents})
+        random_success.append(infos["uav_0"]["goal_reached"])
+    ppo_rate = np.mean([r["success"] for r in learned])
+    assert np.mean(random_success) == 0.0
+    assert ppo_rate >= 0.75, f"PPO success {ppo_rate:.2f} after 30k steps"
+    with (tmp_path / "ppo" / "logs" / "progress.csv").open() as f:
+        curve = [float(r["rollout/ep_rew_mean"]) for r in csv.DictReader(f) if r["rollout/ep_rew_mean"]]
+    assert curve[-1] > curve[0] + 100
+
+
+def test_train_resume_continues_from_the_newest_checkpoint(tmp_path):
+    base = dict(scenario="single_uav_open", n_envs=1, n_steps=256, batch_size=128, n_epochs=1, checkpoint_every=512)
+    train(TrainConfig(timesteps=1024, **base), tmp_path / "run", progress=False)
+    with pytest.raises(TrainConfigError, match="already holds a run"):
+        train(TrainConfig(timesteps=1024, **base), tmp_path / "run", progress=False)
+    with pytest.raises(TrainConfigError, match="differ from the saved run in alpha"):
+        train(TrainConfig(timesteps=2048, alpha=0.3, **base), tmp_path / "run", resume=True, progress=False)
+    path = train(TrainConfig(timesteps=2048, **base), tmp_path / "run", resume=True, progress=False)
+    from stable_baselines3 import PPO
+
+    assert PPO.load(str(path)).num_timesteps == 2048
+    assert (tmp_path / "run" / "checkpoints" / "model_2048_steps.zip").is_file()
+
+
+@pytest.mark.parametrize(
+    "argv,message",
+    [
+        (["--scenario", "nowhere"], "nowhere"),
+        (["--residual", "p_apf"], "--residual: unknown base controller 'p_apf'; allowed: a_apf, b_apf"),
+        (["--algo", "dqn"], "invalid choice: 'dqn'"),
+        (["--timesteps", "0"], "must be > 0"),
+        (["--alpha", "3"], "alpha: Input should be less than or equal to 2"),
+        (["--resume"], "holds no train_config.yaml and checkpoint"),
+    ],
+)
+def test_train_cli_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv, message):
+    with pytest.raises(SystemExit) as e:
+        main(["train", "--out", str(tmp_path / "run"), "--no-progress", *argv])
+    assert e.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert message in err[-1] and "Traceback" not in "\n".join(err)
+
+
+def test_train_cli_bad_config_file_names_the_field(tmp_path, capsys):
+    cfg = tmp_path / "bad.yaml"
+    cfg.write_text("scenario: single_uav_open\nlearning_rte: 0.001\n")
+    with pytest.raises(SystemExit) as e:
+        main(["train", "--config", str(cfg), "--out", str(tmp_path / "run")])
+    assert e.value.code == 2
+    assert "learning_rte: Extra inputs are not permitted; allowed fields: algo, scenario" in capsys.readouterr().err
+
+
+def test_eval_cli_rejects_a_missing_model(tmp_path, capsys):
+    with pytest.raises(SystemExit) as e:
+        main(["eval", "--controllers", "negotiated_apf,ppo:nothing/model.zip", "--scenario", "u_trap",
+              "--episodes", "1", "--out", str(tmp_path)])
+    assert e.value.code == 2
+    assert "no model file 'nothing/model.zip'" in capsys.readouterr().err

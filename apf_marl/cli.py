@@ -22,11 +22,7 @@ from typing import Any
 
 __all__ = ["main"]
 
-RE_IMPLEMENTED = {"a_apf", "b_apf"}
-
-
-def _label(name: str) -> str:
-    return f"{name}*" if name in RE_IMPLEMENTED else name
+from apf_marl.controllers import RE_IMPLEMENTED, display_name as _label
 
 
 def _positive_int(text: str) -> int:
@@ -111,11 +107,11 @@ def _load_scenario(parser: argparse.ArgumentParser, name: str) -> Any:
 
 
 def _table(summary: list[dict[str, Any]]) -> str:
-    head = f"{'controller':<16}{'episodes':>9}{'success %':>11}{'95 % CI':>16}{'path length [m]':>17}{'mission wall [s]':>18}"
+    head = f"{'controller':<26}{'episodes':>9}{'success %':>11}{'95 % CI':>16}{'path length [m]':>17}{'mission wall [s]':>18}"
     lines = [head]
     for s in summary:
         ci = f"[{100 * s['success_ci_low']:.1f}, {100 * s['success_ci_high']:.1f}]"
-        lines.append(f"{_label(s['controller']):<16}{s['episodes']:>9}{100 * s['success_rate']:>11.1f}{ci:>16}"
+        lines.append(f"{_label(s['controller']):<26}{s['episodes']:>9}{100 * s['success_rate']:>11.1f}{ci:>16}"
                      f"{s['path_length_mean']:>17.1f}{s['wall_time_mean']:>18.2f}")
     return "\n".join(lines)
 

@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["summary_plots", "trajectory_plots"]
+__all__ = ["learning_curves", "summary_plots", "trajectory_plots"]
 
 
 def _plt():
@@ -22,7 +22,9 @@ def _plt():
 def summary_plots(summary: list[dict[str, Any]], out: Path) -> None:
     """``success_rate.png`` (with 95 % Wilson CIs) and ``path_length.png`` (95 % bootstrap CIs)."""
     plt = _plt()
-    names = [s["controller"] + ("*" if s["controller"] in ("a_apf", "b_apf") else "") for s in summary]
+    from apf_marl.controllers import display_name
+
+    names = [display_name(s["controller"]) for s in summary]
     x = np.arange(len(summary))
     for key, ylabel, fname, scale in (("success", "success rate [%]", "success_rate.png", 100.0),
                                       ("path_length", "mean path length of successes [m]", "path_length.png", 1.0)):
@@ -38,6 +40,41 @@ def summary_plots(summary: list[dict[str, Any]], out: Path) -> None:
         fig.tight_layout()
         fig.savefig(out / fname, dpi=100)
         plt.close(fig)
+
+
+def learning_curves(runs: dict[str, Path], out: Path, window: int = 5) -> Path:
+    """``out`` (a PNG): mean episode return and success rate per agent-step for each run.
+
+    ``runs`` maps a label to a run folder of ``apf-marl train`` (its ``logs/progress.csv``, the
+    rollout statistics SB3 logs over its last 100 episodes); curves are smoothed over ``window``
+    logged points.
+    """
+    import csv
+
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for label, folder in runs.items():
+        with (Path(folder) / "logs" / "progress.csv").open(newline="") as f:
+            rows = [r for r in csv.DictReader(f) if r.get("rollout/ep_rew_mean")]
+        if not rows:
+            continue
+        steps = np.array([float(r["time/total_timesteps"]) for r in rows])
+        for ax, key in zip(axes, ("rollout/ep_rew_mean", "rollout/success_rate")):
+            y = np.array([float(r[key]) if r.get(key) else np.nan for r in rows])
+            k = min(window, len(y))
+            smooth = np.convolve(np.nan_to_num(y), np.ones(k) / k, mode="valid")
+            ax.plot(steps[k - 1:], smooth * (100.0 if "success" in key else 1.0), label=label)
+    axes[0].set_ylabel("mean episode return (last 100 episodes)")
+    axes[1].set_ylabel("training success rate [%] (last 100 episodes)")
+    for ax in axes:
+        ax.set_xlabel("agent-steps")
+        ax.grid(alpha=0.3)
+        ax.legend()
+    fig.tight_layout()
+    out = Path(out)
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out
 
 
 def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes: int, out: Path,

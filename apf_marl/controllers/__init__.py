@@ -18,7 +18,10 @@ from apf_marl.controllers.negotiated_apf import NegotiatedApf
 from apf_marl.controllers.params import ControllerError
 from apf_marl.controllers.t_apf import TraditionalApf
 
-__all__ = ["Controller", "ControllerError", "make", "names", "validate"]
+__all__ = ["Controller", "ControllerError", "display_name", "make", "names", "validate"]
+
+RE_IMPLEMENTED = ("a_apf", "b_apf")
+"""Comparators re-implemented from APF_NOTES.md (seed 000 does not describe them): starred in tables."""
 
 _REGISTRY: dict[str, type[Controller]] = {
     "t_apf": TraditionalApf,
@@ -31,6 +34,17 @@ _REGISTRY: dict[str, type[Controller]] = {
 def names() -> list[str]:
     """Registered controller names."""
     return sorted(_REGISTRY)
+
+
+def display_name(name: str) -> str:
+    """Short table label: ``a_apf*`` for our re-implementations, ``residual:RUN`` for
+    ``residual:runs/RUN/model.zip``."""
+    kind, sep, path = name.partition(":")
+    if sep:
+        model = Path(path)
+        run = model.parent.parent.name if model.parent.name == "checkpoints" else model.parent.name
+        return f"{kind}:{run or model.stem}"
+    return f"{name}*" if name in RE_IMPLEMENTED else name
 
 
 def _allowed() -> str:

@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test bench baselines clean install
+.PHONY: demo test bench baselines rl-baselines clean install
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,18 @@ test: $(STAMP)
 baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,a_apf,b_apf --scenario monte_carlo_5km \
 		--episodes 300 --seed 0 --workers 2 --out baselines/monte_carlo_5km --resume
+
+# PPO and residual PPO on the Monte Carlo fields, then scored on 50 held-out fields beside the
+# APFs (baselines/rl/README.md; about 40 minutes on 2 cores).
+RL := baselines/rl
+rl-baselines: $(STAMP)
+	$(BIN)/apf-marl train --config configs/residual_mc5km.yaml --out $(RL)/residual_mc5km --resume || \
+		$(BIN)/apf-marl train --config configs/residual_mc5km.yaml --out $(RL)/residual_mc5km
+	$(BIN)/apf-marl train --config configs/ppo_mc5km.yaml --out $(RL)/ppo_mc5km --resume || \
+		$(BIN)/apf-marl train --config configs/ppo_mc5km.yaml --out $(RL)/ppo_mc5km
+	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,ppo:$(RL)/ppo_mc5km/model.zip,residual:$(RL)/residual_mc5km/model.zip \
+		--scenario monte_carlo_5km --episodes 50 --seed 0 --workers 2 --out $(RL)/eval_50_fields --resume
+	$(BIN)/python -c "from apf_marl import plots; plots.learning_curves({'ppo': '$(RL)/ppo_mc5km', 'residual ppo': '$(RL)/residual_mc5km'}, '$(RL)/learning_curves.png')"
 
 bench: $(STAMP)
 	$(BIN)/python benchmarks/step_throughput.py

@@ -161,3 +161,13 @@ def test_resume_ignores_a_row_cut_short_by_a_kill(tmp_path, scenario_file):
     assert [r["episode"] for r in rows] == [0, 1, 2]
     assert rows_without_timing(path) == rows_without_timing(tmp_path / "ref" / "episodes.csv")
     assert len(ref) == 3
+
+
+def test_ray_executor_gives_the_local_rows(tmp_path, scenario_file):
+    """A real local Ray instance (2 CPUs): the same episodes.csv as the local executor, timings aside."""
+    pytest.importorskip("ray", reason="ray is in the dev install")
+    local = evaluation.evaluate(["t_apf", "negotiated_apf"], scenario_file, 2, seed=3, workers=2, out=tmp_path / "local")
+    ray_rows = evaluation.evaluate(["t_apf", "negotiated_apf"], scenario_file, 2, seed=3, workers=2, out=tmp_path / "ray",
+                                   executor="ray")
+    assert len(ray_rows) == len(local) == 4
+    assert rows_without_timing(tmp_path / "ray" / "episodes.csv") == rows_without_timing(tmp_path / "local" / "episodes.csv")

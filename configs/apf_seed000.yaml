@@ -24,6 +24,7 @@ negotiated_apf:
   virtual_target_release: 30.0  # ours: a virtual target counts as reached within this, m
   stall_window: 10.0         # ours: a UAV that moved less than stall_distance over this (s) ...
   stall_distance: 10.0       # ours: ... is in a potential well: a new virtual-target scan, m
+  prediction_speed: 20.0     # ours: obstacle conflicts are predicted at >= this airspeed along the heading, m/s
 a_apf: &escape                # our re-implementation (APF_NOTES.md); no readable original
   stall_force: 0.02          # ours: |F_total| below this is a local minimum (normalised units)
   stall_window: 10.0         # ours: N steps of the motion test, as seconds

@@ -304,3 +304,9 @@ def test_eval_cli_rejects_a_missing_model(tmp_path, capsys):
               "--episodes", "1", "--out", str(tmp_path)])
     assert e.value.code == 2
     assert "no model file 'nothing/model.zip'" in capsys.readouterr().err
+
+
+def test_display_names_of_learned_and_reimplemented_controllers():
+    assert controllers.display_name("residual:runs/res_a/model.zip") == "residual:res_a"
+    assert controllers.display_name("ppo:runs/x/checkpoints/model_2048_steps.zip") == "ppo:x"
+    assert controllers.display_name("a_apf") == "a_apf*" and controllers.display_name("t_apf") == "t_apf"

@@ -64,6 +64,7 @@ class NegotiatedApfParams(ApfParams):
     virtual_target_release: float
     stall_window: float
     stall_distance: float
+    prediction_speed: float = 0.0
 
     def check(self, section: str) -> None:
         if self.goal_exponent < 1.0:
@@ -72,6 +73,14 @@ class NegotiatedApfParams(ApfParams):
             raise ControllerError(f"{section}: tau must be > 0 and path_samples >= 2")
         if self.regulating_side not in (-1.0, 1.0):
             raise ControllerError(f"{section}.regulating_side: must be +1 or -1, got {self.regulating_side}")
+
+
+def predicted_velocity(p: Perception, prediction_speed: float) -> np.ndarray:
+    """Ground velocity ``(N, 3)`` with the airspeed raised to ``prediction_speed`` along the
+    heading and flight-path angle (unchanged for a UAV already flying at least that fast)."""
+    cg = np.cos(p.gamma)
+    direction = np.stack([cg * np.cos(p.heading), cg * np.sin(p.heading), np.sin(p.gamma)], axis=1)
+    return p.velocity + direction * np.maximum(prediction_speed - p.speed, 0.0)[:, None]
 
 
 def u_cavity_mask(points: np.ndarray, p: Perception) -> np.ndarray:
@@ -149,9 +158,14 @@ class NegotiatedApf(Controller):
         speed_now = np.maximum(p.speed, 1e-6)
 
         # Step 1: conflict detection.  Obstacles: the predicted path, sampled over τ but not past the goal.
+        # The path is predicted at no less than prediction_speed along the heading (ours): a UAV
+        # that has just slowed down still means to fly on, and predicting from its momentary
+        # speed switches the obstacle conflict off and on between steps (chattering).
         times = np.linspace(0.0, c.tau, int(c.path_samples))
-        path = p.velocity[:, None, :] * times[None, :, None]  # (N, S, 3) relative
-        beyond_goal = (speed_now[:, None] * times[None, :]) > p.goal_distance[:, None] + c.safe_distance
+        v_pred = predicted_velocity(p, c.prediction_speed)
+        path = v_pred[:, None, :] * times[None, :, None]  # (N, S, 3) relative
+        pred_speed = np.maximum(speed_now, c.prediction_speed)
+        beyond_goal = (pred_speed[:, None] * times[None, :]) > p.goal_distance[:, None] + c.safe_distance
         clear_path = p.obstacles.distance(path)  # (N, S, M)
         clear_path = np.where(beyond_goal[..., None], np.inf, clear_path)
         obs_conflict, obs_tc = forces.obstacle_conflicts(clear_path, times, c.safe_distance)
@@ -241,17 +255,38 @@ class NegotiatedApf(Controller):
         else:  # nothing sensed (a stall among UAVs): a target a quarter of ρ0 ahead
             radius = np.full(p.position.shape[0], c.influence_obstacle * 0.25)
 
+        lo, hi = np.asarray(self.scenario.bounds.min, float), np.asarray(self.scenario.bounds.max, float)
+
         def clearance_of(points: np.ndarray) -> np.ndarray:
-            # a candidate counts only if the straight segment to it stays clear of every obstacle
-            frac = np.linspace(0.1, 1.0, 10)
+            # a candidate counts only if the straight segment to it stays clear of every
+            # obstacle, and it lies neither in a U's cavity nor outside the field (ours)
+            # samples at most L_safe apart, so that no wall (however thin) slips between them
+            length = float(np.sqrt((points * points).sum(axis=-1)).max(initial=0.0))
+            frac = np.linspace(0.0, 1.0, max(10, int(np.ceil(length / c.safe_distance)) + 1))[1:]
             seg = points[:, :, None, :] * frac[None, None, :, None]  # (N, S, F, 3)
             n_, s_, f_, _ = seg.shape
             d_seg = np.min(g.distance(seg.reshape(n_, s_ * f_, 3)), axis=-1, initial=np.inf).reshape(n_, s_, f_)
             end_clear = d_seg[..., -1]
-            blocked = d_seg.min(axis=-1) < 2.0 * c.safe_distance
+            absolute = p.position[:, None, :] + points
+            outside = ((absolute < lo + c.safe_distance) | (absolute > hi - c.safe_distance)).any(axis=-1)
+            blocked = (d_seg.min(axis=-1) < 2.0 * c.safe_distance) | u_cavity_mask(points, p) | outside
             return np.where(blocked, -np.inf, end_clear)
 
+        # §2.3.4 at the full radius first; where every candidate there is blocked, the scan is
+        # repeated at shorter radii (ours), so a UAV deep in a cavity still finds the way out
         targets, found = forces.virtual_target_scan(
             p.heading, radius, clearance_of, c.influence_obstacle, c.virtual_target_step_deg
         )
+        usable = found | np.isfinite(clearance_of(targets[:, None, :])[:, 0])
+        for shrink in (0.5, 0.25, 0.125):
+            if usable.all():
+                break
+            t2, f2 = forces.virtual_target_scan(
+                p.heading, radius * shrink, clearance_of, c.influence_obstacle, c.virtual_target_step_deg
+            )
+            ok2 = f2 | np.isfinite(clearance_of(t2[:, None, :])[:, 0])
+            take = ~usable & ok2
+            targets = np.where(take[:, None], t2, targets)
+            found = np.where(take, f2, found)
+            usable = usable | ok2
         return targets, found

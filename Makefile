@@ -25,14 +25,15 @@ baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,a_apf,b_apf --scenario monte_carlo_5km \
 		--episodes 300 --seed 0 --workers 2 --out baselines/monte_carlo_5km --resume
 
-# PPO and residual PPO on the Monte Carlo fields, then scored on 50 held-out fields beside the
-# APFs (baselines/rl/README.md; about 40 minutes on 2 cores).
+# PPO and residual PPO on the Monte Carlo fields (skipped where baselines/rl holds a model;
+# `rm -r baselines/rl/*_mc5km` retrains), then scored on 50 held-out fields beside the APFs
+# (baselines/rl/README.md; about 40 minutes on 2 cores from scratch).
 RL := baselines/rl
 rl-baselines: $(STAMP)
-	$(BIN)/apf-marl train --config configs/residual_mc5km.yaml --out $(RL)/residual_mc5km --resume || \
-		$(BIN)/apf-marl train --config configs/residual_mc5km.yaml --out $(RL)/residual_mc5km
-	$(BIN)/apf-marl train --config configs/ppo_mc5km.yaml --out $(RL)/ppo_mc5km --resume || \
-		$(BIN)/apf-marl train --config configs/ppo_mc5km.yaml --out $(RL)/ppo_mc5km
+	test -f $(RL)/residual_mc5km/model.zip || $(BIN)/apf-marl train --config configs/residual_mc5km.yaml \
+		--out $(RL)/residual_mc5km $$(test -d $(RL)/residual_mc5km/checkpoints && echo --resume)
+	test -f $(RL)/ppo_mc5km/model.zip || $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml \
+		--out $(RL)/ppo_mc5km $$(test -d $(RL)/ppo_mc5km/checkpoints && echo --resume)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,ppo:$(RL)/ppo_mc5km/model.zip,residual:$(RL)/residual_mc5km/model.zip \
 		--scenario monte_carlo_5km --episodes 50 --seed 0 --workers 2 --out $(RL)/eval_50_fields --resume
 	$(BIN)/python -c "from apf_marl import plots; plots.learning_curves({'ppo': '$(RL)/ppo_mc5km', 'residual ppo': '$(RL)/residual_mc5km'}, '$(RL)/learning_curves.png')"

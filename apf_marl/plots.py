@@ -86,6 +86,7 @@ def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes:
     from apf_marl import controllers as registry
     from apf_marl.evaluation import episode_seed
     from apf_marl.rollout import run_episode
+    from apf_marl.controllers import display_name
     from mpl_toolkits.mplot3d import Axes3D  # noqa: F401
 
     plt = _plt()
@@ -104,7 +105,7 @@ def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes:
                 ax.plot(*ep.goals[:, :2].T, "k*", ms=8)
             for i in range(len(ep.agents)):
                 p = ep.positions[:, i]
-                ax.plot(p[:, 0], p[:, 1], color=colors[c], lw=1.2, label=name if i == 0 else None)
+                ax.plot(p[:, 0], p[:, 1], color=colors[c], lw=1.2, label=display_name(name) if i == 0 else None)
                 ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=colors[c], lw=1.0)
         ax.set_aspect("equal")
         ax.set_title(f"episode {k} (from above)")

@@ -166,6 +166,12 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         if bar is not None:
             bar.close()
         parser.error(str(e))
+    except RuntimeError as e:  # an episode failed: its controller's bug, not the user's input
+        if bar is not None:
+            bar.close()
+        print(f"apf-marl eval: {e}; the finished episodes are in {out / 'episodes.csv'} (--resume continues)",
+              file=sys.stderr)
+        return 1
     if bar is not None:
         bar.close()
     summary = evaluation.summarize(rows)

@@ -184,11 +184,19 @@ def run_local(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], 
             finish(run_job(job))
         return
     with ProcessPoolExecutor(max_workers=workers) as pool:
-        pending: set[Future] = {pool.submit(run_job, j) for j in jobs}
+        job_of: dict[Future, Job] = {pool.submit(run_job, j): j for j in jobs}
+        pending: set[Future] = set(job_of)
         while pending:
             finished, pending = wait(pending, return_when=FIRST_COMPLETED)
             for fut in finished:
-                finish(fut.result())
+                try:
+                    row = fut.result()
+                except Exception as e:
+                    # stop at once: the finished rows are on disk and --resume continues
+                    pool.shutdown(wait=False, cancel_futures=True)
+                    job = job_of[fut]
+                    raise RuntimeError(f"{job.controller} on episode {job.episode} failed: {e}") from e
+                finish(row)
 
 
 def run_ray(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], None]) -> None:

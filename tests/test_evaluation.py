@@ -171,3 +171,18 @@ def test_ray_executor_gives_the_local_rows(tmp_path, scenario_file):
                                    executor="ray")
     assert len(ray_rows) == len(local) == 4
     assert rows_without_timing(tmp_path / "ray" / "episodes.csv") == rows_without_timing(tmp_path / "local" / "episodes.csv")
+
+
+def failing_job(job):
+    """A stand-in worker job: episode 1 fails, the others run normally."""
+    if job.episode == 1:
+        raise ValueError("actions of ['uav_0'] contain NaN or inf")
+    return evaluation.run_job(job)
+
+
+def test_a_failing_episode_stops_the_run_naming_it_and_keeps_the_finished_rows(tmp_path, scenario_file, monkeypatch):
+    monkeypatch.setattr(evaluation, "run_job", failing_job)
+    with pytest.raises(RuntimeError, match=r"t_apf on episode 1 failed: actions of \['uav_0'\] contain NaN"):
+        evaluation.evaluate(["t_apf"], scenario_file, 3, seed=0, workers=2, out=tmp_path)
+    kept = rows_without_timing(tmp_path / "episodes.csv")
+    assert {r["episode"] for r in kept} <= {"0", "2"}

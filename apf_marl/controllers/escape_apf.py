@@ -204,7 +204,9 @@ class BApf(TrapEscapeApf):
         centre[2] = 0.0
         laps = mem.get("laps", 0)
         mem["laps"] = laps + 1
-        radius = (g.bounding_radius()[i, k] + c.escape_distance) * (1.5**laps)
+        # a numerical guard (ours): the radius stops growing at 1e100 m, reached only after
+        # ~560 replans; unguarded, one Monte Carlo field overflowed to inf and emitted NaN
+        radius = min((g.bounding_radius()[i, k] + c.escape_distance) * (1.5 ** min(laps, 600)), 1e100)
         to_goal = p.goal[i] - centre
         to_goal[2] = 0.0
         e1 = to_goal / max(np.linalg.norm(to_goal), 1e-9)

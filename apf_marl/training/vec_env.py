@@ -58,6 +58,7 @@ class SwarmVecEnv(VecEnv):
             if list(e.possible_agents) != self.agent_names:
                 raise ValueError("every env of a SwarmVecEnv must have the same possible_agents")
         self.n_agents = len(self.agent_names)
+        self._slot = {a: k for k, a in enumerate(self.agent_names)}  # agent → slot offset in its env
         a0 = self.agent_names[0]
         raw_obs = first.observation_space(a0)
         self.raw_action_space = first.action_space(a0)
@@ -95,7 +96,7 @@ class SwarmVecEnv(VecEnv):
         encoded = self._encode(np.stack([obs[a] for a in names]))
         out[lo : lo + self.n_agents] = 0.0
         for k, a in enumerate(names):
-            j = lo + self.agent_names.index(a)
+            j = lo + self._slot[a]
             out[j] = encoded[k]
             self._alive[j] = True
         self._return[lo : lo + self.n_agents] = 0.0
@@ -135,7 +136,7 @@ class SwarmVecEnv(VecEnv):
             live = list(env.agents)
             act = {}
             for a in live:
-                j = lo + self.agent_names.index(a)
+                j = lo + self._slot[a]
                 if self.command_only:
                     full = np.zeros(self.raw_action_space.shape, dtype=np.float32)
                     full[:3] = actions[j]
@@ -146,7 +147,7 @@ class SwarmVecEnv(VecEnv):
             names = list(obs)
             encoded = self._encode(np.stack([obs[a] for a in names])) if names else None
             for k, a in enumerate(names):
-                j = lo + self.agent_names.index(a)
+                j = lo + self._slot[a]
                 rewards[j] = rew[a]
                 self._return[j] += rew[a]
                 self._length[j] += 1

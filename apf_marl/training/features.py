@@ -28,6 +28,11 @@ def _to_heading_frame(xy: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.nd
     return np.stack([cos * x + sin * y, -sin * x + cos * y], axis=-1)
 
 
+def _heading_frame_3d(v: np.ndarray, cos: np.ndarray, sin: np.ndarray, scale: float) -> np.ndarray:
+    """``(..., 3)`` world vectors: horizontal part rotated by −φ, z kept, all divided by ``scale``."""
+    return np.concatenate([_to_heading_frame(v[..., 0:2], cos, sin), v[..., 2:3]], axis=-1) / scale
+
+
 class PolicyFeatures:
     """``(N, obs_size + extra)`` raw observations → ``(N, size)`` float32 policy features.
 
@@ -84,17 +89,17 @@ class PolicyFeatures:
             m = L.message_size
             nb = obs[:, L.neighbor_slice].reshape(n, K, L.neighbor_size)
             c, s = cos[:, None], sin[:, None]
-            rel = np.concatenate([_to_heading_frame(nb[..., 0:2], c, s), nb[..., 2:3]], axis=-1) / self.reach
-            vel = np.concatenate([_to_heading_frame(nb[..., 3:5], c, s), nb[..., 5:6]], axis=-1) / self.v_max
+            rel = _heading_frame_3d(nb[..., 0:3], c, s, self.reach)
+            vel = _heading_frame_3d(nb[..., 3:6], c, s, self.v_max)
             block = np.concatenate([rel, vel, nb[..., 6 : 6 + m], nb[..., 6 + m : 8 + m]], axis=-1)
             parts.append((block * nb[..., 7 + m : 8 + m]).reshape(n, -1))
         M = L.n_obstacles
         if M:
             ob = obs[:, L.obstacle_slice].reshape(n, M, len(OBSTACLE_FIELDS))
             c, s = cos[:, None], sin[:, None]
-            centre = np.concatenate([_to_heading_frame(ob[..., 3:5], c, s), ob[..., 5:6]], axis=-1) / self.reach
+            centre = _heading_frame_3d(ob[..., 3:6], c, s, self.reach)
             rel_yaw = ob[..., 10] - heading[:, None]
-            vel = np.concatenate([_to_heading_frame(ob[..., 11:13], c, s), ob[..., 13:14]], axis=-1) / self.v_max
+            vel = _heading_frame_3d(ob[..., 11:14], c, s, self.v_max)
             block = np.concatenate(
                 [
                     ob[..., 0:3],

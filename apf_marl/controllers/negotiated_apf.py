@@ -274,19 +274,19 @@ class NegotiatedApf(Controller):
 
         # §2.3.4 at the full radius first; where every candidate there is blocked, the scan is
         # repeated at shorter radii (ours), so a UAV deep in a cavity still finds the way out
-        targets, found = forces.virtual_target_scan(
-            p.heading, radius, clearance_of, c.influence_obstacle, c.virtual_target_step_deg
-        )
-        usable = found | np.isfinite(clearance_of(targets[:, None, :])[:, 0])
-        for shrink in (0.5, 0.25, 0.125):
-            if usable.all():
-                break
-            t2, f2 = forces.virtual_target_scan(
+        targets = found = usable = None
+        for shrink in (1.0, 0.5, 0.25, 0.125):
+            t, f = forces.virtual_target_scan(
                 p.heading, radius * shrink, clearance_of, c.influence_obstacle, c.virtual_target_step_deg
             )
-            ok2 = f2 | np.isfinite(clearance_of(t2[:, None, :])[:, 0])
-            take = ~usable & ok2
-            targets = np.where(take[:, None], t2, targets)
-            found = np.where(take, f2, found)
-            usable = usable | ok2
+            ok = f | np.isfinite(clearance_of(t[:, None, :])[:, 0])
+            if targets is None:
+                targets, found, usable = t, f, ok
+            else:
+                take = ~usable & ok
+                targets = np.where(take[:, None], t, targets)
+                found = np.where(take, f, found)
+                usable = usable | ok
+            if usable.all():
+                break
         return targets, found

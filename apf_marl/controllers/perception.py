@@ -11,6 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from apf_marl._fast import stack_last
+
 from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.world.geometry import box_closest_rel, box_distance_rel, cylinder_closest_rel, cylinder_distance_rel
 from apf_marl.world.obstacles import BOX, CYLINDER, U_SHAPE, u_shape_boxes
@@ -39,6 +41,7 @@ class SlotGeometry:
         self.valid = obstacles["valid"]
         self.kind = kind
         self.any = bool(self.valid.any())
+        self.has_box = False
         if not self.any:  # nothing sensed: every query answers "far away" without work
             return
         self.center = obstacles["rel_center"].astype(float)  # (N, M, 3)
@@ -48,6 +51,10 @@ class SlotGeometry:
         yaw = obstacles["yaw"].astype(float)
         self.cyl_radius = size[..., 0] / 2
         self.half_height = size[..., 2] / 2
+        # boxes and U-shapes: most steps of a cylinder field sense none, and skip all box work
+        self.has_box = bool((self.valid & ((kind == BOX) | (kind == U_SHAPE))).any())
+        if not self.has_box:
+            return
         local_c, local_h = u_shape_boxes(size[..., 1], size[..., 0], obstacles["thickness"].astype(float), size[..., 2])
         is_box = kind == BOX
         local_c[is_box] = 0.0
@@ -58,17 +65,19 @@ class SlotGeometry:
         c, s = np.cos(yaw)[..., None], np.sin(yaw)[..., None]
         self.box_cos, self.box_sin = c, s
         # box centres relative to the slot centre, rotated by the slot's yaw: (N, M, 3, 3)
-        self.box_offset = np.stack(
-            [c * local_c[..., 0] - s * local_c[..., 1], s * local_c[..., 0] + c * local_c[..., 1], local_c[..., 2]], axis=-1
+        self.box_offset = stack_last(
+            c * local_c[..., 0] - s * local_c[..., 1], s * local_c[..., 0] + c * local_c[..., 1], local_c[..., 2]
         )
         self.box_half = local_h
 
     def bounding_radius(self) -> np.ndarray:
         """Half the diagonal of each slot's bounding box, ``(N, M)``."""
+        cyl_half = np.stack([self.cyl_radius, self.cyl_radius, self.half_height], axis=-1)
+        if not self.has_box:
+            return np.sqrt((cyl_half * cyl_half).sum(axis=-1))
         u_half = np.stack([self.box_half[..., 1, 0] + self.box_half[..., 0, 0], self.box_half[..., 0, 1],
                            self.box_half[..., 0, 2]], axis=-1)
         box_half = np.where((self.kind == U_SHAPE)[..., None], u_half, self.box_half[..., 0, :])
-        cyl_half = np.stack([self.cyl_radius, self.cyl_radius, self.half_height], axis=-1)
         half = np.where(self.is_cyl[..., None], cyl_half, box_half)
         return np.sqrt((half * half).sum(axis=-1))
 
@@ -78,6 +87,8 @@ class SlotGeometry:
             return np.full(points.shape[:2] + self.valid.shape[1:], np.inf)
         rel = points[:, :, None, :] - self.center[:, None, :, :]  # (N, S, M, 3)
         d_cyl = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
+        if not self.has_box:
+            return np.where(self.valid[:, None], d_cyl, np.inf)
         rel_b = rel[..., None, :] - self.box_offset[:, None]  # (N, S, M, 3, 3)
         d_box = box_distance_rel(rel_b, self.box_half[:, None], self.box_cos[:, None], self.box_sin[:, None])
         d_box = np.where(self.box_used[:, None], d_box, np.inf).min(axis=-1)
@@ -91,12 +102,18 @@ class SlotGeometry:
             return np.full(self.valid.shape, np.inf), np.zeros(self.valid.shape + (3,))
         rel = -self.center  # the agent sits at the origin
         d_cyl, q_cyl = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
+        if not self.has_box:
+            return np.where(self.valid, d_cyl, np.inf), np.where(self.valid[..., None], q_cyl + self.center, 0.0)
         rel_b = rel[..., None, :] - self.box_offset
         d_box, q_box = box_closest_rel(rel_b, self.box_half, self.box_cos, self.box_sin)
         d_box = np.where(self.box_used, d_box, np.inf)
-        best = d_box.argmin(axis=-1)[..., None]
-        q_box = np.take_along_axis(q_box + self.box_offset, best[..., None], axis=-2)[..., 0, :]
-        d_box = np.take_along_axis(d_box, best, axis=-1)[..., 0]
+        q_box = q_box + self.box_offset
+        # the nearest of the three boxes, first one on ties (an argmin without its dispatch cost)
+        take1 = d_box[..., 1] < d_box[..., 0]
+        d01 = np.where(take1, d_box[..., 1], d_box[..., 0])
+        take2 = d_box[..., 2] < d01
+        q_box = np.where(take2[..., None], q_box[..., 2, :], np.where(take1[..., None], q_box[..., 1, :], q_box[..., 0, :]))
+        d_box = np.where(take2, d_box[..., 2], d01)
         d = np.where(self.is_cyl, d_cyl, d_box)
         q = np.where(self.is_cyl[..., None], q_cyl, q_box) + self.center
         return np.where(self.valid, d, np.inf), np.where(self.valid[..., None], q, 0.0)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Any
 
 import numpy as np
@@ -208,7 +209,7 @@ class UavSwarmEnv(ParallelEnv):
                 if shape != (dim,):
                     raise ValueError(f"action of {a!r} has shape {shape}; expected ({dim},)")
             raise ValueError(f"actions must be numeric arrays of shape ({dim},)")
-        if not np.all(np.isfinite(stacked)):
+        if not math.isfinite(stacked.sum()) and not np.isfinite(stacked).all():  # sum: the cheap test
             bad = [a for a, row in zip(self.agents, stacked) if not np.all(np.isfinite(row))]
             raise ValueError(f"actions of {bad} contain NaN or inf")
         full = np.zeros((self.world.n, dim))

@@ -22,7 +22,7 @@ def step_rewards(
     ``progress`` is the reduction of the goal distance over the step in units of v_max·dt (1 at
     full speed straight at the goal); ``turn_climb_action (N, 2)`` the clipped normalised ω, μ.
     """
-    effort = np.mean(np.square(turn_climb_action), axis=1)
+    effort = np.square(turn_climb_action).sum(axis=1) / turn_climb_action.shape[1]  # the mean
     return (
         weights.progress * progress
         + weights.goal * reached

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from apf_marl._fast import clip, stack_last
+
 __all__ = [
     "box_closest_rel",
     "box_distance_rel",
@@ -72,9 +74,9 @@ def cylinder_closest_rel(
     to_side = inside & (radial >= vertical)
     to_cap = inside & ~to_side
     rho_q = np.where(to_side, radii, np.minimum(rho, radii))
-    z_q = np.clip(rel[..., 2], -half_heights, half_heights)
+    z_q = clip(rel[..., 2], -half_heights, half_heights)
     z_q = np.where(to_cap, np.where(rel[..., 2] >= 0.0, half_heights, -half_heights), z_q)
-    closest = np.stack([ux * rho_q, uy * rho_q, z_q], axis=-1)
+    closest = stack_last(ux * rho_q, uy * rho_q, z_q)
     return dist, closest
 
 
@@ -84,13 +86,13 @@ def box_closest_rel(
     """Signed distance and closest surface point of yawed boxes, as offsets from the centre."""
     lx = cos_yaw * rel[..., 0] + sin_yaw * rel[..., 1]
     ly = cos_yaw * rel[..., 1] - sin_yaw * rel[..., 0]
-    local = np.stack([lx, ly, rel[..., 2]], axis=-1)
-    h = np.broadcast_to(half_sizes, local.shape)
+    local = stack_last(lx, ly, rel[..., 2])
+    h = half_sizes
     q = np.abs(local) - h
     outside = np.sqrt((np.maximum(q, 0.0) ** 2).sum(axis=-1))
     q_max = q.max(axis=-1)
     dist = outside + np.minimum(q_max, 0.0)
-    local_q = np.clip(local, -h, h)
+    local_q = clip(local, -h, h)
     inside = q_max < 0.0
     if np.any(inside):
         axis = q.argmax(axis=-1)[..., None]
@@ -100,4 +102,4 @@ def box_closest_rel(
         local_q = np.where(inside[..., None], pushed, local_q)
     cx = cos_yaw * local_q[..., 0] - sin_yaw * local_q[..., 1]
     cy = sin_yaw * local_q[..., 0] + cos_yaw * local_q[..., 1]
-    return dist, np.stack([cx, cy, local_q[..., 2]], axis=-1)
+    return dist, stack_last(cx, cy, local_q[..., 2])

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from apf_marl._fast import clip
+from apf_marl._fast import clip, stack_last
 
 __all__ = ["UavLimits", "command_from_action", "integrate"]
 
@@ -85,16 +85,17 @@ def integrate(
     mu_eff = (gamma_new - gamma) / dt
     # cos γ cos φ = ½[cos(φ+γ) + cos(φ−γ)],  cos γ sin φ = ½[sin(φ+γ) + sin(φ−γ)], and
     # ∫₀^dt cos(a + b t) dt = dt · sinc(b dt / 2) · cos(a + b dt / 2)  (same for sin).
-    angle0 = np.stack([heading + gamma, heading - gamma, gamma])
-    half = 0.5 * dt * np.stack([omega + mu_eff, omega - mu_eff, mu_eff])
+    angle0 = np.empty((3,) + heading.shape)  # filled in place: cheaper than np.stack
+    angle0[0], angle0[1], angle0[2] = heading + gamma, heading - gamma, gamma
+    half = np.empty_like(angle0)
+    half[0], half[1], half[2] = omega + mu_eff, omega - mu_eff, mu_eff
+    half *= 0.5 * dt
     small = np.abs(half) < 1e-6
     sinc = np.where(small, 1.0 - half * half / 6.0, np.sin(half) / np.where(small, 1.0, half))
     mid = angle0 + half
     c, s = sinc * np.cos(mid), sinc * np.sin(mid)
     scale = v_mean * dt
-    displacement = np.stack(
-        [0.5 * scale * (c[0] + c[1]), 0.5 * scale * (s[0] + s[1]), scale * s[2]], axis=1
-    )
+    displacement = stack_last(0.5 * scale * (c[0] + c[1]), 0.5 * scale * (s[0] + s[1]), scale * s[2])
     displacement += wind * dt
     heading_new = np.mod(heading + omega * dt + np.pi, 2 * np.pi) - np.pi
     return position + displacement, v_new, heading_new, gamma_new

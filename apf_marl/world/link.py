@@ -143,7 +143,9 @@ def smallest(values: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     if kk == 0:
         return chosen, ok
     r = np.arange(rows)[:, None]
-    if kk < cols:
+    if cols <= 64:  # a stable sort of a short row costs less than partition + lexsort
+        pick = np.argsort(values, axis=1, kind="stable")[:, :kk]
+    elif kk < cols:
         part = np.argpartition(values, kk - 1, axis=1)[:, :kk]
         order = np.lexsort((part, values[r, part]), axis=1)
         pick = part[r, order]

@@ -34,25 +34,20 @@ def u_shape_boxes(width, depth, thickness, height) -> tuple[np.ndarray, np.ndarr
     the base lies at the −x end, the two arms run along x.
     """
     w, d, t, h = (np.asarray(x, dtype=float) for x in (width, depth, thickness, height))
-    w, d, t, h = np.broadcast_arrays(w, d, t, h)
-    zero = np.zeros_like(w)
-    centers = np.stack(
-        [
-            np.stack([-d / 2 + t / 2, zero, zero], axis=-1),
-            np.stack([t / 2, w / 2 - t / 2, zero], axis=-1),
-            np.stack([t / 2, -w / 2 + t / 2, zero], axis=-1),
-        ],
-        axis=-2,
-    )
-    arm = (d - t) / 2
-    halves = np.stack(
-        [
-            np.stack([t / 2, w / 2, h / 2], axis=-1),
-            np.stack([arm, t / 2, h / 2], axis=-1),
-            np.stack([arm, t / 2, h / 2], axis=-1),
-        ],
-        axis=-2,
-    )
+    shape = np.broadcast_shapes(w.shape, d.shape, t.shape, h.shape)
+    half_t, half_w = t / 2, w / 2
+    centers = np.zeros(shape + (3, 3))  # filled in place: np.stack costs more than the work here
+    centers[..., 0, 0] = -d / 2 + half_t
+    centers[..., 1, 0] = half_t
+    centers[..., 1, 1] = half_w - half_t
+    centers[..., 2, 0] = half_t
+    centers[..., 2, 1] = -w / 2 + half_t
+    halves = np.empty(shape + (3, 3))
+    halves[..., 0, 0] = half_t
+    halves[..., 0, 1] = half_w
+    halves[..., :, 2] = (h / 2)[..., None]
+    halves[..., 1:, 0] = ((d - t) / 2)[..., None]
+    halves[..., 1:, 1] = half_t[..., None]
     return centers, halves
 
 

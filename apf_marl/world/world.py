@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from apf_marl._fast import clip
+from apf_marl._fast import clip, stack_last
 
 from apf_marl.world.kinematics import UavLimits, command_from_action, integrate
 from apf_marl.world.link import DataLink
@@ -125,9 +125,7 @@ class World:
     # -- helpers -------------------------------------------------------------------------------
     def _ground_velocity(self) -> np.ndarray:
         cg = np.cos(self.gamma)
-        air = self.speed[:, None] * np.stack(
-            [cg * np.cos(self.heading), cg * np.sin(self.heading), np.sin(self.gamma)], axis=1
-        )
+        air = self.speed[:, None] * stack_last(cg * np.cos(self.heading), cg * np.sin(self.heading), np.sin(self.gamma))
         return air + self.wind[None, :]
 
     def _broadcast(self) -> None:
@@ -137,6 +135,8 @@ class World:
 
     def pairwise_distance(self) -> np.ndarray:
         """``(N, N)`` centre distances between UAVs now (inf on the diagonal)."""
+        if self.n == 1:
+            return np.full((1, 1), np.inf)
         p = self.position
         sq = np.einsum("ik,ik->i", p, p)
         d2 = sq[:, None] + sq[None, :] - 2.0 * (p @ p.T)

@@ -169,3 +169,34 @@ def test_complex_u_clutter_t_apf_fails_and_the_improved_methods_succeed():
         ep = fly(name, "complex_u_clutter")
         assert ep.success, (name, ep.events)
         assert ep.min_clearance > 1.0
+
+
+def test_a_turn_on_the_spot_keeps_its_side():
+    """A force behind the UAV that flips side from step to step (as one that depends on the
+    heading can) would rock the UAV in place; the committed turn keeps turning one way."""
+    from apf_marl.controllers import forces
+
+    low, high = np.array([0.0, -0.5, -0.5]), np.array([20.0, 0.5, 0.5])
+    heading = np.zeros(1)
+    behind_left, behind_right = np.array([[-1.0, 0.05, 0.0]]), np.array([[-1.0, -0.05, 0.0]])
+    sign = forces.committed_turn(behind_left, heading, np.zeros(1))
+    assert sign[0] == 1.0  # the shortest way, left
+    sign = forces.committed_turn(behind_right, heading, sign)
+    assert sign[0] == 1.0  # the force moved to the right-hand side: keep turning left
+    cmd = forces.force_to_action(behind_right, heading, np.zeros(1), low, high, (-0.5, 0.5), 0.1, 0.5, sign)
+    assert cmd[0, 1] == 1.0 and cmd[0, 0] == -1.0  # full left turn at v_min
+    free = forces.force_to_action(behind_right, heading, np.zeros(1), low, high, (-0.5, 0.5), 0.1, 0.5)
+    assert free[0, 1] == -1.0  # uncommitted: the shortest way, right
+    ahead = np.array([[1.0, -0.2, 0.0]])
+    assert forces.committed_turn(ahead, heading, sign)[0] == 0.0  # within 90°: released
+
+
+def test_negotiated_apf_no_longer_rocks_in_place_on_monte_carlo_field_210():
+    """Field 210 (seed 0) used to time out: turning on the spot toward a virtual target behind
+    it, next to a cylinder, the UAV turned one way and back the next step for 500 s (the
+    cylinder's conflict, and so the force, switched with the heading)."""
+    from apf_marl.evaluation import episode_seed
+
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    ep = run_episode(env, controllers.make("negotiated_apf", env), seed=episode_seed(0, 210))
+    assert ep.success, ep.events

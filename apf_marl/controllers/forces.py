@@ -11,10 +11,11 @@ from __future__ import annotations
 
 import numpy as np
 
-from apf_marl._fast import clip
+from apf_marl._fast import clip, stack_last
 
 __all__ = [
     "attraction",
+    "committed_turn",
     "conflict_coefficient",
     "force_to_action",
     "goal_weighted_repulsion",
@@ -142,7 +143,7 @@ def regulating_force(
     u_att, n_att = unit(f_att)
     cos_theta = (u_rep * u_att).sum(axis=-1)
     opposed = (n_rep > _TINY) & (n_att > _TINY) & (cos_theta <= np.cos(np.pi - epsilon))
-    perp = np.stack([-u_rep[..., 1], u_rep[..., 0], np.zeros_like(u_rep[..., 0])], axis=-1)
+    perp = stack_last(-u_rep[..., 1], u_rep[..., 0], np.zeros_like(u_rep[..., 0]))
     perp, n_perp = unit(perp)
     perp = np.where((n_perp > _TINY)[..., None], perp, np.array([0.0, 1.0, 0.0]))
     return np.where(opposed[..., None], (n_rep * side)[..., None] * perp, 0.0)
@@ -170,6 +171,37 @@ def virtual_target_scan(
     return pts[np.arange(pts.shape[0]), pick], found
 
 
+def _heading_error(force: np.ndarray, heading: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Unit force, its norm and the heading error to it in [−π, π) (0 for a vertical/zero force)."""
+    u, mag = unit(force)
+    horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
+    phi_d = np.where(horiz > _TINY, np.arctan2(u[..., 1], u[..., 0]), heading)
+    err = np.mod(phi_d - heading + np.pi, 2 * np.pi) - np.pi
+    return u, mag, err
+
+
+def _apply_commitment(err: np.ndarray, turn_sign: np.ndarray | None) -> np.ndarray:
+    if turn_sign is None:
+        return err
+    against = (np.abs(err) > 0.5 * np.pi) & (turn_sign != 0) & (np.sign(err) != turn_sign)
+    return np.where(against, err + turn_sign * 2.0 * np.pi, err)
+
+
+def committed_turn(force: np.ndarray, heading: np.ndarray, turn_sign: np.ndarray) -> np.ndarray:
+    """Turn direction to keep while turning on the spot (ours; no seed gives one): ±1 or 0.
+
+    A UAV whose force points more than 90° off its heading slows to v_min and turns toward it
+    (``force_to_action``).  When the force lies near the tail, or when the force itself depends
+    on the heading (obstacle conflicts are predicted along it), the shortest turn can flip side
+    from step to step and the UAV rocks in place for ever.  The side chosen when such a turn
+    starts is therefore kept until the force is within 90° of the heading again; pass the
+    previous step's return value (0 at the start) and hand the result to ``force_to_action``.
+    """
+    _, _, err = _heading_error(force, heading)
+    err = _apply_commitment(err, turn_sign)
+    return np.where(np.abs(err) > 0.5 * np.pi, np.sign(err), 0.0)
+
+
 def force_to_action(
     force: np.ndarray,
     heading: np.ndarray,
@@ -179,23 +211,24 @@ def force_to_action(
     gamma_bounds: tuple[float, float],
     dt: float,
     force_saturation: float,
+    turn_sign: np.ndarray | None = None,
 ) -> np.ndarray:
     """Turn a force into a bounded command ζ = [v, ω, μ], normalised to [-1, 1] (seed 000 step 6).
 
     The UAV steers its heading and flight-path angle toward the force direction as fast as the
     rate bounds allow (without overshooting within a step) and flies at
     v = v_max · min(1, ‖F‖ / force_saturation) · max(0, cos Δφ), floored at v_min, Δφ the heading
-    error: it slows to turn toward a force behind it, and a vanishing force stalls it.
+    error: it slows to turn toward a force behind it, and a vanishing force stalls it.  With
+    ``turn_sign`` (from ``committed_turn``) a turn on the spot keeps its side.
     """
-    u, mag = unit(force)
+    u, mag, err = _heading_error(force, heading)
+    err = _apply_commitment(err, turn_sign)
     horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
-    phi_d = np.where(horiz > _TINY, np.arctan2(u[..., 1], u[..., 0]), heading)
     gamma_d = clip(np.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
     gamma_d = np.where(mag > _TINY, gamma_d, 0.0)
-    err = np.mod(phi_d - heading + np.pi, 2 * np.pi) - np.pi
     omega = clip(err / dt, low[1], high[1])
     mu = clip((gamma_d - gamma) / dt, low[2], high[2])
     v = clip(high[0] * np.minimum(1.0, mag / force_saturation) * np.maximum(np.cos(err), 0.0), low[0], high[0])
-    zeta = np.stack([v, omega, mu], axis=-1)
+    zeta = stack_last(v, omega, mu)
     span = np.where(high > low, high - low, 1.0)
     return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)

@@ -15,7 +15,8 @@ Step 4  a HIGH warning, or a conflict with an obstacle, is resolved at once.
 Step 5  total force: attraction, the goal-distance-weighted repulsion with λ1 and the adaptive
         gains (§2.3.2), the regulating force (§2.3.3) and, for U-shaped traps, attraction to a
         virtual target point (§2.3.4); a UAV that stalls (ours) scans for a new virtual target.
-Step 6  force → bounded [v, ω, μ] (shared ``forces.force_to_action``).
+Step 6  force → bounded [v, ω, μ] (shared ``forces.force_to_action``); a turn on the spot keeps
+        its side until the force is within 90° of the heading (``forces.committed_turn``, ours).
 Step 7  repeat every step (the env loop).
 
 The negotiation travels in the action's message slots over the env's link (same latency, loss
@@ -36,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from apf_marl._fast import clip
+from apf_marl._fast import clip, stack_last
 
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
@@ -79,7 +80,7 @@ def predicted_velocity(p: Perception, prediction_speed: float) -> np.ndarray:
     """Ground velocity ``(N, 3)`` with the airspeed raised to ``prediction_speed`` along the
     heading and flight-path angle (unchanged for a UAV already flying at least that fast)."""
     cg = np.cos(p.gamma)
-    direction = np.stack([cg * np.cos(p.heading), cg * np.sin(p.heading), np.sin(p.gamma)], axis=1)
+    direction = stack_last(cg * np.cos(p.heading), cg * np.sin(p.heading), np.sin(p.gamma))
     return p.velocity + direction * np.maximum(prediction_speed - p.speed, 0.0)[:, None]
 
 
@@ -90,7 +91,7 @@ def u_cavity_mask(points: np.ndarray, p: Perception) -> np.ndarray:
     """
     g = p.obstacles
     is_u = g.valid & (g.kind == U_SHAPE)  # (N, M)
-    if not g.any or not is_u.any():
+    if not g.any or not g.has_box or not is_u.any():
         return np.zeros(points.shape[:2], dtype=bool)
     rel = points[:, :, None, :] - g.center[:, None, :, :]  # (N, S, M, 3)
     c, s = g.box_cos[:, None, :, 0], g.box_sin[:, None, :, 0]
@@ -120,6 +121,7 @@ class NegotiatedApf(Controller):
                 f"negotiated_apf needs link.message_size >= 3 (criticality, intent, priority), "
                 f"got {self.layout.message_size}"
             )
+        self._path_times = np.linspace(0.0, self.params.tau, int(self.params.path_samples))
 
     # -- memory ---------------------------------------------------------------------------------
     def _stalled(self, agents: list[str], position: np.ndarray) -> np.ndarray:
@@ -161,7 +163,7 @@ class NegotiatedApf(Controller):
         # The path is predicted at no less than prediction_speed along the heading (ours): a UAV
         # that has just slowed down still means to fly on, and predicting from its momentary
         # speed switches the obstacle conflict off and on between steps (chattering).
-        times = np.linspace(0.0, c.tau, int(c.path_samples))
+        times = self._path_times
         v_pred = predicted_velocity(p, c.prediction_speed)
         path = v_pred[:, None, :] * times[None, :, None]  # (N, S, 3) relative
         pred_speed = np.maximum(speed_now, c.prediction_speed)
@@ -237,8 +239,11 @@ class NegotiatedApf(Controller):
 
         # Step 6: bounded command.
         out = np.zeros((n, self.action_size), dtype=np.float32)
+        turn = forces.committed_turn(total, p.heading, np.array([self.memory[a].get("turn", 0.0) for a in agents]))
+        for i, a in enumerate(agents):
+            self.memory[a]["turn"] = turn[i]
         out[:, :3] = forces.force_to_action(
-            total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt, c.force_saturation
+            total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt, c.force_saturation, turn
         )
         out[:, 3] = e_msg
         out[:, 4] = intent

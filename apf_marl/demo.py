@@ -1,14 +1,19 @@
 """``make demo``: the four APF baselines on a 20-field Monte Carlo and on seed 000's scenarios.
 
-Runs ``apf_marl.evaluation`` on two worker processes: 20 ``monte_carlo_5km`` fields (seed 0)
-per controller, then one episode of each seed 000 scenario (§3.1–3.5) per controller, and
-prints both tables.  Results land in ``results/demo/``.  A/B-APF are our re-implementations.
+All episodes — 20 ``monte_carlo_5km`` fields (seed 0) per controller and one episode of each
+seed 000 scenario (§3.1–3.5) per controller — run in one pool of two worker processes
+(``evaluation.run_jobs``), the longest-running kind first so that no worker idles at the end.
+Prints the Monte Carlo table and the scenario outcomes; ``episodes.csv`` and ``summary.md`` land
+in ``results/demo/``.  A/B-APF are our re-implementations.
 """
 
 from __future__ import annotations
 
+import sys
 import time
 from pathlib import Path
+
+from tqdm import tqdm
 
 from apf_marl import evaluation
 from apf_marl.cli import _markdown, _table
@@ -16,23 +21,42 @@ from apf_marl.cli import _markdown, _table
 CONTROLLERS = ["t_apf", "negotiated_apf", "a_apf", "b_apf"]
 SCENARIOS = ["crossing_3uav", "target_near_obstacle", "collinear", "local_min_single",
              "local_min_multi", "u_trap", "complex_u_clutter"]
+MONTE_CARLO = "monte_carlo_5km"
 
 
 def main(episodes: int = 20, workers: int = 2, out: str = "results/demo") -> None:
     t0 = time.perf_counter()
     root = Path(out)
-    print(f"monte_carlo_5km: {episodes} fields x {len(CONTROLLERS)} controllers on {workers} workers ...", flush=True)
-    rows = evaluation.evaluate(CONTROLLERS, "monte_carlo_5km", episodes, seed=0, workers=workers, out=root / "monte_carlo_5km")
-    summary = evaluation.summarize(rows)
-    (root / "monte_carlo_5km" / "summary.md").write_text(_markdown(summary, "monte_carlo_5km", episodes, 0))
+    # the seed 000 scenarios first: several of their episodes fly to the time limit
+    jobs = [evaluation.Job(c, s, 0, 0) for s in SCENARIOS for c in CONTROLLERS]
+    jobs += [evaluation.Job(c, MONTE_CARLO, k, 0) for k in range(episodes) for c in CONTROLLERS]
+    print(f"{len(SCENARIOS)} seed 000 scenarios + {MONTE_CARLO} {episodes} fields, x {len(CONTROLLERS)} "
+          f"controllers, on {workers} workers ...", flush=True)
+    with tqdm(total=len(jobs), unit="episode", desc="demo", file=sys.stderr) as bar:
+        def progress(done: int, total: int) -> None:
+            bar.n = done
+            bar.refresh()
+
+        rows = evaluation.run_jobs(jobs, workers=workers, progress=progress)
+
+    by_scenario: dict[str, list[dict]] = {}
+    for row in rows:
+        by_scenario.setdefault(row["scenario"], []).append(row)
+    for name, scen_rows in by_scenario.items():
+        (root / name).mkdir(parents=True, exist_ok=True)
+        evaluation.write_episodes(root / name / "episodes.csv", scen_rows)
+
+    mc = by_scenario[MONTE_CARLO]
+    summary = evaluation.summarize(mc)
+    (root / MONTE_CARLO / "summary.md").write_text(_markdown(summary, MONTE_CARLO, episodes, 0))
+    print(f"{MONTE_CARLO}, {episodes} fields (seed 0):")
     print(_table(summary))
     print()
-    print(f"seed 000 scenarios (one episode each, 100 ms latency):")
+    print("seed 000 scenarios (one episode each, 100 ms latency):")
     print(f"{'scenario':<22}" + "".join(f"{c + ('*' if c in ('a_apf', 'b_apf') else ''):>16}" for c in CONTROLLERS))
     for scen in SCENARIOS:
-        res = evaluation.evaluate(CONTROLLERS, scen, 1, seed=0, workers=workers, out=root / scen)
         cells = []
-        for r in res:
+        for r in sorted(by_scenario[scen], key=lambda r: CONTROLLERS.index(r["controller"])):
             outcome = "success" if r["success"] else ("collision" if r["collisions"] else "stuck")
             cells.append(f"{outcome} {r['steps'] * 0.1:.0f}s")
         print(f"{scen:<22}" + "".join(f"{c:>16}" for c in cells), flush=True)

@@ -25,6 +25,9 @@ __all__ = [
     "TIMING_COLUMNS",
     "episode_seed",
     "evaluate",
+    "Job",
+    "run_jobs",
+    "write_episodes",
     "summarize",
     "wilson_interval",
     "bootstrap_interval",
@@ -164,6 +167,45 @@ def evaluate(
     if path is not None:
         _write_rows(path, rows)
     return rows
+
+
+def run_jobs(
+    jobs: list[Job],
+    workers: int = 1,
+    executor: str = "local",
+    progress: Callable[[int, int], None] | None = None,
+) -> list[dict[str, Any]]:
+    """Run any mix of jobs (controllers, scenarios, episodes) in one pool; rows in job order.
+
+    ``evaluate`` runs one scenario with resumable output; this runs a batch that spans several
+    (the demo's seven seed 000 scenarios), so that no worker idles while another finishes a
+    long episode of the previous scenario.  Jobs must differ in (controller, scenario, episode,
+    seed).
+    """
+    from apf_marl import scenarios
+
+    if executor not in EXECUTORS:
+        raise ValueError(f"unknown executor {executor!r}; allowed: {', '.join(EXECUTORS)}")
+    slot = {(j.controller, scenarios.load(j.scenario).name, j.episode, j.seed): i for i, j in enumerate(jobs)}
+    if len(slot) != len(jobs):
+        raise ValueError("jobs: two jobs share controller, scenario, episode and seed")
+    out: list[dict[str, Any] | None] = [None] * len(jobs)
+    done = 0
+
+    def finish(row: dict[str, Any]) -> None:
+        nonlocal done
+        out[slot[(row["controller"], row["scenario"], row["episode"], row["seed"])]] = _typed(row)
+        done += 1
+        if progress is not None:
+            progress(done, len(jobs))
+
+    EXECUTORS[executor](jobs, workers, finish)
+    return out
+
+
+def write_episodes(path: str | Path, rows: list[dict[str, Any]]) -> None:
+    """Atomically replace ``path`` with an ``episodes.csv`` of ``rows`` (header first)."""
+    _write_rows(Path(path), rows)
 
 
 def _write_rows(path: Path, rows: list[dict[str, Any]]) -> None:

@@ -186,3 +186,20 @@ def test_a_failing_episode_stops_the_run_naming_it_and_keeps_the_finished_rows(t
         evaluation.evaluate(["t_apf"], scenario_file, 3, seed=0, workers=2, out=tmp_path)
     kept = rows_without_timing(tmp_path / "episodes.csv")
     assert {r["episode"] for r in kept} <= {"0", "2"}
+
+
+def test_run_jobs_spans_scenarios_in_one_pool_and_keeps_job_order(tmp_path, scenario_file):
+    """The demo's batch runner: jobs of two scenarios in one pool give, in job order, the rows
+    that ``evaluate`` gives scenario by scenario."""
+    other = dict(LOSSY, name="eval_test_b", link={"delay": 0.0, "drop": 0.0})
+    jobs = [evaluation.Job(c, s, k, 3) for s in (scenario_file, other) for k in (1, 0) for c in ("negotiated_apf", "t_apf")]
+    rows = evaluation.run_jobs(jobs, workers=2)
+    assert [(r["controller"], r["scenario"], r["episode"]) for r in rows] == [
+        (j.controller, "eval_test" if j.scenario == scenario_file else "eval_test_b", j.episode) for j in jobs]
+    strip = lambda rr: sorted(({k: repr(v) for k, v in r.items() if k not in evaluation.TIMING_COLUMNS} for r in rr),
+                              key=lambda r: (r["controller"], r["episode"]))
+    for s, name in ((scenario_file, "eval_test"), (other, "eval_test_b")):
+        alone = evaluation.evaluate(["negotiated_apf", "t_apf"], s, 2, seed=3, workers=1)
+        assert strip(r for r in rows if r["scenario"] == name) == strip(alone)
+    with pytest.raises(ValueError, match="share controller"):
+        evaluation.run_jobs(jobs + jobs[:1])

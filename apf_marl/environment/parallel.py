@@ -270,6 +270,8 @@ class UavSwarmEnv(ParallelEnv):
     def _event_names(self, events: Any) -> list[tuple[str | None, Any]]:
         """Per UAV: (event name or None, the obstacle id or agent name it collided with)."""
         out: list[tuple[str | None, Any]] = [(None, None)] * len(self.possible_agents)
+        if not events.ended.any():
+            return out
         for i in np.flatnonzero(events.ended).tolist():
             if events.reached[i]:
                 out[i] = ("goal", None)

@@ -74,6 +74,7 @@ class ObstacleField:
 
     def __post_init__(self) -> None:
         self.n = int(self.kind.shape[0])
+        self._moving = bool(np.any(self.velocity != 0.0))
         cyl = np.flatnonzero(self.kind == CYLINDER)
         self._cyl_owner = cyl
         self._cyl_radius = self.size[cyl, 0] / 2
@@ -150,7 +151,8 @@ class ObstacleField:
 
     @property
     def moving(self) -> bool:
-        return bool(np.any(self.velocity != 0.0))
+        """Whether any obstacle moves (fixed at construction: reflection only flips signs)."""
+        return self._moving
 
     def advance(self, dt: float, bounds_min: np.ndarray, bounds_max: np.ndarray) -> None:
         """Move every obstacle by ``velocity · dt``, reflecting its bounding box at the bounds."""

@@ -2,7 +2,8 @@
 
 All episodes — 20 ``monte_carlo_5km`` fields (seed 0) per controller and one episode of each
 seed 000 scenario (§3.1–3.5) per controller — run in one pool of two worker processes
-(``evaluation.run_jobs``), the longest-running kind first so that no worker idles at the end.
+(``evaluation.run_jobs``), the scenarios first (several of their episodes fly to the time
+limit), so that the pool ends on the shorter Monte Carlo episodes.
 Prints the Monte Carlo table and the scenario outcomes; ``episodes.csv`` and ``summary.md`` land
 in ``results/demo/``.  A/B-APF are our re-implementations.
 """

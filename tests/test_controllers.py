@@ -173,22 +173,22 @@ def test_complex_u_clutter_t_apf_fails_and_the_improved_methods_succeed():
 
 def test_a_turn_on_the_spot_keeps_its_side():
     """A force behind the UAV that flips side from step to step (as one that depends on the
-    heading can) would rock the UAV in place; the committed turn keeps turning one way."""
+    heading can) would rock the UAV in place; with ``turn_side`` it keeps turning one way."""
     from apf_marl.controllers import forces
 
     low, high = np.array([0.0, -0.5, -0.5]), np.array([20.0, 0.5, 0.5])
-    heading = np.zeros(1)
-    behind_left, behind_right = np.array([[-1.0, 0.05, 0.0]]), np.array([[-1.0, -0.05, 0.0]])
-    sign = forces.committed_turn(behind_left, heading, np.zeros(1))
-    assert sign[0] == 1.0  # the shortest way, left
-    sign = forces.committed_turn(behind_right, heading, sign)
-    assert sign[0] == 1.0  # the force moved to the right-hand side: keep turning left
-    cmd = forces.force_to_action(behind_right, heading, np.zeros(1), low, high, (-0.5, 0.5), 0.1, 0.5, sign)
-    assert cmd[0, 1] == 1.0 and cmd[0, 0] == -1.0  # full left turn at v_min
-    free = forces.force_to_action(behind_right, heading, np.zeros(1), low, high, (-0.5, 0.5), 0.1, 0.5)
-    assert free[0, 1] == -1.0  # uncommitted: the shortest way, right
-    ahead = np.array([[1.0, -0.2, 0.0]])
-    assert forces.committed_turn(ahead, heading, sign)[0] == 0.0  # within 90°: released
+    heading, gamma = np.zeros(1), np.zeros(1)
+
+    def command(force, side=None):
+        return forces.force_to_action(np.array([force]), heading, gamma, low, high, (-0.5, 0.5), 0.1, 0.5, side)[0]
+
+    behind_left, behind_right, ahead = [-1.0, 0.05, 0.0], [-1.0, -0.05, 0.0], [1.0, -0.2, 0.0]
+    side = np.zeros(1)
+    assert command(behind_left, side)[1] == 1.0 and side[0] == 1.0  # the shortest way, left
+    cmd = command(behind_right, side)
+    assert cmd[1] == 1.0 and cmd[0] == -1.0 and side[0] == 1.0  # force now right-behind: still left, at v_min
+    assert command(behind_right)[1] == -1.0  # without the memory: the shortest way, right
+    assert command(ahead, side)[1] < 0.0 and side[0] == 0.0  # within 90°: the shortest way, released
 
 
 def test_negotiated_apf_no_longer_rocks_in_place_on_monte_carlo_field_210():

@@ -15,7 +15,6 @@ from apf_marl._fast import clip, stack_last
 
 __all__ = [
     "attraction",
-    "committed_turn",
     "conflict_coefficient",
     "force_to_action",
     "goal_weighted_repulsion",
@@ -180,26 +179,21 @@ def _heading_error(force: np.ndarray, heading: np.ndarray) -> tuple[np.ndarray, 
     return u, mag, err
 
 
-def _apply_commitment(err: np.ndarray, turn_sign: np.ndarray | None) -> np.ndarray:
-    if turn_sign is None:
-        return err
-    against = (np.abs(err) > 0.5 * np.pi) & (turn_sign != 0) & (np.sign(err) != turn_sign)
-    return np.where(against, err + turn_sign * 2.0 * np.pi, err)
+def _keep_turn_side(err: np.ndarray, turn_side: np.ndarray) -> np.ndarray:
+    """Heading error with a turn on the spot kept on its side, and ``turn_side`` updated.
 
-
-def committed_turn(force: np.ndarray, heading: np.ndarray, turn_sign: np.ndarray) -> np.ndarray:
-    """Turn direction to keep while turning on the spot (ours; no seed gives one): ±1 or 0.
-
-    A UAV whose force points more than 90° off its heading slows to v_min and turns toward it
-    (``force_to_action``).  When the force lies near the tail, or when the force itself depends
-    on the heading (obstacle conflicts are predicted along it), the shortest turn can flip side
-    from step to step and the UAV rocks in place for ever.  The side chosen when such a turn
-    starts is therefore kept until the force is within 90° of the heading again; pass the
-    previous step's return value (0 at the start) and hand the result to ``force_to_action``.
+    A UAV whose force points more than 90° off its heading slows to v_min and turns toward it.
+    When the force lies near the tail, or when the force itself depends on the heading
+    (obstacle conflicts are predicted along it), the shortest turn can flip side from step to
+    step and the UAV rocks in place for ever.  So the side a turn on the spot starts on (±1 in
+    ``turn_side``, 0 = none) is kept, going the long way round if need be, until the force is
+    within 90° of the heading again (ours; no seed gives a rule).
     """
-    _, _, err = _heading_error(force, heading)
-    err = _apply_commitment(err, turn_sign)
-    return np.where(np.abs(err) > 0.5 * np.pi, np.sign(err), 0.0)
+    behind = np.abs(err) > 0.5 * np.pi
+    against = behind & (turn_side != 0) & (np.sign(err) != turn_side)
+    err = np.where(against, err + turn_side * 2.0 * np.pi, err)
+    turn_side[...] = np.where(behind, np.sign(err), 0.0)
+    return err
 
 
 def force_to_action(
@@ -211,18 +205,21 @@ def force_to_action(
     gamma_bounds: tuple[float, float],
     dt: float,
     force_saturation: float,
-    turn_sign: np.ndarray | None = None,
+    turn_side: np.ndarray | None = None,
 ) -> np.ndarray:
     """Turn a force into a bounded command ζ = [v, ω, μ], normalised to [-1, 1] (seed 000 step 6).
 
     The UAV steers its heading and flight-path angle toward the force direction as fast as the
     rate bounds allow (without overshooting within a step) and flies at
     v = v_max · min(1, ‖F‖ / force_saturation) · max(0, cos Δφ), floored at v_min, Δφ the heading
-    error: it slows to turn toward a force behind it, and a vanishing force stalls it.  With
-    ``turn_sign`` (from ``committed_turn``) a turn on the spot keeps its side.
+    error: it slows to turn toward a force behind it, and a vanishing force stalls it.
+    ``turn_side`` (optional, ``(N,)`` floats, read and updated in place — the caller keeps it
+    between steps, zeros at the start): a turn on the spot keeps its side until the force is
+    within 90° of the heading (see ``_keep_turn_side``).
     """
     u, mag, err = _heading_error(force, heading)
-    err = _apply_commitment(err, turn_sign)
+    if turn_side is not None:
+        err = _keep_turn_side(err, turn_side)
     horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
     gamma_d = clip(np.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
     gamma_d = np.where(mag > _TINY, gamma_d, 0.0)

@@ -16,7 +16,7 @@ Step 5  total force: attraction, the goal-distance-weighted repulsion with λ1 a
         gains (§2.3.2), the regulating force (§2.3.3) and, for U-shaped traps, attraction to a
         virtual target point (§2.3.4); a UAV that stalls (ours) scans for a new virtual target.
 Step 6  force → bounded [v, ω, μ] (shared ``forces.force_to_action``); a turn on the spot keeps
-        its side until the force is within 90° of the heading (``forces.committed_turn``, ours).
+        its side until the force is within 90° of the heading (``turn_side``, ours).
 Step 7  repeat every step (the env loop).
 
 The negotiation travels in the action's message slots over the env's link (same latency, loss
@@ -239,12 +239,12 @@ class NegotiatedApf(Controller):
 
         # Step 6: bounded command.
         out = np.zeros((n, self.action_size), dtype=np.float32)
-        turn = forces.committed_turn(total, p.heading, np.array([self.memory[a].get("turn", 0.0) for a in agents]))
-        for i, a in enumerate(agents):
-            self.memory[a]["turn"] = turn[i]
+        turn = np.array([self.memory[a].get("turn", 0.0) for a in agents])
         out[:, :3] = forces.force_to_action(
             total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt, c.force_saturation, turn
         )
+        for i, a in enumerate(agents):
+            self.memory[a]["turn"] = float(turn[i])  # the side of a turn on the spot, for the next step
         out[:, 3] = e_msg
         out[:, 4] = intent
         out[:, 5] = token

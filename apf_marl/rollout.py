@@ -71,17 +71,13 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
     names = list(env.possible_agents)
     index = {a: i for i, a in enumerate(names)}
     n = len(names)
-    rec: dict[str, list[np.ndarray]] = {k: [] for k in ("p", "v", "s", "h", "g")}
-
-    def record(live: np.ndarray) -> None:
-        mask = ~live
-        for key, arr in (("p", world.position), ("v", world.velocity), ("s", world.speed),
-                         ("h", world.heading), ("g", world.gamma)):
-            a = np.array(arr, dtype=float)
-            a[mask] = np.nan
-            rec[key].append(a)
-
-    record(np.ones(n, dtype=bool))
+    limit = env.scenario.max_steps if max_steps is None else min(max_steps, env.scenario.max_steps)
+    sources = {"p": lambda: world.position, "v": lambda: world.velocity, "s": lambda: world.speed,
+               "h": lambda: world.heading, "g": lambda: world.gamma}
+    # one row per step, filled in place; rows after an agent's end become NaN at the end
+    rec = {k: np.empty((limit + 1,) + np.shape(get()), dtype=float) for k, get in sources.items()}
+    for k, get in sources.items():
+        rec[k][0] = get()
     events: dict[str, str | None] = {a: None for a in names}
     end_step: dict[str, int] = {}
     min_sep = np.full(n, np.inf)
@@ -89,15 +85,16 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
     if world.obstacles.n:
         min_clear = np.minimum(min_clear, world.clearance.min(axis=1))
     steps, act_time = 0, 0.0
-    while env.agents and (max_steps is None or steps < max_steps):
+    while env.agents and steps < limit:
         t0 = time.perf_counter()
         actions = controller.act({a: observations[a] for a in env.agents})
         act_time += time.perf_counter() - t0
         observations, _, term, trunc, infos = env.step(actions)
         steps += 1
+        for k, get in sources.items():
+            rec[k][steps] = get()
         live = np.zeros(n, dtype=bool)
         live[[index[a] for a in infos]] = True
-        record(live)
         for a, info in infos.items():
             i = index[a]
             min_sep[i] = min(min_sep[i], info["min_separation"])
@@ -106,6 +103,10 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
                 end_step[a] = steps
         if world.obstacles.n:
             min_clear[live] = np.minimum(min_clear[live], world.clearance[live].min(axis=1))
+    for k in rec:
+        rec[k] = rec[k][: steps + 1]
+        for a, e in end_step.items():
+            rec[k][e + 1 :, index[a]] = np.nan
     return Episode(
         scenario=env.scenario.name,
         agents=names,

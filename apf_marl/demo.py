@@ -57,7 +57,7 @@ def main(episodes: int = 20, workers: int = 2, out: str = "results/demo") -> Non
     print(f"{'scenario':<22}" + "".join(f"{c + ('*' if c in ('a_apf', 'b_apf') else ''):>16}" for c in CONTROLLERS))
     for scen in SCENARIOS:
         cells = []
-        for r in sorted(by_scenario[scen], key=lambda r: CONTROLLERS.index(r["controller"])):
+        for r in by_scenario[scen]:  # run_jobs keeps job order: CONTROLLERS within a scenario
             outcome = "success" if r["success"] else ("collision" if r["collisions"] else "stuck")
             cells.append(f"{outcome} {r['steps'] * 0.1:.0f}s")
         print(f"{scen:<22}" + "".join(f"{c:>16}" for c in cells), flush=True)

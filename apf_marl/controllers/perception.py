@@ -86,13 +86,12 @@ class SlotGeometry:
         if not self.any:
             return np.full(points.shape[:2] + self.valid.shape[1:], np.inf)
         rel = points[:, :, None, :] - self.center[:, None, :, :]  # (N, S, M, 3)
-        d_cyl = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
-        if not self.has_box:
-            return np.where(self.valid[:, None], d_cyl, np.inf)
-        rel_b = rel[..., None, :] - self.box_offset[:, None]  # (N, S, M, 3, 3)
-        d_box = box_distance_rel(rel_b, self.box_half[:, None], self.box_cos[:, None], self.box_sin[:, None])
-        d_box = np.where(self.box_used[:, None], d_box, np.inf).min(axis=-1)
-        d = np.where(self.is_cyl[:, None], d_cyl, d_box)
+        d = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
+        if self.has_box:
+            rel_b = rel[..., None, :] - self.box_offset[:, None]  # (N, S, M, 3, 3)
+            d_box = box_distance_rel(rel_b, self.box_half[:, None], self.box_cos[:, None], self.box_sin[:, None])
+            d_box = np.where(self.box_used[:, None], d_box, np.inf).min(axis=-1)
+            d = np.where(self.is_cyl[:, None], d, d_box)
         return np.where(self.valid[:, None], d, np.inf)
 
     def closest(self) -> tuple[np.ndarray, np.ndarray]:
@@ -101,22 +100,20 @@ class SlotGeometry:
         if not self.any:
             return np.full(self.valid.shape, np.inf), np.zeros(self.valid.shape + (3,))
         rel = -self.center  # the agent sits at the origin
-        d_cyl, q_cyl = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
-        if not self.has_box:
-            return np.where(self.valid, d_cyl, np.inf), np.where(self.valid[..., None], q_cyl + self.center, 0.0)
-        rel_b = rel[..., None, :] - self.box_offset
-        d_box, q_box = box_closest_rel(rel_b, self.box_half, self.box_cos, self.box_sin)
-        d_box = np.where(self.box_used, d_box, np.inf)
-        q_box = q_box + self.box_offset
-        # the nearest of the three boxes, first one on ties (an argmin without its dispatch cost)
-        take1 = d_box[..., 1] < d_box[..., 0]
-        d01 = np.where(take1, d_box[..., 1], d_box[..., 0])
-        take2 = d_box[..., 2] < d01
-        q_box = np.where(take2[..., None], q_box[..., 2, :], np.where(take1[..., None], q_box[..., 1, :], q_box[..., 0, :]))
-        d_box = np.where(take2, d_box[..., 2], d01)
-        d = np.where(self.is_cyl, d_cyl, d_box)
-        q = np.where(self.is_cyl[..., None], q_cyl, q_box) + self.center
-        return np.where(self.valid, d, np.inf), np.where(self.valid[..., None], q, 0.0)
+        d, q = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
+        if self.has_box:
+            rel_b = rel[..., None, :] - self.box_offset
+            d_box, q_box = box_closest_rel(rel_b, self.box_half, self.box_cos, self.box_sin)
+            d_box = np.where(self.box_used, d_box, np.inf)
+            q_box = q_box + self.box_offset
+            # the nearest of the three boxes, first one on ties (an argmin without its dispatch cost)
+            take1 = d_box[..., 1] < d_box[..., 0]
+            d01 = np.where(take1, d_box[..., 1], d_box[..., 0])
+            take2 = d_box[..., 2] < d01
+            q_box = np.where(take2[..., None], q_box[..., 2, :], np.where(take1[..., None], q_box[..., 1, :], q_box[..., 0, :]))
+            d = np.where(self.is_cyl, d, np.where(take2, d_box[..., 2], d01))
+            q = np.where(self.is_cyl[..., None], q, q_box)
+        return np.where(self.valid, d, np.inf), np.where(self.valid[..., None], q + self.center, 0.0)
 
 
 @dataclass

@@ -16,7 +16,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from apf_marl import _jit
 from apf_marl._fast import clip, stack_last
+from apf_marl.world import compiled
 
 __all__ = ["UavLimits", "command_from_action", "integrate"]
 
@@ -73,6 +75,10 @@ def integrate(
     stops at its bounds; the step then uses the effective rate that lands γ on the bound.
     Returns the new ``(position, speed, heading, gamma)``.
     """
+    g_lo, g_hi = limits.flight_path_angle
+    if _jit.ENABLED:
+        a_max = -1.0 if limits.max_acceleration is None else float(limits.max_acceleration)
+        return compiled.integrate(position, speed, heading, gamma, command, a_max, float(g_lo), float(g_hi), wind, dt)
     v_cmd, omega, mu = command[:, 0], command[:, 1], command[:, 2]
     if limits.max_acceleration is None:
         v_new = v_mean = v_cmd
@@ -80,7 +86,6 @@ def integrate(
         dv = clip(v_cmd - speed, -limits.max_acceleration * dt, limits.max_acceleration * dt)
         v_new = speed + dv
         v_mean = speed + 0.5 * dv
-    g_lo, g_hi = limits.flight_path_angle
     gamma_new = clip(gamma + mu * dt, g_lo, g_hi)
     mu_eff = (gamma_new - gamma) / dt
     # cos γ cos φ = ½[cos(φ+γ) + cos(φ−γ)],  cos γ sin φ = ½[sin(φ+γ) + sin(φ−γ)], and

@@ -12,6 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from apf_marl import _jit
+from apf_marl.world import compiled
 from apf_marl.world.geometry import (
     box_closest_rel,
     box_distance_rel,
@@ -241,12 +243,20 @@ class ObstacleField:
 
         The cheap sphere test keeps the exact query to the few nearby point–obstacle pairs.
         """
+        if _jit.ENABLED:
+            return compiled.clearance_within(points, float(horizon), self.center, self._bound_radius, *self.kernel_geometry())
         rel = points[:, None, :] - self.center[None, :, :]
         bound = np.sqrt((rel * rel).sum(axis=-1)) - self._bound_radius
         near_p, near_o = np.nonzero(bound <= horizon)
         if near_p.size:
             bound[near_p, near_o] = self.pair_distance(points[near_p], near_o)
         return bound
+
+    def kernel_geometry(self) -> tuple[np.ndarray, ...]:
+        """The primitive tables the compiled distance kernels take (:mod:`apf_marl.world.compiled`),
+        after the obstacle centres (which move)."""
+        return (self._cyl_slot, self._cyl_radius, self._cyl_half_h, self._box_slot, self._box_gather,
+                self._box_offset, self._box_half, self._box_cos, self._box_sin)
 
     def describe(self, i: int) -> str:
         return f"{KIND_NAMES[self.kind[i]]} #{i}"

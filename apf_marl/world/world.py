@@ -12,7 +12,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from apf_marl import _jit
 from apf_marl._fast import clip, stack_last
+from apf_marl.world import compiled
 
 from apf_marl.world.kinematics import UavLimits, command_from_action, integrate
 from apf_marl.world.link import DataLink
@@ -243,17 +245,23 @@ class World:
         however thin, is caught.
         """
         r = self.radius
-        s_hit = np.full(idx.size, NO_EVENT)
-        obstacle = np.full(idx.size, -1)
         end = self.clearance[idx]
-        if obstacle_start is None:
-            shift = np.zeros((self.obstacles.n, 3))
-            cand_u, cand_o = np.nonzero(end - length[:, None] < r)
-            l_obs = np.zeros(self.obstacles.n)
-        else:
+        moving = obstacle_start is not None
+        if moving:
             shift = self.obstacles.center - obstacle_start
             l_obs = np.sqrt((shift * shift).sum(axis=1))
+        else:
+            shift, l_obs = np.zeros((self.obstacles.n, 3)), np.zeros(self.obstacles.n)
+        if _jit.ENABLED:
+            field = self.obstacles
+            return compiled.swept_obstacles(a, b, length, end, shift, l_obs, moving, r, field.center,
+                                            *field.kernel_geometry())
+        if moving:
             cand_u, cand_o = np.nonzero(end - length[:, None] - l_obs[None, :] < r)
+        else:
+            cand_u, cand_o = np.nonzero(end - length[:, None] < r)
+        s_hit = np.full(idx.size, NO_EVENT)
+        obstacle = np.full(idx.size, -1)
         if cand_u.size == 0:
             return s_hit, obstacle
         n_samples = max(2, int(math.ceil((length[cand_u] + l_obs[cand_o]).max() / (0.5 * r))) + 1)

@@ -1,0 +1,34 @@
+"""Optional compilation of the hot paths with numba (the ``fast`` extra).
+
+With numba installed, the world's per-step kernels (:mod:`apf_marl.world.compiled`) run compiled;
+without it, or with ``APF_MARL_JIT=0`` in the environment, the numpy code they mirror runs
+instead.  The two give bit-identical results (``tests/test_compiled.py`` checks every kernel
+against its numpy reference and whole trajectories with the kernels on and off), so numbers never
+depend on whether numba is installed — only the speed does.
+
+``ENABLED`` is read at each call, so a test may switch it off and on.
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Callable
+
+__all__ = ["AVAILABLE", "ENABLED", "njit"]
+
+try:
+    import numba
+except ImportError:  # the fast extra is not installed: the numpy reference runs
+    numba = None
+
+AVAILABLE: bool = numba is not None
+ENABLED: bool = AVAILABLE and os.environ.get("APF_MARL_JIT", "1") != "0"
+
+
+def njit(fn: Callable[..., Any]) -> Callable[..., Any]:
+    """Compile ``fn`` in nopython mode, cached on disk, with numpy's division semantics
+    (x / 0 gives ±inf or nan, no exception) and no fast-math, so IEEE results match numpy's.
+    Without numba, ``fn`` is returned as is (and never called: ``ENABLED`` is False)."""
+    if numba is None:
+        return fn
+    return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)

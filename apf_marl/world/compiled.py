@@ -1,0 +1,189 @@
+"""Compiled kernels of the world's per-step work (used when :data:`apf_marl._jit.ENABLED`).
+
+Each kernel mirrors one numpy function operation for operation — the same products, sums in the
+same order, the same libm calls — so its results are bit-identical to the reference it names
+(``tests/test_compiled.py``).  A change to a reference must be made here too; the tests fail
+until it is.  On a few UAVs numpy spends most of a step dispatching tiny array operations; a
+loop over UAV–obstacle pairs costs a fraction of that.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from apf_marl._jit import njit
+
+__all__ = ["clearance_within", "integrate", "swept_obstacles"]
+
+
+@njit
+def _maximum(a: float, b: float) -> float:
+    """``np.maximum`` of two floats (nan wins)."""
+    return a if (a >= b or a != a) else b
+
+
+@njit
+def _minimum(a: float, b: float) -> float:
+    """``np.minimum`` of two floats (nan wins)."""
+    return a if (a <= b or a != a) else b
+
+
+@njit
+def _mod(a: float, b: float) -> float:
+    """``np.mod`` of two floats: numba's float ``%`` follows Python's (fmod, then the divisor's
+    sign), which is numpy's rule too."""
+    return a % b
+
+
+@njit
+def integrate(position, speed, heading, gamma, command, max_acceleration, g_lo, g_hi, wind, dt):
+    """:func:`apf_marl.world.kinematics.integrate`, per UAV (``max_acceleration < 0``: none)."""
+    n = position.shape[0]
+    pos = np.empty((n, 3))
+    v_out = np.empty(n)
+    h_out = np.empty(n)
+    g_out = np.empty(n)
+    for i in range(n):
+        v_cmd, omega, mu = command[i, 0], command[i, 1], command[i, 2]
+        if max_acceleration < 0.0:
+            v_new = v_cmd
+            v_mean = v_cmd
+        else:
+            dv = _minimum(_maximum(v_cmd - speed[i], -max_acceleration * dt), max_acceleration * dt)
+            v_new = speed[i] + dv
+            v_mean = speed[i] + 0.5 * dv
+        gamma_new = _minimum(_maximum(gamma[i] + mu * dt, g_lo), g_hi)
+        mu_eff = (gamma_new - gamma[i]) / dt
+        c = np.empty(3)
+        s = np.empty(3)
+        for k in range(3):
+            if k == 0:
+                angle0, half = heading[i] + gamma[i], omega + mu_eff
+            elif k == 1:
+                angle0, half = heading[i] - gamma[i], omega - mu_eff
+            else:
+                angle0, half = gamma[i], mu_eff
+            half = half * (0.5 * dt)
+            if abs(half) < 1e-6:
+                sinc = 1.0 - half * half / 6.0
+            else:
+                sinc = math.sin(half) / half
+            mid = angle0 + half
+            c[k] = sinc * math.cos(mid)
+            s[k] = sinc * math.sin(mid)
+        scale = v_mean * dt
+        pos[i, 0] = position[i, 0] + (0.5 * scale * (c[0] + c[1]) + wind[0] * dt)
+        pos[i, 1] = position[i, 1] + (0.5 * scale * (s[0] + s[1]) + wind[1] * dt)
+        pos[i, 2] = position[i, 2] + (scale * s[2] + wind[2] * dt)
+        v_out[i] = v_new
+        h_out[i] = _mod(heading[i] + omega * dt + math.pi, 2 * math.pi) - math.pi
+        g_out[i] = gamma_new
+    return pos, v_out, h_out, g_out
+
+
+@njit
+def _cylinder_distance(rx, ry, rz, radius, half_height):
+    """:func:`apf_marl.world.geometry.cylinder_distance_rel` of one offset."""
+    radial = math.sqrt(rx * rx + ry * ry) - radius
+    vertical = abs(rz) - half_height
+    ro = _maximum(radial, 0.0)
+    vo = _maximum(vertical, 0.0)
+    return math.sqrt(ro * ro + vo * vo) + _minimum(_maximum(radial, vertical), 0.0)
+
+
+@njit
+def _box_distance(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
+    """:func:`apf_marl.world.geometry.box_distance_rel` of one offset."""
+    q0 = abs(cos_yaw * rx + sin_yaw * ry) - hx
+    q1 = abs(cos_yaw * ry - sin_yaw * rx) - hy
+    q2 = abs(rz) - hz
+    m0, m1, m2 = _maximum(q0, 0.0), _maximum(q1, 0.0), _maximum(q2, 0.0)
+    outside = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2)
+    return outside + _minimum(_maximum(_maximum(q0, q1), q2), 0.0)
+
+
+@njit
+def _obstacle_distance(px, py, pz, o, center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather,
+                       box_offset, box_half, box_cos, box_sin):
+    """:meth:`apf_marl.world.obstacles.ObstacleField.pair_distance` of one point–obstacle pair."""
+    k = cyl_slot[o]
+    if k >= 0:
+        return _cylinder_distance(px - center[o, 0], py - center[o, 1], pz - center[o, 2],
+                                  cyl_radius[k], cyl_half_h[k])
+    best = np.inf
+    row = box_slot[o]
+    for j in range(box_gather.shape[1]):
+        p = box_gather[row, j]
+        if p < 0:
+            continue
+        d = _box_distance(px - (center[o, 0] + box_offset[p, 0]), py - (center[o, 1] + box_offset[p, 1]),
+                          pz - (center[o, 2] + box_offset[p, 2]), box_half[p, 0], box_half[p, 1],
+                          box_half[p, 2], box_cos[p], box_sin[p])
+        best = _minimum(best, d)
+    return best
+
+
+@njit
+def clearance_within(points, horizon, center, bound_radius, cyl_slot, cyl_radius, cyl_half_h, box_slot,
+                     box_gather, box_offset, box_half, box_cos, box_sin):
+    """:meth:`apf_marl.world.obstacles.ObstacleField.clearance_within`."""
+    n_pts, n = points.shape[0], center.shape[0]
+    out = np.empty((n_pts, n))
+    for i in range(n_pts):
+        px, py, pz = points[i, 0], points[i, 1], points[i, 2]
+        for o in range(n):
+            rx, ry, rz = px - center[o, 0], py - center[o, 1], pz - center[o, 2]
+            bound = math.sqrt(rx * rx + ry * ry + rz * rz) - bound_radius[o]
+            if bound <= horizon:
+                bound = _obstacle_distance(px, py, pz, o, center, cyl_slot, cyl_radius, cyl_half_h, box_slot,
+                                           box_gather, box_offset, box_half, box_cos, box_sin)
+            out[i, o] = bound
+    return out
+
+
+@njit
+def swept_obstacles(a, b, length, end_clearance, shift, l_obs, moving, radius, center, cyl_slot, cyl_radius,
+                    cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin):
+    """:meth:`apf_marl.world.world.World._swept_obstacles`: earliest sampled s with clearance
+    below ``radius`` along each segment a → b, and the obstacle (lowest id on ties)."""
+    k_rows, n = a.shape[0], center.shape[0]
+    s_hit = np.full(k_rows, np.inf)
+    obstacle = np.full(k_rows, -1)
+    candidate = np.zeros((k_rows, n), dtype=np.bool_)
+    reach = -np.inf
+    found = False
+    for u in range(k_rows):
+        for o in range(n):
+            if moving:
+                near = end_clearance[u, o] - length[u] - l_obs[o] < radius
+            else:
+                near = end_clearance[u, o] - length[u] < radius
+            if near:
+                candidate[u, o] = True
+                found = True
+                reach = max(reach, length[u] + l_obs[o])
+    if not found:
+        return s_hit, obstacle
+    n_samples = max(2, int(math.ceil(reach / (0.5 * radius))) + 1)
+    step = 1.0 / (n_samples - 1)  # np.linspace(0, 1, n_samples)
+    for u in range(k_rows):
+        dx, dy, dz = b[u, 0] - a[u, 0], b[u, 1] - a[u, 1], b[u, 2] - a[u, 2]
+        for o in range(n):
+            if not candidate[u, o]:
+                continue
+            for j in range(n_samples):
+                s = 1.0 if j == n_samples - 1 else j * step + 0.0
+                t = 1.0 - s
+                px = a[u, 0] + s * dx + t * shift[o, 0]
+                py = a[u, 1] + s * dy + t * shift[o, 1]
+                pz = a[u, 2] + s * dz + t * shift[o, 2]
+                d = _obstacle_distance(px, py, pz, o, center, cyl_slot, cyl_radius, cyl_half_h, box_slot,
+                                       box_gather, box_offset, box_half, box_cos, box_sin)
+                if d < radius:
+                    if s < s_hit[u]:
+                        s_hit[u] = s
+                        obstacle[u] = o
+                    break
+    return s_hit, obstacle

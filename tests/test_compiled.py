@@ -1,0 +1,121 @@
+"""The compiled kernels (numba, the ``fast`` extra) against the numpy code they mirror.
+
+Bit-identical, not merely close: results must not depend on whether numba is installed.  Every
+comparison is of raw bytes.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import apf_marl
+from apf_marl import _jit, controllers
+from apf_marl.rollout import run_episode
+from apf_marl.scenarios import build_obstacles
+from apf_marl.scenarios.spec import BoxSpec, CylinderSpec, UShapeSpec
+from apf_marl.world.kinematics import UavLimits, integrate
+
+pytestmark = pytest.mark.skipif(not _jit.AVAILABLE, reason="numba (the fast extra) is not installed")
+
+
+def both(monkeypatch, fn):
+    """``fn()`` with the compiled kernels, then with the numpy reference."""
+    monkeypatch.setattr(_jit, "ENABLED", True)
+    fast = fn()
+    monkeypatch.setattr(_jit, "ENABLED", False)
+    return fast, fn()
+
+
+def assert_same_bits(fast, reference):
+    for f, r in zip(np.atleast_1d(fast) if not isinstance(fast, tuple) else fast,
+                    np.atleast_1d(reference) if not isinstance(reference, tuple) else reference):
+        f, r = np.asarray(f), np.asarray(r)
+        assert f.shape == r.shape and f.dtype == r.dtype
+        assert f.tobytes() == r.tobytes(), f"{np.flatnonzero(f.ravel() != r.ravel())[:5]} differ"
+
+
+def random_field(rng: np.random.Generator, n: int):
+    specs = []
+    for _ in range(n):
+        kind = rng.integers(3)
+        c = rng.uniform(-80, 80, 2).tolist()
+        if kind == 0:
+            specs.append(CylinderSpec(type="cylinder", center=c, radius=float(rng.uniform(1, 20)),
+                                      height=[0.0, float(rng.uniform(5, 60))]))
+        elif kind == 1:
+            specs.append(BoxSpec(type="box", center=c + [float(rng.uniform(0, 30))],
+                                 size=rng.uniform(1, 30, 3).tolist(), yaw=float(rng.uniform(-4, 4))))
+        else:
+            w = float(rng.uniform(10, 60))
+            specs.append(UShapeSpec(type="u_shape", center=c, width=w, depth=float(rng.uniform(w / 2, 60)),
+                                    thickness=float(rng.uniform(1, w / 4)), height=[0.0, 40.0],
+                                    yaw=float(rng.uniform(-4, 4))))
+    return build_obstacles(specs)
+
+
+@pytest.mark.parametrize("acceleration", [None, 2.0])
+def test_integrate_kernel_is_bit_identical(monkeypatch, acceleration):
+    rng = np.random.default_rng(0)
+    n = 500
+    limits = UavLimits(speed=(5.0, 25.0), turn_rate=(-1.0, 1.0), climb_rate=(-0.5, 0.5),
+                       flight_path_angle=(-0.4, 0.4), max_acceleration=acceleration)
+    command = np.column_stack([rng.uniform(5, 25, n), rng.uniform(-1, 1, n), rng.uniform(-0.5, 0.5, n)])
+    command[:50, 1:] = rng.uniform(-1e-6, 1e-6, (50, 2))  # the small-angle branch of sinc
+    command[50:60, 1:] = 0.0
+    state = (rng.uniform(-1e3, 1e3, (n, 3)), rng.uniform(5, 25, n), rng.uniform(-np.pi, np.pi, n),
+             rng.uniform(-0.4, 0.4, n))
+    for wind in (np.zeros(3), np.array([3.0, -2.0, 0.5])):
+        fast, ref = both(monkeypatch, lambda: integrate(*state, command, limits, wind, 0.1))
+        assert_same_bits(fast, ref)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_clearance_kernel_is_bit_identical(monkeypatch, seed):
+    rng = np.random.default_rng(seed)
+    field = random_field(rng, 25)
+    points = np.column_stack([rng.uniform(-120, 120, (300, 2)), rng.uniform(-5, 70, 300)])
+    for horizon in (0.0, 15.0, 400.0):
+        fast, ref = both(monkeypatch, lambda: field.clearance_within(points, horizon))
+        assert_same_bits(fast, ref)
+        assert (fast < 0).any() or horizon == 0.0  # some points lie inside obstacles
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_swept_obstacle_kernel_is_bit_identical(monkeypatch, seed):
+    """Whole world steps through a random field, static and with moving obstacles."""
+    rng = np.random.default_rng(seed)
+    env = apf_marl.parallel_env("crossing_3uav")
+    env.reset(seed=seed)
+    world = env.world
+    field = random_field(rng, 20)
+    if seed % 2:
+        field.velocity[:] = rng.uniform(-3, 3, field.velocity.shape)
+        field.__post_init__()
+    world.obstacles = field
+    n = 400
+    a = np.column_stack([rng.uniform(-100, 100, (n, 2)), rng.uniform(0, 50, n)])
+    b = a + rng.uniform(-6, 6, (n, 3))
+    world.radius = 1.5
+    world.clearance = field.clearance_within(b, 50.0)
+    start = field.center - rng.uniform(-0.3, 0.3, field.center.shape) if field.moving else None
+    length = np.sqrt(((b - a) ** 2).sum(axis=1))
+    idx = np.arange(n)
+    fast, ref = both(monkeypatch, lambda: world._swept_obstacles(idx, a, b, length, start))
+    assert_same_bits(fast, ref)
+    assert (fast[1] >= 0).sum() > 10  # the test exercises hits
+
+
+@pytest.mark.parametrize(("scenario", "controller", "steps"), [
+    ("crossing_3uav", "negotiated_apf", 300),  # moving obstacles, three UAVs
+    ("complex_u_clutter", "a_apf", 400),  # U-shape and boxes
+    ("monte_carlo_5km", "t_apf", 300),
+])
+def test_trajectories_do_not_depend_on_the_kernels(monkeypatch, scenario, controller, steps):
+    def fly():
+        env = apf_marl.parallel_env(scenario)
+        ep = run_episode(env, controllers.make(controller, env), seed=3, max_steps=steps)
+        return ep.positions, ep.headings, ep.min_clearance_agent, ep.min_separation_agent
+
+    fast, ref = both(monkeypatch, fly)
+    assert_same_bits(fast, ref)

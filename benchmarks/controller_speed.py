@@ -4,8 +4,11 @@
 
 For 3 UAVs (crossing_3uav) and 30 UAVs (30 lanes among 30 obstacles, as in
 step_throughput.py), every registered controller flies the env; the env step and the
-controller's act are timed separately over the same steps.  The goal for 3 UAVs is env step +
-negotiated act within 150 µs per step.
+controller's act are timed separately over the same steps, after 50 untimed steps (numba
+compiles on first use).  With the fast extra (numba) installed, each case runs with the compiled
+kernels and with the numpy reference (``apf_marl._jit.ENABLED`` off), and the last column is the
+ratio of the two totals, measured in the same run.  The goal for 3 UAVs is env step + negotiated
+act within 150 µs per step.
 """
 
 from __future__ import annotations
@@ -14,21 +17,24 @@ import argparse
 import time
 
 import apf_marl
-from apf_marl import controllers
+from apf_marl import _jit, controllers
 
 from step_throughput import benchmark_scenario
 
 
-def measure(env, name: str, steps: int) -> tuple[float, float]:
+def measure(env, name: str, steps: int, compiled: bool = _jit.AVAILABLE, warmup: int = 50) -> tuple[float, float]:
+    _jit.ENABLED = compiled
     ctrl = controllers.make(name, env)
     obs, _ = env.reset(seed=0)
     ctrl.reset(seed=0)
     t_act = t_env = 0.0
     n = 0
-    while n < steps:
+    while n < steps + warmup:
         if not env.agents:
             obs, _ = env.reset()
             ctrl.reset()
+        if n == warmup:
+            t_act = t_env = 0.0
         t0 = time.perf_counter()
         actions = ctrl.act({a: obs[a] for a in env.agents})
         t1 = time.perf_counter()
@@ -37,7 +43,7 @@ def measure(env, name: str, steps: int) -> tuple[float, float]:
         t_act += t1 - t0
         t_env += t2 - t1
         n += 1
-    return t_act / n * 1e6, t_env / n * 1e6
+    return t_act / steps * 1e6, t_env / steps * 1e6
 
 
 def main() -> None:
@@ -46,11 +52,16 @@ def main() -> None:
     args = parser.parse_args()
     cases = [("crossing_3uav", lambda: apf_marl.parallel_env("crossing_3uav")),
              ("30 UAVs, 30 obstacles", lambda: apf_marl.parallel_env(benchmark_scenario(30)))]
-    print(f"{'case':<24}{'controller':<16}{'act us/step':>13}{'env us/step':>13}{'act share':>11}{'total us':>10}")
+    ratio = f"{'numpy us':>10}{'speed-up':>10}" if _jit.AVAILABLE else ""
+    print(f"{'case':<24}{'controller':<16}{'act us/step':>13}{'env us/step':>13}{'act share':>11}{'total us':>10}{ratio}")
     for label, make in cases:
         for name in controllers.names():
             act, env_t = measure(make(), name, args.steps)
-            print(f"{label:<24}{name:<16}{act:>13.0f}{env_t:>13.0f}{act / (act + env_t):>10.0%}{act + env_t:>10.0f}")
+            row = f"{label:<24}{name:<16}{act:>13.0f}{env_t:>13.0f}{act / (act + env_t):>10.0%}{act + env_t:>10.0f}"
+            if _jit.AVAILABLE:
+                ref = sum(measure(make(), name, args.steps, compiled=False))
+                row += f"{ref:>10.0f}{ref / (act + env_t):>9.2f}x"
+            print(row)
     act, env_t = measure(apf_marl.parallel_env("crossing_3uav"), "negotiated_apf", args.steps)
     total = act + env_t
     print(f"goal: 3 UAVs, env step + negotiated act <= 150 us: {total:.0f} us -> {'met' if total <= 150 else 'NOT met'}")

@@ -119,3 +119,35 @@ def test_trajectories_do_not_depend_on_the_kernels(monkeypatch, scenario, contro
 
     fast, ref = both(monkeypatch, fly)
     assert_same_bits(fast, ref)
+
+
+def random_slots(rng: np.random.Generator, n: int, m: int, boxes: bool):
+    """Sensed-obstacle slots as the observation carries them, many with the agent inside."""
+    kind = rng.integers(0, 3 if boxes else 1, (n, m))
+    size = rng.uniform(2, 40, (n, m, 3))
+    width = size[..., 1]
+    return {
+        "type": kind,
+        "valid": rng.random((n, m)) < 0.8,
+        "rel_center": rng.uniform(-25, 25, (n, m, 3)),
+        "size": size,
+        "thickness": rng.uniform(0.5, 1.0, (n, m)) * width / 4,
+        "yaw": rng.uniform(-np.pi, np.pi, (n, m)),
+        "velocity": np.zeros((n, m, 3)),
+    }
+
+
+@pytest.mark.parametrize("boxes", [False, True])
+def test_slot_geometry_kernels_are_bit_identical(monkeypatch, boxes):
+    from apf_marl.controllers.perception import SlotGeometry
+
+    rng = np.random.default_rng(int(boxes))
+    geometry = SlotGeometry(random_slots(rng, 40, 8, boxes))
+    points = rng.uniform(-40, 40, (40, 30, 3))
+    fast, ref = both(monkeypatch, geometry.closest)
+    assert_same_bits(fast, ref)
+    assert (fast[0] < 0).sum() > 10  # agents inside obstacles: the push-to-surface branches run
+    fast, ref = both(monkeypatch, lambda: geometry.distance(points))
+    assert_same_bits(fast, ref)
+    fast, ref = both(monkeypatch, lambda: geometry.distance(points[:, ::3]))  # a strided view
+    assert_same_bits(fast, ref)

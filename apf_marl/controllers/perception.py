@@ -11,13 +11,18 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from apf_marl import _jit
 from apf_marl._fast import stack_last
-
+from apf_marl.controllers import compiled
 from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.world.geometry import box_closest_rel, box_distance_rel, cylinder_closest_rel, cylinder_distance_rel
 from apf_marl.world.obstacles import BOX, CYLINDER, U_SHAPE, u_shape_boxes
 
 __all__ = ["Perception", "SlotGeometry", "dead_reckoning"]
+
+# stand-ins for the box tables when no box is sensed (the kernels then never read them)
+_NO_BOXES = (np.zeros((1, 1, 3), dtype=bool), np.zeros((1, 1, 3, 3)), np.zeros((1, 1, 3, 3)),
+             np.zeros((1, 1, 1)), np.zeros((1, 1, 1)))
 
 
 def dead_reckoning(rel_position: np.ndarray, velocity: np.ndarray, age: np.ndarray) -> np.ndarray:
@@ -70,6 +75,12 @@ class SlotGeometry:
         )
         self.box_half = local_h
 
+    def _kernel_tables(self) -> tuple[np.ndarray, ...]:
+        """The arrays :mod:`apf_marl.controllers.compiled` takes, after the query points."""
+        boxes = ((self.box_used, self.box_offset, self.box_half, self.box_cos, self.box_sin)
+                 if self.has_box else _NO_BOXES)
+        return (self.center, self.cyl_radius, self.half_height, self.is_cyl, self.valid) + boxes
+
     def bounding_radius(self) -> np.ndarray:
         """Half the diagonal of each slot's bounding box, ``(N, M)``."""
         cyl_half = np.stack([self.cyl_radius, self.cyl_radius, self.half_height], axis=-1)
@@ -85,6 +96,8 @@ class SlotGeometry:
         """Signed distance from points ``(N, S, 3)`` (relative to each agent) to its slots: ``(N, S, M)``."""
         if not self.any:
             return np.full(points.shape[:2] + self.valid.shape[1:], np.inf)
+        if _jit.ENABLED:
+            return compiled.slot_distance(points, *self._kernel_tables())
         rel = points[:, :, None, :] - self.center[:, None, :, :]  # (N, S, M, 3)
         d = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
         if self.has_box:
@@ -99,6 +112,8 @@ class SlotGeometry:
         ``(N, M, 3)`` relative to the agent (inf / 0 for invalid slots)."""
         if not self.any:
             return np.full(self.valid.shape, np.inf), np.zeros(self.valid.shape + (3,))
+        if _jit.ENABLED:
+            return compiled.slot_closest(*self._kernel_tables())
         rel = -self.center  # the agent sits at the origin
         d, q = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
         if self.has_box:

@@ -187,3 +187,56 @@ def swept_obstacles(a, b, length, end_clearance, shift, l_obs, moving, radius, c
                         obstacle[u] = o
                     break
     return s_hit, obstacle
+
+
+@njit
+def cylinder_closest(rx, ry, rz, radius, half_height):
+    """:func:`apf_marl.world.geometry.cylinder_closest_rel` of one offset: (dist, qx, qy, qz)."""
+    rho = math.sqrt(rx * rx + ry * ry)
+    radial = rho - radius
+    vertical = abs(rz) - half_height
+    ro = _maximum(radial, 0.0)
+    vo = _maximum(vertical, 0.0)
+    dist = math.sqrt(ro * ro + vo * vo) + _minimum(_maximum(radial, vertical), 0.0)
+    if rho > 0.0:
+        ux, uy = rx / rho, ry / rho
+    else:
+        ux, uy = 1.0, 0.0
+    inside = dist < 0.0
+    to_side = inside and radial >= vertical
+    rho_q = radius if to_side else _minimum(rho, radius)
+    if inside and not to_side:
+        z_q = half_height if rz >= 0.0 else -half_height
+    else:
+        z_q = _minimum(_maximum(rz, -half_height), half_height)
+    return dist, ux * rho_q, uy * rho_q, z_q
+
+
+@njit
+def box_closest(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
+    """:func:`apf_marl.world.geometry.box_closest_rel` of one offset: (dist, qx, qy, qz)."""
+    lx = cos_yaw * rx + sin_yaw * ry
+    ly = cos_yaw * ry - sin_yaw * rx
+    lz = rz
+    q0, q1, q2 = abs(lx) - hx, abs(ly) - hy, abs(lz) - hz
+    m0, m1, m2 = _maximum(q0, 0.0), _maximum(q1, 0.0), _maximum(q2, 0.0)
+    q_max = _maximum(_maximum(q0, q1), q2)
+    dist = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2) + _minimum(q_max, 0.0)
+    if q_max < 0.0:  # inside: push the point onto the nearest face (first axis on ties)
+        axis = 0
+        if q1 > q0:
+            axis = 1
+        if q2 > max(q0, q1):
+            axis = 2
+        qx, qy, qz = lx, ly, lz
+        if axis == 0:
+            qx = hx if lx >= 0.0 else -hx
+        elif axis == 1:
+            qy = hy if ly >= 0.0 else -hy
+        else:
+            qz = hz if lz >= 0.0 else -hz
+    else:
+        qx = _minimum(_maximum(lx, -hx), hx)
+        qy = _minimum(_maximum(ly, -hy), hy)
+        qz = _minimum(_maximum(lz, -hz), hz)
+    return dist, cos_yaw * qx - sin_yaw * qy, sin_yaw * qx + cos_yaw * qy, qz

@@ -1,0 +1,79 @@
+"""Compiled kernels of the controllers' obstacle queries (used when :data:`apf_marl._jit.ENABLED`).
+
+They mirror :meth:`apf_marl.controllers.perception.SlotGeometry.distance` and ``closest``
+operation for operation (see :mod:`apf_marl.world.compiled`); ``tests/test_compiled.py`` checks
+that the results are bit-identical.  Offsets are formed as in the reference: a box is queried at
+``(p − slot centre) − box offset``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from apf_marl._jit import njit
+from apf_marl.world.compiled import _box_distance, _cylinder_distance, _minimum, box_closest, cylinder_closest
+
+__all__ = ["slot_closest", "slot_distance"]
+
+
+@njit
+def slot_distance(points, center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half,
+                  box_cos, box_sin):
+    """Signed distance from ``points (N, S, 3)`` (agent-relative) to each agent's slots: ``(N, S, M)``."""
+    n, n_pts, m = points.shape[0], points.shape[1], center.shape[1]
+    out = np.empty((n, n_pts, m))
+    for i in range(n):
+        for k in range(m):
+            if not valid[i, k]:
+                out[i, :, k] = np.inf
+                continue
+            cx, cy, cz = center[i, k, 0], center[i, k, 1], center[i, k, 2]
+            for j in range(n_pts):
+                rx, ry, rz = points[i, j, 0] - cx, points[i, j, 1] - cy, points[i, j, 2] - cz
+                if is_cyl[i, k]:
+                    out[i, j, k] = _cylinder_distance(rx, ry, rz, cyl_radius[i, k], half_height[i, k])
+                    continue
+                best = np.inf
+                for b in range(3):
+                    if box_used[i, k, b]:
+                        d = _box_distance(rx - box_offset[i, k, b, 0], ry - box_offset[i, k, b, 1],
+                                          rz - box_offset[i, k, b, 2], box_half[i, k, b, 0], box_half[i, k, b, 1],
+                                          box_half[i, k, b, 2], box_cos[i, k, 0], box_sin[i, k, 0])
+                    else:
+                        d = np.inf
+                    best = _minimum(best, d)
+                out[i, j, k] = best
+    return out
+
+
+@njit
+def slot_closest(center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half, box_cos, box_sin):
+    """Clearance ``(N, M)`` of each agent (at the origin) to its slots and the closest surface
+    points ``(N, M, 3)`` relative to the agent (inf / 0 for invalid slots)."""
+    n, m = center.shape[0], center.shape[1]
+    dist = np.empty((n, m))
+    closest = np.zeros((n, m, 3))
+    for i in range(n):
+        for k in range(m):
+            if not valid[i, k]:
+                dist[i, k] = np.inf
+                continue
+            rx, ry, rz = -center[i, k, 0], -center[i, k, 1], -center[i, k, 2]
+            if is_cyl[i, k]:
+                d, qx, qy, qz = cylinder_closest(rx, ry, rz, cyl_radius[i, k], half_height[i, k])
+            else:  # the nearest used box, the first on ties
+                d, qx, qy, qz = np.inf, 0.0, 0.0, 0.0
+                for b in range(3):
+                    ox, oy, oz = box_offset[i, k, b, 0], box_offset[i, k, b, 1], box_offset[i, k, b, 2]
+                    db, bx, by, bz = box_closest(rx - ox, ry - oy, rz - oz, box_half[i, k, b, 0],
+                                                 box_half[i, k, b, 1], box_half[i, k, b, 2], box_cos[i, k, 0],
+                                                 box_sin[i, k, 0])
+                    if not box_used[i, k, b]:
+                        db = np.inf
+                    if b == 0 or db < d:
+                        d, qx, qy, qz = db, bx + ox, by + oy, bz + oz
+            dist[i, k] = d
+            closest[i, k, 0] = qx + center[i, k, 0]
+            closest[i, k, 1] = qy + center[i, k, 1]
+            closest[i, k, 2] = qz + center[i, k, 2]
+    return dist, closest

@@ -82,8 +82,9 @@ def test_clearance_kernel_is_bit_identical(monkeypatch, seed):
 
 
 @pytest.mark.parametrize("seed", range(4))
-def test_swept_obstacle_kernel_is_bit_identical(monkeypatch, seed):
-    """Whole world steps through a random field, static and with moving obstacles."""
+def test_event_detection_kernel_is_bit_identical(monkeypatch, seed):
+    """``World._detect`` for 400 steps through a random field, static and with moving
+    obstacles: goal entries, bound exits and swept obstacle hits."""
     rng = np.random.default_rng(seed)
     env = apf_marl.parallel_env("crossing_3uav")
     env.reset(seed=seed)
@@ -92,18 +93,38 @@ def test_swept_obstacle_kernel_is_bit_identical(monkeypatch, seed):
     if seed % 2:
         field.velocity[:] = rng.uniform(-3, 3, field.velocity.shape)
         field.__post_init__()
-    world.obstacles = field
     n = 400
     a = np.column_stack([rng.uniform(-100, 100, (n, 2)), rng.uniform(0, 50, n)])
     b = a + rng.uniform(-6, 6, (n, 3))
-    world.radius = 1.5
+    world.obstacles, world.n, world.radius = field, n, 1.5
+    world.bounds_min, world.bounds_max = np.array([-95.0, -95.0, 0.0]), np.array([95.0, 95.0, 52.0])
+    world.goal = b + rng.uniform(-8, 8, (n, 3))
+    world.position = b
+    world.distance = np.full((n, n), np.inf)  # UAV–UAV hits are numpy's in both runs
     world.clearance = field.clearance_within(b, 50.0)
     start = field.center - rng.uniform(-0.3, 0.3, field.center.shape) if field.moving else None
-    length = np.sqrt(((b - a) ** 2).sum(axis=1))
     idx = np.arange(n)
-    fast, ref = both(monkeypatch, lambda: world._swept_obstacles(idx, a, b, length, start))
+
+    def detect():
+        e = world._detect(idx, a, b, start)
+        return e.reached, e.obstacle_hit, e.uav_hit, e.out_of_bounds
+
+    fast, ref = both(monkeypatch, detect)
     assert_same_bits(fast, ref)
-    assert (fast[1] >= 0).sum() > 10  # the test exercises hits
+    reached, obstacle_hit, _, out = fast
+    assert (obstacle_hit >= 0).sum() > 10 and reached.sum() > 10 and out.sum() > 3  # every kind of event
+
+
+def test_smallest_kernel_is_bit_identical(monkeypatch):
+    from apf_marl.world.link import smallest
+
+    rng = np.random.default_rng(0)
+    for cols in (1, 5, 64, 65, 200):
+        values = rng.integers(0, 6, (50, cols)).astype(float)  # many ties
+        values[rng.random(values.shape) < 0.2] = np.inf
+        for k in (1, 3, 8, cols + 2):
+            fast, ref = both(monkeypatch, lambda: smallest(values, k))
+            assert_same_bits(fast, ref)
 
 
 @pytest.mark.parametrize(("scenario", "controller", "steps"), [
@@ -151,3 +172,22 @@ def test_slot_geometry_kernels_are_bit_identical(monkeypatch, boxes):
     assert_same_bits(fast, ref)
     fast, ref = both(monkeypatch, lambda: geometry.distance(points[:, ::3]))  # a strided view
     assert_same_bits(fast, ref)
+
+
+@pytest.mark.parametrize("scenario", ["complex_u_clutter", "local_min_multi"])
+def test_observations_do_not_depend_on_the_kernels(monkeypatch, scenario):
+    env = apf_marl.parallel_env(scenario)
+    env.reset(seed=1)
+    rng = np.random.default_rng(1)
+    sensed = 0
+    for _ in range(150):
+        world = env.world
+        fast, ref = both(monkeypatch, lambda: env.layout.encode(world, env.scenario.uav.sensing_range))
+        assert_same_bits(fast, ref)
+        sensed += int((world.clearance <= env.scenario.uav.sensing_range).sum())
+        if not env.agents:
+            break
+        # ahead at full speed, with some noise in the turn and climb
+        env.step({a: np.r_[1.0, rng.uniform(-0.2, 0.2, 2), np.zeros(env.action_space(a).shape[0] - 3)]
+                  for a in env.agents})
+    assert sensed > 0

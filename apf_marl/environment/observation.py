@@ -24,6 +24,8 @@ from typing import Any
 import numpy as np
 from gymnasium import spaces
 
+from apf_marl import _jit
+from apf_marl.world import compiled
 from apf_marl.world.link import smallest
 from apf_marl.world.world import World
 
@@ -129,7 +131,10 @@ class ObservationLayout:
             parts.append(block.reshape(n, -1))
         if M:
             obs = world.obstacles
-            if obs.n:
+            if obs.n and _jit.ENABLED:
+                block = compiled.obstacle_block(world.clearance, float(sensing_range), obs.descriptor, pos, M)
+                parts.append(block.reshape(n, -1))
+            elif obs.n:
                 sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
                 pick, ok = smallest(sensed, M)
                 block = obs.descriptor[pick]  # (n, M, 16)

@@ -240,3 +240,111 @@ def box_closest(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
         qy = _minimum(_maximum(ly, -hy), hy)
         qz = _minimum(_maximum(lz, -hz), hz)
     return dist, cos_yaw * qx - sin_yaw * qy, sin_yaw * qx + cos_yaw * qy, qz
+
+
+@njit
+def _before(a: float, ia: int, b: float, ib: int) -> bool:
+    """Whether (a, ia) sorts before (b, ib): by value, nan last, ties by index."""
+    if a != a:
+        return b != b and ia < ib
+    if b != b:
+        return True
+    return a < b or (a == b and ia < ib)
+
+
+@njit
+def smallest(values, k):
+    """:func:`apf_marl.world.link.smallest`: column indices of the k smallest entries of each row
+    in stable-sort order, and which of them are finite."""
+    rows, cols = values.shape
+    kk = min(k, cols)
+    chosen = np.zeros((rows, k), dtype=np.intp)
+    ok = np.zeros((rows, k), dtype=np.bool_)
+    for i in range(rows):
+        count = 0
+        for j in range(cols):  # insertion into the sorted first kk (stable: ties keep index order)
+            v = values[i, j]
+            if count == kk and not _before(v, j, values[i, chosen[i, kk - 1]], chosen[i, kk - 1]):
+                continue
+            pos = count if count < kk else kk - 1
+            while pos > 0 and _before(v, j, values[i, chosen[i, pos - 1]], chosen[i, pos - 1]):
+                chosen[i, pos] = chosen[i, pos - 1]
+                pos -= 1
+            chosen[i, pos] = j
+            if count < kk:
+                count += 1
+        for s in range(kk):
+            v = values[i, chosen[i, s]]
+            ok[i, s] = v == v and abs(v) != np.inf
+    return chosen, ok
+
+
+@njit
+def obstacle_block(clearance, sensing_range, descriptor, position, m):
+    """The obstacle part of :meth:`apf_marl.environment.observation.ObservationLayout.encode`:
+    the ``m`` nearest sensed obstacles' descriptors, centres relative to the UAV, ``(n, m, 16)``."""
+    n, n_obs = clearance.shape
+    sensed = np.empty((n, n_obs))
+    for i in range(n):
+        for o in range(n_obs):
+            sensed[i, o] = clearance[i, o] if clearance[i, o] <= sensing_range else np.inf
+    pick, ok = smallest(sensed, m)
+    block = np.zeros((n, m, descriptor.shape[1]))
+    for i in range(n):
+        for s in range(m):
+            if not ok[i, s]:
+                continue
+            o = pick[i, s]
+            block[i, s, :] = descriptor[o, :]
+            for k in range(3):
+                block[i, s, 3 + k] -= position[i, k]
+            block[i, s, 14] = clearance[i, o]
+    return block
+
+
+@njit
+def bounds_and_obstacles(idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving,
+                         radius, center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset,
+                         box_half, box_cos, box_sin):
+    """The first part of :meth:`apf_marl.world.world.World._detect` for the rows ``idx``: step
+    lengths, which steps end near their goal, and the first failure along each step — leaving
+    the bounds or entering an obstacle — as ``(length, near, s_fail, hit_obstacle, out)``, the
+    last three over all UAVs."""
+    n_all = goal.shape[0]
+    k_rows = idx.shape[0]
+    s_fail = np.full(n_all, np.inf)
+    hit_obs = np.full(n_all, -1)
+    out = np.zeros(n_all, dtype=np.bool_)
+    length = np.empty(k_rows)
+    near = np.zeros(k_rows, dtype=np.bool_)
+    for r in range(k_rows):
+        i = idx[r]
+        mx, my, mz = b[r, 0] - a[r, 0], b[r, 1] - a[r, 1], b[r, 2] - a[r, 2]
+        length[r] = math.sqrt(mx * mx + my * my + mz * mz)
+        gx, gy, gz = b[r, 0] - goal[i, 0], b[r, 1] - goal[i, 1], b[r, 2] - goal[i, 2]
+        near[r] = math.sqrt(gx * gx + gy * gy + gz * gz) - length[r] <= goal_radius
+        outside = False
+        s = np.inf
+        for k in range(3):  # World._exit_parameter
+            d = b[r, k] - a[r, k]
+            if b[r, k] > bounds_max[k]:
+                outside = True
+                s = min(s, (bounds_max[k] - a[r, k]) / d)
+            if b[r, k] < bounds_min[k]:
+                outside = True
+                s = min(s, (bounds_min[k] - a[r, k]) / d)
+        if outside:
+            s_fail[i] = _minimum(_maximum(s, 0.0), 1.0)
+            out[i] = True
+    if center.shape[0]:
+        end = np.empty((k_rows, center.shape[0]))
+        for r in range(k_rows):
+            end[r, :] = clearance[idx[r], :]
+        s_obs, which = swept_obstacles(a, b, length, end, shift, l_obs, moving, radius, center, cyl_slot,
+                                       cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half,
+                                       box_cos, box_sin)
+        for r in range(k_rows):
+            i = idx[r]
+            if s_obs[r] < s_fail[i]:
+                s_fail[i], hit_obs[i], out[i] = s_obs[r], which[r], False
+    return length, near, s_fail, hit_obs, out

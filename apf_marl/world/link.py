@@ -18,6 +18,9 @@ from collections import deque
 
 import numpy as np
 
+from apf_marl import _jit
+from apf_marl.world import compiled
+
 __all__ = ["DataLink"]
 
 _EPS = 1e-9
@@ -136,6 +139,8 @@ class DataLink:
 def smallest(values: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     """Column indices of the k smallest finite entries of each row, ascending (ties by index),
     and which of the k picks are real (finite, not padding)."""
+    if _jit.ENABLED:
+        return compiled.smallest(values, k)
     rows, cols = values.shape
     kk = min(k, cols)
     chosen = np.zeros((rows, k), dtype=np.intp)
@@ -143,14 +148,8 @@ def smallest(values: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
     if kk == 0:
         return chosen, ok
     r = np.arange(rows)[:, None]
-    if cols <= 64:  # a stable sort of a short row costs less than partition + lexsort
-        pick = np.argsort(values, axis=1, kind="stable")[:, :kk]
-    elif kk < cols:
-        part = np.argpartition(values, kk - 1, axis=1)[:, :kk]
-        order = np.lexsort((part, values[r, part]), axis=1)
-        pick = part[r, order]
-    else:
-        pick = np.argsort(values, axis=1, kind="stable")
+    # a stable sort, not argpartition: a partition breaks ties at the k-th value arbitrarily
+    pick = np.argsort(values, axis=1, kind="stable")[:, :kk]
     chosen[:, :kk] = pick
     ok[:, :kk] = np.isfinite(values[r, pick])
     return chosen, ok

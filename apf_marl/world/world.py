@@ -182,30 +182,38 @@ class World:
         """Events along each active UAV's segment a → b (rows of ``idx``); cheap bounds first."""
         n = self.n
         s_goal = np.full(n, NO_EVENT)
-        s_fail = np.full(n, NO_EVENT)
-        hit_obs = np.full(n, -1)
         hit_uav = np.full(n, -1)
-        out = np.zeros(n, dtype=bool)
         move = b - a
-        length = np.sqrt((move * move).sum(axis=1))
-        # goal: distance along the segment is at least the end distance minus the step length
-        to_goal = b - self.goal[idx]
-        near = np.sqrt((to_goal * to_goal).sum(axis=1)) - length <= self.goal_radius
+        if _jit.ENABLED:
+            field = self.obstacles
+            shift, l_obs = self._obstacle_shift(obstacle_start)
+            length, near, s_fail, hit_obs, out = compiled.bounds_and_obstacles(
+                idx, a, b, self.goal, self.goal_radius, self.bounds_min, self.bounds_max, self.clearance,
+                shift, l_obs, obstacle_start is not None, self.radius, field.center, *field.kernel_geometry(),
+            )
+        else:
+            s_fail = np.full(n, NO_EVENT)
+            hit_obs = np.full(n, -1)
+            out = np.zeros(n, dtype=bool)
+            length = np.sqrt((move * move).sum(axis=1))
+            # goal: distance along the segment is at least the end distance minus the step length
+            to_goal = b - self.goal[idx]
+            near = np.sqrt((to_goal * to_goal).sum(axis=1)) - length <= self.goal_radius
+            # leaving the (convex) bounds: only a segment whose end is outside can
+            outside = ((b < self.bounds_min) | (b > self.bounds_max)).any(axis=1)
+            if outside.any():
+                s_out = self._exit_parameter(a[outside], b[outside])
+                s_fail[idx[outside]] = s_out
+                out[idx[outside]] = True
+            if self.obstacles.n:
+                s_obs, which = self._swept_obstacles(idx, a, b, length, obstacle_start)
+                first = s_obs < s_fail[idx]
+                if first.any():
+                    rows = idx[first]
+                    s_fail[rows], hit_obs[rows], out[rows] = s_obs[first], which[first], False
         if near.any():
             rows = idx[near]
             s_goal[rows] = first_entry(a[near] - self.goal[rows], move[near], self.goal_radius)
-        # leaving the (convex) bounds: only a segment whose end is outside can
-        outside = ((b < self.bounds_min) | (b > self.bounds_max)).any(axis=1)
-        if outside.any():
-            s_out = self._exit_parameter(a[outside], b[outside])
-            s_fail[idx[outside]] = s_out
-            out[idx[outside]] = True
-        if self.obstacles.n:
-            s_obs, which = self._swept_obstacles(idx, a, b, length, obstacle_start)
-            first = s_obs < s_fail[idx]
-            if first.any():
-                rows = idx[first]
-                s_fail[rows], hit_obs[rows], out[rows] = s_obs[first], which[first], False
         if idx.size > 1:
             s_uav, other = self._swept_uavs(idx, a, move, length)
             first = s_uav < s_fail[idx]
@@ -220,6 +228,13 @@ class World:
             np.where(failed, hit_uav, -1),
             out & failed,
         )
+
+    def _obstacle_shift(self, obstacle_start: np.ndarray | None) -> tuple[np.ndarray, np.ndarray]:
+        """Each obstacle's displacement over the step and its length (zeros when none moves)."""
+        if obstacle_start is None:
+            return np.zeros((self.obstacles.n, 3)), np.zeros(self.obstacles.n)
+        shift = self.obstacles.center - obstacle_start
+        return shift, np.sqrt((shift * shift).sum(axis=1))
 
     def _exit_parameter(self, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         """First s at which the segments a → b (end outside) leave the world box."""
@@ -247,15 +262,7 @@ class World:
         r = self.radius
         end = self.clearance[idx]
         moving = obstacle_start is not None
-        if moving:
-            shift = self.obstacles.center - obstacle_start
-            l_obs = np.sqrt((shift * shift).sum(axis=1))
-        else:
-            shift, l_obs = np.zeros((self.obstacles.n, 3)), np.zeros(self.obstacles.n)
-        if _jit.ENABLED:
-            field = self.obstacles
-            return compiled.swept_obstacles(a, b, length, end, shift, l_obs, moving, r, field.center,
-                                            *field.kernel_geometry())
+        shift, l_obs = self._obstacle_shift(obstacle_start)
         if moving:
             cand_u, cand_o = np.nonzero(end - length[:, None] - l_obs[None, :] < r)
         else:

@@ -191,3 +191,25 @@ def test_observations_do_not_depend_on_the_kernels(monkeypatch, scenario):
         env.step({a: np.r_[1.0, rng.uniform(-0.2, 0.2, 2), np.zeros(env.action_space(a).shape[0] - 3)]
                   for a in env.agents})
     assert sensed > 0
+
+
+@pytest.mark.parametrize("acceleration", [None, 1.5])
+def test_world_steps_do_not_depend_on_the_kernels(monkeypatch, acceleration):
+    """Raw ``World.step`` under random actions (values outside [-1, 1] too), with a speed-rate limit
+    or without: every state array the step writes."""
+    import copy
+    import dataclasses
+
+    env = apf_marl.parallel_env("crossing_3uav")
+    env.reset(seed=2)
+    env.world.limits = dataclasses.replace(env.world.limits, max_acceleration=acceleration)
+    worlds = [copy.deepcopy(env.world) for _ in range(2)]
+    rng = np.random.default_rng(2)
+    for _ in range(40):
+        action = rng.uniform(-1.5, 1.5, (env.world.n, 3 + env.world.message_size))
+        for world, compiled_on in zip(worlds, (True, False)):
+            monkeypatch.setattr(_jit, "ENABLED", compiled_on)
+            world.step(action)
+        fast, ref = ([getattr(w, k) for k in ("position", "speed", "heading", "gamma", "velocity", "command",
+                                                "message", "clearance", "active")] for w in worlds)
+        assert_same_bits(tuple(fast), tuple(ref))

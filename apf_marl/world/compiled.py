@@ -38,6 +38,47 @@ def _mod(a: float, b: float) -> float:
 
 
 @njit
+def _integrate_one(px, py, pz, speed, heading, gamma, v_cmd, omega, mu, max_acceleration, g_lo, g_hi, wind, dt):
+    """One UAV of :func:`apf_marl.world.kinematics.integrate` (``max_acceleration < 0``: none).
+    Returns the new (x, y, z, speed, heading, gamma)."""
+    if max_acceleration < 0.0:
+        v_new = v_cmd
+        v_mean = v_cmd
+    else:
+        dv = _minimum(_maximum(v_cmd - speed, -max_acceleration * dt), max_acceleration * dt)
+        v_new = speed + dv
+        v_mean = speed + 0.5 * dv
+    gamma_new = _minimum(_maximum(gamma + mu * dt, g_lo), g_hi)
+    mu_eff = (gamma_new - gamma) / dt
+    c0 = c1 = s0 = s1 = s2 = 0.0
+    for k in range(3):
+        if k == 0:
+            angle0, half = heading + gamma, omega + mu_eff
+        elif k == 1:
+            angle0, half = heading - gamma, omega - mu_eff
+        else:
+            angle0, half = gamma, mu_eff
+        half = half * (0.5 * dt)
+        if abs(half) < 1e-6:
+            sinc = 1.0 - half * half / 6.0
+        else:
+            sinc = math.sin(half) / half
+        mid = angle0 + half
+        if k == 0:
+            c0, s0 = sinc * math.cos(mid), sinc * math.sin(mid)
+        elif k == 1:
+            c1, s1 = sinc * math.cos(mid), sinc * math.sin(mid)
+        else:
+            s2 = sinc * math.sin(mid)
+    scale = v_mean * dt
+    x = px + (0.5 * scale * (c0 + c1) + wind[0] * dt)
+    y = py + (0.5 * scale * (s0 + s1) + wind[1] * dt)
+    z = pz + (scale * s2 + wind[2] * dt)
+    heading_new = _mod(heading + omega * dt + math.pi, 2 * math.pi) - math.pi
+    return x, y, z, v_new, heading_new, gamma_new
+
+
+@njit
 def integrate(position, speed, heading, gamma, command, max_acceleration, g_lo, g_hi, wind, dt):
     """:func:`apf_marl.world.kinematics.integrate`, per UAV (``max_acceleration < 0``: none)."""
     n = position.shape[0]
@@ -46,41 +87,49 @@ def integrate(position, speed, heading, gamma, command, max_acceleration, g_lo, 
     h_out = np.empty(n)
     g_out = np.empty(n)
     for i in range(n):
-        v_cmd, omega, mu = command[i, 0], command[i, 1], command[i, 2]
-        if max_acceleration < 0.0:
-            v_new = v_cmd
-            v_mean = v_cmd
-        else:
-            dv = _minimum(_maximum(v_cmd - speed[i], -max_acceleration * dt), max_acceleration * dt)
-            v_new = speed[i] + dv
-            v_mean = speed[i] + 0.5 * dv
-        gamma_new = _minimum(_maximum(gamma[i] + mu * dt, g_lo), g_hi)
-        mu_eff = (gamma_new - gamma[i]) / dt
-        c = np.empty(3)
-        s = np.empty(3)
-        for k in range(3):
-            if k == 0:
-                angle0, half = heading[i] + gamma[i], omega + mu_eff
-            elif k == 1:
-                angle0, half = heading[i] - gamma[i], omega - mu_eff
-            else:
-                angle0, half = gamma[i], mu_eff
-            half = half * (0.5 * dt)
-            if abs(half) < 1e-6:
-                sinc = 1.0 - half * half / 6.0
-            else:
-                sinc = math.sin(half) / half
-            mid = angle0 + half
-            c[k] = sinc * math.cos(mid)
-            s[k] = sinc * math.sin(mid)
-        scale = v_mean * dt
-        pos[i, 0] = position[i, 0] + (0.5 * scale * (c[0] + c[1]) + wind[0] * dt)
-        pos[i, 1] = position[i, 1] + (0.5 * scale * (s[0] + s[1]) + wind[1] * dt)
-        pos[i, 2] = position[i, 2] + (scale * s[2] + wind[2] * dt)
-        v_out[i] = v_new
-        h_out[i] = _mod(heading[i] + omega * dt + math.pi, 2 * math.pi) - math.pi
-        g_out[i] = gamma_new
+        pos[i, 0], pos[i, 1], pos[i, 2], v_out[i], h_out[i], g_out[i] = _integrate_one(
+            position[i, 0], position[i, 1], position[i, 2], speed[i], heading[i], gamma[i],
+            command[i, 0], command[i, 1], command[i, 2], max_acceleration, g_lo, g_hi, wind, dt)
     return pos, v_out, h_out, g_out
+
+
+@njit
+def fly(idx, action, position, speed, heading, gamma, command, message, low, high, max_acceleration, g_lo, g_hi,
+        wind, dt):
+    """The kinematic part of :meth:`apf_marl.world.world.World.step` for the UAVs ``idx``, in place:
+    ``kinematics.command_from_action``, ``integrate``, and the message clipped to [-1, 1].
+    Returns the step's start and end positions ``(len(idx), 3)`` each."""
+    k_rows = idx.shape[0]
+    start = np.empty((k_rows, 3))
+    end = np.empty((k_rows, 3))
+    m = message.shape[1]
+    for r in range(k_rows):
+        i = idx[r]
+        for k in range(3):
+            start[r, k] = position[i, k]
+            a = _minimum(_maximum(action[i, k], -1.0), 1.0)
+            command[i, k] = low[k] + (a + 1.0) * (0.5 * (high[k] - low[k]))
+        (position[i, 0], position[i, 1], position[i, 2], speed[i], heading[i], gamma[i]) = _integrate_one(
+            start[r, 0], start[r, 1], start[r, 2], speed[i], heading[i], gamma[i], command[i, 0], command[i, 1],
+            command[i, 2], max_acceleration, g_lo, g_hi, wind, dt)
+        for k in range(3):
+            end[r, k] = position[i, k]
+        for k in range(m):
+            message[i, k] = _minimum(_maximum(action[i, 3 + k], -1.0), 1.0)
+    return start, end
+
+
+@njit
+def ground_velocity(speed, heading, gamma, wind):
+    """:meth:`apf_marl.world.world.World._ground_velocity`: airspeed along (φ, γ) plus wind."""
+    n = speed.shape[0]
+    out = np.empty((n, 3))
+    for i in range(n):
+        cg = math.cos(gamma[i])
+        out[i, 0] = speed[i] * (cg * math.cos(heading[i])) + wind[0]
+        out[i, 1] = speed[i] * (cg * math.sin(heading[i])) + wind[1]
+        out[i, 2] = speed[i] * math.sin(gamma[i]) + wind[2]
+    return out
 
 
 @njit

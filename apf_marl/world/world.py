@@ -126,6 +126,8 @@ class World:
 
     # -- helpers -------------------------------------------------------------------------------
     def _ground_velocity(self) -> np.ndarray:
+        if _jit.ENABLED:
+            return compiled.ground_velocity(self.speed, self.heading, self.gamma, self.wind)
         cg = np.cos(self.gamma)
         air = self.speed[:, None] * stack_last(cg * np.cos(self.heading), cg * np.sin(self.heading), np.sin(self.gamma))
         return air + self.wind[None, :]
@@ -154,16 +156,23 @@ class World:
         are the message broadcast with the UAV's next packet.
         """
         idx = np.flatnonzero(self.active)
-        command = command_from_action(action[idx, :3], self.limits)
-        p0 = self.position[idx]
-        pos, speed, heading, gamma = integrate(
-            p0, self.speed[idx], self.heading[idx], self.gamma[idx],
-            command, self.limits, self.wind, self.dt,
-        )
-        self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx] = pos, speed, heading, gamma
-        self.command[idx] = command
-        if self.message_size:
-            self.message[idx] = clip(action[idx, 3:], -1.0, 1.0)
+        if _jit.ENABLED:
+            lim = self.limits
+            a_max = -1.0 if lim.max_acceleration is None else float(lim.max_acceleration)
+            p0, pos = compiled.fly(idx, action, self.position, self.speed, self.heading, self.gamma, self.command,
+                                   self.message, lim.low(), lim.high(), a_max, float(lim.flight_path_angle[0]),
+                                   float(lim.flight_path_angle[1]), self.wind, self.dt)
+        else:
+            command = command_from_action(action[idx, :3], self.limits)
+            p0 = self.position[idx]
+            pos, speed, heading, gamma = integrate(
+                p0, self.speed[idx], self.heading[idx], self.gamma[idx],
+                command, self.limits, self.wind, self.dt,
+            )
+            self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx] = pos, speed, heading, gamma
+            self.command[idx] = command
+            if self.message_size:
+                self.message[idx] = clip(action[idx, 3:], -1.0, 1.0)
         obstacle_start = self.obstacles.center.copy() if self.obstacles.moving else None
         self.obstacles.advance(self.dt, self.bounds_min, self.bounds_max)
         self.clearance = self.obstacles.clearance_within(self.position, self.clearance_horizon)

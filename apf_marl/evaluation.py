@@ -116,8 +116,7 @@ def evaluate(
         registry.validate(c)  # ControllerError is a ValueError naming the allowed forms
     if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes <= 0:
         raise ValueError(f"episodes must be a positive integer, got {episodes!r}")
-    if executor not in EXECUTORS:
-        raise ValueError(f"unknown executor {executor!r}; allowed: {', '.join(EXECUTORS)}")
+    _check_executor(executor)  # before any file is touched
     # episode-major, so that a partial run holds comparable episodes of every controller
     jobs = [Job(c, scenario, k, seed, max_steps) for k in range(episodes) for c in names]
     path = Path(out) / "episodes.csv" if out is not None else None
@@ -145,7 +144,7 @@ def evaluate(
     results: dict[tuple[str, int], dict[str, Any]] = dict(done)
     total = len(jobs)
 
-    def finish(row: dict[str, Any]) -> None:
+    def stream(row: dict[str, Any]) -> None:
         results[(row["controller"], row["episode"])] = row
         if writer is not None:
             writer.writerow({k: _fmt(row[k]) for k in COLUMNS})
@@ -157,7 +156,7 @@ def evaluate(
     try:
         if progress is not None:
             progress(len(results), total)
-        EXECUTORS[executor](todo, workers, finish)
+        run_jobs(todo, workers, executor, on_row=stream)
     finally:
         if writer_file is not None:
             writer_file.close()
@@ -174,18 +173,19 @@ def run_jobs(
     workers: int = 1,
     executor: str = "local",
     progress: Callable[[int, int], None] | None = None,
+    on_row: Callable[[dict[str, Any]], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Run any mix of jobs (controllers, scenarios, episodes) in one pool; rows in job order.
 
-    ``evaluate`` runs one scenario with resumable output; this runs a batch that spans several
-    (the demo's seven seed 000 scenarios), so that no worker idles while another finishes a
-    long episode of the previous scenario.  Jobs must differ in (controller, scenario, episode,
-    seed).
+    ``evaluate`` runs one scenario with resumable output on top of this; a batch may also span
+    several scenarios (the demo's seven seed 000 scenarios and its Monte Carlo), so that no
+    worker idles while another finishes a long episode of the previous scenario.  Jobs must
+    differ in (controller, scenario, episode, seed).  ``on_row(row)`` is called with each row
+    as its episode finishes (in finishing order), ``progress(done, total)`` after it.
     """
     from apf_marl import scenarios
 
-    if executor not in EXECUTORS:
-        raise ValueError(f"unknown executor {executor!r}; allowed: {', '.join(EXECUTORS)}")
+    _check_executor(executor)
     slot = {(j.controller, scenarios.load(j.scenario).name, j.episode, j.seed): i for i, j in enumerate(jobs)}
     if len(slot) != len(jobs):
         raise ValueError("jobs: two jobs share controller, scenario, episode and seed")
@@ -194,13 +194,21 @@ def run_jobs(
 
     def finish(row: dict[str, Any]) -> None:
         nonlocal done
-        out[slot[(row["controller"], row["scenario"], row["episode"], row["seed"])]] = _typed(row)
+        row = _typed(row)
+        out[slot[(row["controller"], row["scenario"], row["episode"], row["seed"])]] = row
+        if on_row is not None:
+            on_row(row)
         done += 1
         if progress is not None:
             progress(done, len(jobs))
 
     EXECUTORS[executor](jobs, workers, finish)
     return out
+
+
+def _check_executor(executor: str) -> None:
+    if executor not in EXECUTORS:
+        raise ValueError(f"unknown executor {executor!r}; allowed: {', '.join(EXECUTORS)}")
 
 
 def write_episodes(path: str | Path, rows: list[dict[str, Any]]) -> None:

@@ -1,6 +1,6 @@
 """Controller ``act`` time per step, and its share of env step + act.
 
-    python benchmarks/controller_speed.py [--steps 300]
+    python benchmarks/controller_speed.py [--steps 300] [--repeat 3]
 
 For 3 UAVs (crossing_3uav) and 30 UAVs (30 lanes among 30 obstacles, as in
 step_throughput.py), every registered controller flies the env; the env step and the
@@ -49,20 +49,25 @@ def measure(env, name: str, steps: int, compiled: bool = _jit.AVAILABLE, warmup:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--steps", type=int, default=300)
+    parser.add_argument("--repeat", type=int, default=3, help="best of this many runs per cell (this VM is noisy)")
     args = parser.parse_args()
+
+    def best(make, name: str, compiled: bool = _jit.AVAILABLE) -> tuple[float, float]:
+        return min((measure(make(), name, args.steps, compiled) for _ in range(args.repeat)), key=sum)
+
     cases = [("crossing_3uav", lambda: apf_marl.parallel_env("crossing_3uav")),
              ("30 UAVs, 30 obstacles", lambda: apf_marl.parallel_env(benchmark_scenario(30)))]
     ratio = f"{'numpy us':>10}{'speed-up':>10}" if _jit.AVAILABLE else ""
     print(f"{'case':<24}{'controller':<16}{'act us/step':>13}{'env us/step':>13}{'act share':>11}{'total us':>10}{ratio}")
     for label, make in cases:
         for name in controllers.names():
-            act, env_t = measure(make(), name, args.steps)
+            act, env_t = best(make, name)
             row = f"{label:<24}{name:<16}{act:>13.0f}{env_t:>13.0f}{act / (act + env_t):>10.0%}{act + env_t:>10.0f}"
             if _jit.AVAILABLE:
-                ref = sum(measure(make(), name, args.steps, compiled=False))
+                ref = sum(best(make, name, compiled=False))
                 row += f"{ref:>10.0f}{ref / (act + env_t):>9.2f}x"
             print(row)
-    act, env_t = measure(apf_marl.parallel_env("crossing_3uav"), "negotiated_apf", args.steps)
+    act, env_t = best(lambda: apf_marl.parallel_env("crossing_3uav"), "negotiated_apf")
     total = act + env_t
     print(f"goal: 3 UAVs, env step + negotiated act <= 150 us: {total:.0f} us -> {'met' if total <= 150 else 'NOT met'}")
 

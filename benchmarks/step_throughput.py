@@ -6,6 +6,7 @@ apf-marl runs N = 3, 30 and 300 UAVs among 30 obstacles (10 cylinders, 10 boxes,
 a third of them moving) with a 100 ms, 10 %-loss link; mpe2's simple_spread_v3 (continuous
 actions) runs at N = 3 and 30 when mpe2 is installed.  Both draw actions from a pre-sampled pool,
 so the figures measure the env, not the sampler; both truncate after 200 steps and reset.
+Twenty untimed steps come first (numba compiles or loads its kernels on first use).
 Ratios are taken against mpe2 measured in the same run.
 """
 
@@ -58,6 +59,11 @@ def _measure(env: Any, seconds: float, seed: int = 0) -> tuple[float, float]:
     pool = {a: rng.uniform(env.action_space(a).low, env.action_space(a).high,
                            (64,) + env.action_space(a).shape).astype(np.float32)
             for a in env.possible_agents}
+    env.reset(seed=seed)
+    for k in range(20):  # untimed: numba compiles (or loads) the kernels on first use
+        if not env.agents:
+            env.reset()
+        env.step({a: pool[a][k] for a in env.agents})
     env.reset(seed=seed)
     steps = agent_steps = 0
     t0 = time.perf_counter()

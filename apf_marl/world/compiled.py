@@ -309,22 +309,24 @@ def smallest(values, k):
     kk = min(k, cols)
     chosen = np.zeros((rows, k), dtype=np.intp)
     ok = np.zeros((rows, k), dtype=np.bool_)
+    best = np.empty(max(kk, 1))
     for i in range(rows):
         count = 0
         for j in range(cols):  # insertion into the sorted first kk (stable: ties keep index order)
             v = values[i, j]
-            if count == kk and not _before(v, j, values[i, chosen[i, kk - 1]], chosen[i, kk - 1]):
+            if count == kk and not _before(v, j, best[kk - 1], chosen[i, kk - 1]):
                 continue
             pos = count if count < kk else kk - 1
-            while pos > 0 and _before(v, j, values[i, chosen[i, pos - 1]], chosen[i, pos - 1]):
+            while pos > 0 and _before(v, j, best[pos - 1], chosen[i, pos - 1]):
+                best[pos] = best[pos - 1]
                 chosen[i, pos] = chosen[i, pos - 1]
                 pos -= 1
+            best[pos] = v
             chosen[i, pos] = j
             if count < kk:
                 count += 1
         for s in range(kk):
-            v = values[i, chosen[i, s]]
-            ok[i, s] = v == v and abs(v) != np.inf
+            ok[i, s] = best[s] == best[s] and abs(best[s]) != np.inf
     return chosen, ok
 
 

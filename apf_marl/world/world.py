@@ -1,8 +1,9 @@
 """The simulated world: UAV kinematics, moving obstacles, wind, events and the data link.
 
-Pure numpy, no RL imports.  ``World.step`` applies one normalised command per UAV, integrates,
-moves the obstacles, detects events along each step's swept path, retires UAVs that ended, and
-runs the data link.  Every random draw uses the generator passed in.
+Numpy, no RL imports; with the ``fast`` extra the hot loops run as the bit-identical numba
+kernels of :mod:`apf_marl.world.compiled`.  ``World.step`` applies one normalised command per
+UAV, integrates, moves the obstacles, detects events along each step's swept path, retires UAVs
+that ended, and runs the data link.  Every random draw uses the generator passed in.
 """
 
 from __future__ import annotations

@@ -131,16 +131,16 @@ class ObservationLayout:
             parts.append(block.reshape(n, -1))
         if M:
             obs = world.obstacles
-            if obs.n and _jit.ENABLED:
-                block = compiled.obstacle_block(world.clearance, float(sensing_range), obs.descriptor, pos, M)
-                parts.append(block.reshape(n, -1))
-            elif obs.n:
-                sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
-                pick, ok = smallest(sensed, M)
-                block = obs.descriptor[pick]  # (n, M, 16)
-                block[..., 3:6] -= pos[:, None, :]
-                block[..., 14] = world.clearance[rows, pick]
-                block[~ok] = 0.0
+            if obs.n:
+                if _jit.ENABLED:
+                    block = compiled.obstacle_block(world.clearance, float(sensing_range), obs.descriptor, pos, M)
+                else:
+                    sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
+                    pick, ok = smallest(sensed, M)
+                    block = obs.descriptor[pick]  # (n, M, 16)
+                    block[..., 3:6] -= pos[:, None, :]
+                    block[..., 14] = world.clearance[rows, pick]
+                    block[~ok] = 0.0
                 parts.append(block.reshape(n, -1))
             else:
                 parts.append(np.zeros((n, M * len(OBSTACLE_FIELDS))))

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from apf_marl._jit import njit
-from apf_marl.world.compiled import _box_distance, _cylinder_distance, _minimum, box_closest, cylinder_closest
+from apf_marl.world.compiled import box_closest, box_distance, cylinder_closest, cylinder_distance, minimum
 
 __all__ = ["slot_closest", "slot_distance"]
 
@@ -31,17 +31,17 @@ def slot_distance(points, center, cyl_radius, half_height, is_cyl, valid, box_us
             for j in range(n_pts):
                 rx, ry, rz = points[i, j, 0] - cx, points[i, j, 1] - cy, points[i, j, 2] - cz
                 if is_cyl[i, k]:
-                    out[i, j, k] = _cylinder_distance(rx, ry, rz, cyl_radius[i, k], half_height[i, k])
+                    out[i, j, k] = cylinder_distance(rx, ry, rz, cyl_radius[i, k], half_height[i, k])
                     continue
                 best = np.inf
                 for b in range(3):
                     if box_used[i, k, b]:
-                        d = _box_distance(rx - box_offset[i, k, b, 0], ry - box_offset[i, k, b, 1],
+                        d = box_distance(rx - box_offset[i, k, b, 0], ry - box_offset[i, k, b, 1],
                                           rz - box_offset[i, k, b, 2], box_half[i, k, b, 0], box_half[i, k, b, 1],
                                           box_half[i, k, b, 2], box_cos[i, k, 0], box_sin[i, k, 0])
                     else:
                         d = np.inf
-                    best = _minimum(best, d)
+                    best = minimum(best, d)
                 out[i, j, k] = best
     return out
 

@@ -15,17 +15,21 @@ import numpy as np
 
 from apf_marl._jit import njit
 
-__all__ = ["clearance_within", "integrate", "swept_obstacles"]
+__all__ = [
+    "bounds_and_obstacles", "box_closest", "box_distance", "clearance_within", "cylinder_closest",
+    "cylinder_distance", "fly", "ground_velocity", "integrate", "maximum", "minimum", "obstacle_block",
+    "smallest", "swept_obstacles",
+]
 
 
 @njit
-def _maximum(a: float, b: float) -> float:
+def maximum(a: float, b: float) -> float:
     """``np.maximum`` of two floats (nan wins)."""
     return a if (a >= b or a != a) else b
 
 
 @njit
-def _minimum(a: float, b: float) -> float:
+def minimum(a: float, b: float) -> float:
     """``np.minimum`` of two floats (nan wins)."""
     return a if (a <= b or a != a) else b
 
@@ -45,10 +49,10 @@ def _integrate_one(px, py, pz, speed, heading, gamma, v_cmd, omega, mu, max_acce
         v_new = v_cmd
         v_mean = v_cmd
     else:
-        dv = _minimum(_maximum(v_cmd - speed, -max_acceleration * dt), max_acceleration * dt)
+        dv = minimum(maximum(v_cmd - speed, -max_acceleration * dt), max_acceleration * dt)
         v_new = speed + dv
         v_mean = speed + 0.5 * dv
-    gamma_new = _minimum(_maximum(gamma + mu * dt, g_lo), g_hi)
+    gamma_new = minimum(maximum(gamma + mu * dt, g_lo), g_hi)
     mu_eff = (gamma_new - gamma) / dt
     c0 = c1 = s0 = s1 = s2 = 0.0
     for k in range(3):
@@ -107,7 +111,7 @@ def fly(idx, action, position, speed, heading, gamma, command, message, low, hig
         i = idx[r]
         for k in range(3):
             start[r, k] = position[i, k]
-            a = _minimum(_maximum(action[i, k], -1.0), 1.0)
+            a = minimum(maximum(action[i, k], -1.0), 1.0)
             command[i, k] = low[k] + (a + 1.0) * (0.5 * (high[k] - low[k]))
         (position[i, 0], position[i, 1], position[i, 2], speed[i], heading[i], gamma[i]) = _integrate_one(
             start[r, 0], start[r, 1], start[r, 2], speed[i], heading[i], gamma[i], command[i, 0], command[i, 1],
@@ -115,7 +119,7 @@ def fly(idx, action, position, speed, heading, gamma, command, message, low, hig
         for k in range(3):
             end[r, k] = position[i, k]
         for k in range(m):
-            message[i, k] = _minimum(_maximum(action[i, 3 + k], -1.0), 1.0)
+            message[i, k] = minimum(maximum(action[i, 3 + k], -1.0), 1.0)
     return start, end
 
 
@@ -133,24 +137,24 @@ def ground_velocity(speed, heading, gamma, wind):
 
 
 @njit
-def _cylinder_distance(rx, ry, rz, radius, half_height):
+def cylinder_distance(rx, ry, rz, radius, half_height):
     """:func:`apf_marl.world.geometry.cylinder_distance_rel` of one offset."""
     radial = math.sqrt(rx * rx + ry * ry) - radius
     vertical = abs(rz) - half_height
-    ro = _maximum(radial, 0.0)
-    vo = _maximum(vertical, 0.0)
-    return math.sqrt(ro * ro + vo * vo) + _minimum(_maximum(radial, vertical), 0.0)
+    ro = maximum(radial, 0.0)
+    vo = maximum(vertical, 0.0)
+    return math.sqrt(ro * ro + vo * vo) + minimum(maximum(radial, vertical), 0.0)
 
 
 @njit
-def _box_distance(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
+def box_distance(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
     """:func:`apf_marl.world.geometry.box_distance_rel` of one offset."""
     q0 = abs(cos_yaw * rx + sin_yaw * ry) - hx
     q1 = abs(cos_yaw * ry - sin_yaw * rx) - hy
     q2 = abs(rz) - hz
-    m0, m1, m2 = _maximum(q0, 0.0), _maximum(q1, 0.0), _maximum(q2, 0.0)
+    m0, m1, m2 = maximum(q0, 0.0), maximum(q1, 0.0), maximum(q2, 0.0)
     outside = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2)
-    return outside + _minimum(_maximum(_maximum(q0, q1), q2), 0.0)
+    return outside + minimum(maximum(maximum(q0, q1), q2), 0.0)
 
 
 @njit
@@ -159,7 +163,7 @@ def _obstacle_distance(px, py, pz, o, center, cyl_slot, cyl_radius, cyl_half_h, 
     """:meth:`apf_marl.world.obstacles.ObstacleField.pair_distance` of one point–obstacle pair."""
     k = cyl_slot[o]
     if k >= 0:
-        return _cylinder_distance(px - center[o, 0], py - center[o, 1], pz - center[o, 2],
+        return cylinder_distance(px - center[o, 0], py - center[o, 1], pz - center[o, 2],
                                   cyl_radius[k], cyl_half_h[k])
     best = np.inf
     row = box_slot[o]
@@ -167,10 +171,10 @@ def _obstacle_distance(px, py, pz, o, center, cyl_slot, cyl_radius, cyl_half_h, 
         p = box_gather[row, j]
         if p < 0:
             continue
-        d = _box_distance(px - (center[o, 0] + box_offset[p, 0]), py - (center[o, 1] + box_offset[p, 1]),
+        d = box_distance(px - (center[o, 0] + box_offset[p, 0]), py - (center[o, 1] + box_offset[p, 1]),
                           pz - (center[o, 2] + box_offset[p, 2]), box_half[p, 0], box_half[p, 1],
                           box_half[p, 2], box_cos[p], box_sin[p])
-        best = _minimum(best, d)
+        best = minimum(best, d)
     return best
 
 
@@ -244,20 +248,20 @@ def cylinder_closest(rx, ry, rz, radius, half_height):
     rho = math.sqrt(rx * rx + ry * ry)
     radial = rho - radius
     vertical = abs(rz) - half_height
-    ro = _maximum(radial, 0.0)
-    vo = _maximum(vertical, 0.0)
-    dist = math.sqrt(ro * ro + vo * vo) + _minimum(_maximum(radial, vertical), 0.0)
+    ro = maximum(radial, 0.0)
+    vo = maximum(vertical, 0.0)
+    dist = math.sqrt(ro * ro + vo * vo) + minimum(maximum(radial, vertical), 0.0)
     if rho > 0.0:
         ux, uy = rx / rho, ry / rho
     else:
         ux, uy = 1.0, 0.0
     inside = dist < 0.0
     to_side = inside and radial >= vertical
-    rho_q = radius if to_side else _minimum(rho, radius)
+    rho_q = radius if to_side else minimum(rho, radius)
     if inside and not to_side:
         z_q = half_height if rz >= 0.0 else -half_height
     else:
-        z_q = _minimum(_maximum(rz, -half_height), half_height)
+        z_q = minimum(maximum(rz, -half_height), half_height)
     return dist, ux * rho_q, uy * rho_q, z_q
 
 
@@ -268,9 +272,9 @@ def box_closest(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
     ly = cos_yaw * ry - sin_yaw * rx
     lz = rz
     q0, q1, q2 = abs(lx) - hx, abs(ly) - hy, abs(lz) - hz
-    m0, m1, m2 = _maximum(q0, 0.0), _maximum(q1, 0.0), _maximum(q2, 0.0)
-    q_max = _maximum(_maximum(q0, q1), q2)
-    dist = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2) + _minimum(q_max, 0.0)
+    m0, m1, m2 = maximum(q0, 0.0), maximum(q1, 0.0), maximum(q2, 0.0)
+    q_max = maximum(maximum(q0, q1), q2)
+    dist = math.sqrt(m0 * m0 + m1 * m1 + m2 * m2) + minimum(q_max, 0.0)
     if q_max < 0.0:  # inside: push the point onto the nearest face (first axis on ties)
         axis = 0
         if q1 > q0:
@@ -285,9 +289,9 @@ def box_closest(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
         else:
             qz = hz if lz >= 0.0 else -hz
     else:
-        qx = _minimum(_maximum(lx, -hx), hx)
-        qy = _minimum(_maximum(ly, -hy), hy)
-        qz = _minimum(_maximum(lz, -hz), hz)
+        qx = minimum(maximum(lx, -hx), hx)
+        qy = minimum(maximum(ly, -hy), hy)
+        qz = minimum(maximum(lz, -hz), hz)
     return dist, cos_yaw * qx - sin_yaw * qy, sin_yaw * qx + cos_yaw * qy, qz
 
 
@@ -385,7 +389,7 @@ def bounds_and_obstacles(idx, a, b, goal, goal_radius, bounds_min, bounds_max, c
                 outside = True
                 s = min(s, (bounds_min[k] - a[r, k]) / d)
         if outside:
-            s_fail[i] = _minimum(_maximum(s, 0.0), 1.0)
+            s_fail[i] = minimum(maximum(s, 0.0), 1.0)
             out[i] = True
     if center.shape[0]:
         end = np.empty((k_rows, center.shape[0]))

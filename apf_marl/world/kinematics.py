@@ -48,6 +48,11 @@ class UavLimits:
         """[v_max, ω_max, μ_max] (read-only)."""
         return self._high
 
+    def kernel_bounds(self) -> tuple[float, float, float]:
+        """``(max_acceleration, γ_min, γ_max)`` as the compiled kernels take them (−1: no limit)."""
+        a_max = -1.0 if self.max_acceleration is None else float(self.max_acceleration)
+        return a_max, float(self.flight_path_angle[0]), float(self.flight_path_angle[1])
+
 
 def command_from_action(action: np.ndarray, limits: UavLimits) -> np.ndarray:
     """Map normalised actions ``(N, 3)`` in [-1, 1] linearly onto ζ = [v, ω, μ] in its bounds.
@@ -75,10 +80,9 @@ def integrate(
     stops at its bounds; the step then uses the effective rate that lands γ on the bound.
     Returns the new ``(position, speed, heading, gamma)``.
     """
-    g_lo, g_hi = limits.flight_path_angle
     if _jit.ENABLED:
-        a_max = -1.0 if limits.max_acceleration is None else float(limits.max_acceleration)
-        return compiled.integrate(position, speed, heading, gamma, command, a_max, float(g_lo), float(g_hi), wind, dt)
+        return compiled.integrate(position, speed, heading, gamma, command, *limits.kernel_bounds(), wind, dt)
+    g_lo, g_hi = limits.flight_path_angle
     v_cmd, omega, mu = command[:, 0], command[:, 1], command[:, 2]
     if limits.max_acceleration is None:
         v_new = v_mean = v_cmd

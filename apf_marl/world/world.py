@@ -159,10 +159,8 @@ class World:
         idx = np.flatnonzero(self.active)
         if _jit.ENABLED:
             lim = self.limits
-            a_max = -1.0 if lim.max_acceleration is None else float(lim.max_acceleration)
             p0, pos = compiled.fly(idx, action, self.position, self.speed, self.heading, self.gamma, self.command,
-                                   self.message, lim.low(), lim.high(), a_max, float(lim.flight_path_angle[0]),
-                                   float(lim.flight_path_angle[1]), self.wind, self.dt)
+                                   self.message, lim.low(), lim.high(), *lim.kernel_bounds(), self.wind, self.dt)
         else:
             command = command_from_action(action[idx, :3], self.limits)
             p0 = self.position[idx]

@@ -213,3 +213,159 @@ def test_world_steps_do_not_depend_on_the_kernels(monkeypatch, acceleration):
         fast, ref = ([getattr(w, k) for k in ("position", "speed", "heading", "gamma", "velocity", "command",
                                                 "message", "clearance", "active")] for w in worlds)
         assert_same_bits(tuple(fast), tuple(ref))
+
+
+def spread(rng: np.random.Generator, shape, low: float = -3.0, high: float = 3.0) -> np.ndarray:
+    """Normal draws over many orders of magnitude, a tenth of them exactly zero."""
+    x = rng.standard_normal(shape) * 10.0 ** rng.uniform(low, high, shape)
+    return np.where(rng.random(shape) < 0.1, 0.0, x)
+
+
+def test_shared_force_kernels_are_bit_identical(monkeypatch):
+    """The building blocks of ``controllers.forces`` on random inputs: zero vectors, vertical and
+    opposed forces, slots out of range (inf), scalar and per-slot gains, fractional exponents."""
+    from apf_marl.controllers import forces
+
+    rng = np.random.default_rng(0)
+    n, k = 60, 9
+    v = spread(rng, (n, k, 3))
+    assert_same_bits(*both(monkeypatch, lambda: forces.unit(v)))
+    assert_same_bits(*both(monkeypatch, lambda: forces.unit(v[:, 0])))
+
+    away, _ = forces.unit(spread(rng, (n, k, 3)))
+    distance = np.where(rng.random((n, k)) < 0.2, np.inf, rng.uniform(-5, 400, (n, k)))
+    to_goal, goal_distance = forces.unit(spread(rng, (n, 1, 3)))
+    eta = rng.uniform(0, 100, (n, k))
+    for gain in (eta, 40.0):
+        for exponent in (1.0, 1.5, 2.0, 3.0):
+            fast, ref = both(monkeypatch, lambda: forces.goal_weighted_repulsion(
+                away, distance, to_goal, goal_distance * 300.0, gain, 250.0, exponent, 100.0))
+            assert_same_bits(fast, ref)
+
+    t_c = np.where(rng.random((n, k)) < 0.2, np.inf, rng.uniform(-2, 15, (n, k)))
+    conflict = rng.random((n, k)) < 0.5
+    assert_same_bits(*both(monkeypatch, lambda: forces.conflict_coefficient(t_c, 10.0, conflict)))
+
+    rel, own_v, nb_v = spread(rng, (n, k, 3), -1, 3), spread(rng, (n, 3), -1, 1.5), spread(rng, (n, k, 3), -1, 1.5)
+    rel[:5] = 0.0  # two UAVs at distance 0
+    nb_v[5:10] = own_v[5:10, None, :]  # no relative motion
+    valid = rng.random((n, k)) < 0.8
+    fast, ref = both(monkeypatch, lambda: forces.uav_conflicts(rel, own_v, nb_v, valid, 30.0, 10.0))
+    assert_same_bits(fast, ref)
+    assert fast[0].any() and not fast[0].all()
+
+    clear = np.where(rng.random((n, 21, k)) < 0.1, np.inf, rng.uniform(-5, 200, (n, 21, k)))
+    fast, ref = both(monkeypatch, lambda: forces.obstacle_conflicts(clear, np.linspace(0, 10, 21), 30.0))
+    assert_same_bits(fast, ref)
+
+    f_rep = spread(rng, (n, 3))
+    f_rep[:10, :2] = 0.0  # vertical repulsion: no horizontal perpendicular
+    f_att = -f_rep * rng.uniform(0.1, 10, (n, 1)) + spread(rng, (n, 3), -4, -1)  # nearly opposed
+    f_att[40:] = spread(rng, (20, 3))
+    side = rng.choice([-1.0, 1.0], n)
+    fast, ref = both(monkeypatch, lambda: forces.regulating_force(f_rep, f_att, 0.2, side))
+    assert_same_bits(fast, ref)
+    assert (np.abs(fast).sum(axis=1) > 0).sum() > 20
+
+    force = spread(rng, (n, 3))
+    force[:5] = 0.0
+    force[5:10, :2] = 0.0  # vertical
+    heading, gamma = rng.uniform(-np.pi, np.pi, n), rng.uniform(-0.5, 0.5, n)
+    low, high = np.array([10.0, -0.6, -0.3]), np.array([30.0, 0.6, 0.3])
+    turn = rng.choice([-1.0, 0.0, 1.0], n)
+    turns = [turn.copy(), turn.copy()]
+
+    def command(keep: bool):
+        ts = turns[int(not _jit.ENABLED)] if keep else None
+        return forces.force_to_action(force, heading, gamma, low, high, (-0.4, 0.4), 0.1, 2.0, ts)
+
+    for keep in (False, True):
+        assert_same_bits(*both(monkeypatch, lambda: command(keep)))
+    assert_same_bits(turns[0], turns[1])
+    assert not np.array_equal(turns[0], turn)
+
+
+def test_negotiation_kernels_are_bit_identical(monkeypatch):
+    """Criticality and the yield/resolve decision of the negotiated APF on random neighbours,
+    with ties of criticality and neighbours that have not answered."""
+    from types import SimpleNamespace
+
+    from apf_marl.controllers.negotiated_apf import criticality, negotiation
+
+    rng = np.random.default_rng(1)
+    n, k = 50, 10
+    message = rng.uniform(-1, 1, (n, k, 3))
+    message[:, :3, 0] = 0.0  # not engaged yet
+    p = SimpleNamespace(nb_position=spread(rng, (n, k, 3), -1, 3), velocity=spread(rng, (n, 3), -1, 1.5),
+                        nb_velocity=spread(rng, (n, k, 3), -1, 1.5), nb_message=message,
+                        nb_age=rng.uniform(0, 1, (n, k)))
+    conflict = rng.random((n, k)) < 0.6
+    for cols in (k, 3):  # the pairwise sum of numpy over 10 and over 3 neighbours
+        q = SimpleNamespace(**{a: (b[:, :cols] if b.ndim > 1 and b.shape[1] == k else b) for a, b in vars(p).items()})
+        fast, ref = both(monkeypatch, lambda: criticality(q, conflict[:, :cols]))
+        assert_same_bits(fast, ref)
+    e_msg = np.tanh(fast / 50.0)
+    p.nb_message[:, 3:5, 0] = e_msg[:, None]  # ties
+    t_c = rng.uniform(0, 10, (n, k))
+    token = rng.uniform(-1, 1, n)
+    fast, ref = both(monkeypatch, lambda: negotiation(conflict, t_c, e_msg, p, token, 3.0, 0.1))
+    assert_same_bits(fast, ref)
+    assert fast[0].any() and (conflict & ~fast[0]).any()  # some conflicts resolved, some yielded
+
+
+def random_observations(rng: np.random.Generator, layout, n: int, position: np.ndarray) -> np.ndarray:
+    """Observation rows of ``layout`` with random neighbours (some at distance 0, engaged or
+    tied in criticality, stale) and random sensed cylinders, boxes and U-shapes."""
+    k, m, msg = layout.n_neighbors, layout.n_obstacles, layout.message_size
+    goal = spread(rng, (n, 3), 0, 2.5)
+    own = np.column_stack([position, spread(rng, (n, 3), -1, 1.3), rng.uniform(0, 30, n),
+                           rng.uniform(-np.pi, np.pi, n), rng.uniform(-0.4, 0.4, n), goal,
+                           np.sqrt((goal * goal).sum(axis=1))])
+    nb = np.zeros((n, k, layout.neighbor_size))
+    nb[..., 0:3] = spread(rng, (n, k, 3), -1, 2.5)
+    nb[:2, :2, 0:3] = 0.0
+    nb[..., 3:6] = spread(rng, (n, k, 3), -1, 1.3)
+    nb[..., 6:6 + msg] = rng.uniform(-1, 1, (n, k, msg))
+    nb[:, 1, 6] = 0.0  # not engaged yet
+    nb[..., 6 + msg] = rng.uniform(0, 0.6, (n, k))
+    nb[..., 7 + msg] = rng.random((n, k)) < 0.8
+    slots = random_slots(rng, n, m, boxes=True)
+    ob = np.zeros((n, m, 16))
+    ob[np.arange(n)[:, None], np.arange(m)[None, :], slots["type"]] = 1.0
+    ob[..., 3:6], ob[..., 6:9] = slots["rel_center"] * 4.0, slots["size"]
+    ob[..., 9], ob[..., 10] = slots["thickness"], slots["yaw"]
+    ob[..., 14] = np.sqrt((ob[..., 3:6] ** 2).sum(axis=-1))
+    ob[..., 15] = slots["valid"]
+    ob[~slots["valid"]] = 0.0
+    return np.concatenate([own, nb.reshape(n, -1), ob.reshape(n, -1)], axis=1).astype(np.float32)
+
+
+def test_negotiated_act_is_bit_identical_on_random_observations(monkeypatch):
+    """The negotiated APF's whole act (detection, negotiation, virtual targets, forces, command)
+    with the kernels and with numpy, on the same random observations: actions and memory."""
+    from apf_marl.environment.observation import ObservationLayout
+
+    env = apf_marl.parallel_env("crossing_3uav")
+    layout = ObservationLayout(n_neighbors=5, n_obstacles=6, message_size=4)
+    ctrls = [controllers.make("negotiated_apf", scenario=env.scenario, layout=layout) for _ in range(2)]
+    for ctrl in ctrls:
+        ctrl.reset(seed=4)
+    rng = np.random.default_rng(4)
+    n = 12
+    agents = [f"uav_{i}" for i in range(n)]
+    position = rng.uniform(-200, 200, (n, 3))
+    scans = 0
+    for _ in range(40):  # the same positions: the stall test fires, and virtual targets are scanned
+        obs = random_observations(rng, layout, n, position)
+        acts = []
+        for ctrl, compiled_on in zip(ctrls, (True, False)):
+            monkeypatch.setattr(_jit, "ENABLED", compiled_on)
+            acts.append(ctrl.act_batch(obs.astype(np.float64), agents))
+        assert_same_bits(acts[0], acts[1])
+        for a in agents:
+            fast, ref = ctrls[0].memory[a], ctrls[1].memory[a]
+            assert fast.keys() == ref.keys()
+            for key in fast:
+                assert_same_bits(np.asarray(fast[key], dtype=float), np.asarray(ref[key], dtype=float))
+        scans += sum(ctrls[0].memory[a]["target"] is not None for a in agents)
+    assert scans > 0

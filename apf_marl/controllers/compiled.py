@@ -20,7 +20,7 @@ __all__ = ["slot_closest", "slot_distance"]
 def slot_distance(points, center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half,
                   box_cos, box_sin):
     """Signed distance from ``points (N, S, 3)`` (agent-relative) to each agent's slots: ``(N, S, M)``."""
-    n, n_pts, m = points.shape[0], points.shape[1], center.shape[1]
+    n, n_pts, m = points.shape[0], points.shape[1], valid.shape[1]
     out = np.empty((n, n_pts, m))
     for i in range(n):
         for k in range(m):
@@ -50,7 +50,7 @@ def slot_distance(points, center, cyl_radius, half_height, is_cyl, valid, box_us
 def slot_closest(center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half, box_cos, box_sin):
     """Clearance ``(N, M)`` of each agent (at the origin) to its slots and the closest surface
     points ``(N, M, 3)`` relative to the agent (inf / 0 for invalid slots)."""
-    n, m = center.shape[0], center.shape[1]
+    n, m = valid.shape[0], valid.shape[1]
     dist = np.empty((n, m))
     closest = np.zeros((n, m, 3))
     for i in range(n):

@@ -11,10 +11,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from apf_marl import _jit
 from apf_marl._fast import clip, stack_last
+from apf_marl.controllers import compiled_forces as compiled
 
 __all__ = [
     "attraction",
+    "command_from_directions",
     "conflict_coefficient",
     "force_to_action",
     "goal_weighted_repulsion",
@@ -27,10 +30,14 @@ __all__ = [
 ]
 
 _TINY = 1e-12
+_NO_TURN = np.zeros(0)  # the kernel's turn_side when the caller keeps none
 
 
 def unit(v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Unit vectors along the last axis and the norms (zero vectors stay zero)."""
+    if _jit.ENABLED:
+        u, n = compiled.unit_rows(v.reshape(-1, 3))
+        return u.reshape(v.shape), n.reshape(v.shape[:-1])
     n = np.sqrt((v * v).sum(axis=-1))
     return v / np.maximum(n, _TINY)[..., None], n
 
@@ -70,9 +77,13 @@ def goal_weighted_repulsion(
     F2 = (n/2) η (1/ρ − 1/ρ0)² ρ_g^(n−1) (toward the goal) — seed 000 §2.3.2, F¹_obs and F²_obs.
     ``to_goal (..., 3)`` is the unit vector UAV → goal.  Returns ``(F1 vectors, F2 vectors)``.
     """
+    rho_g = goal_distance / scale
+    if _jit.ENABLED:
+        eta = eta if np.shape(eta) == distance.shape else np.broadcast_to(eta, distance.shape)
+        return compiled.goal_weighted_repulsion(away, distance, to_goal, rho_g**n, rho_g ** (n - 1.0), eta,
+                                                influence, n, scale)
     rho = np.maximum(distance, 1e-3) / scale
     rho0 = influence / scale
-    rho_g = goal_distance / scale
     inside = distance <= influence
     base = np.where(inside, 1.0 / rho - 1.0 / rho0, 0.0)
     f1 = eta * base * rho_g**n / rho**2
@@ -82,6 +93,8 @@ def goal_weighted_repulsion(
 
 def conflict_coefficient(t_c: np.ndarray, tau: float, conflict: np.ndarray) -> np.ndarray:
     """λ1 = cos(π/2 · t_c/τ) when a conflict is predicted, else 0 (seed 000 eq. λ1)."""
+    if _jit.ENABLED:
+        return compiled.conflict_coefficient(t_c, tau, conflict)
     return np.where(conflict, np.cos(0.5 * np.pi * clip(t_c / tau, 0.0, 1.0)), 0.0)
 
 
@@ -99,6 +112,8 @@ def uav_conflicts(
        that is the same time.)
     Returns ``(conflict (N, K), t_c (N, K), d_cpa (N, K))``.
     """
+    if _jit.ENABLED:
+        return compiled.uav_conflicts(rel_position, own_velocity, nb_velocity, valid, safe_distance, tau)
     r = rel_position
     v_rel = own_velocity[:, None, :] - nb_velocity  # V_ij
     dist = np.sqrt((r * r).sum(axis=-1))
@@ -124,6 +139,8 @@ def obstacle_conflicts(
     Conflict if d_obs ≤ L_safe^obs now (t_c = 0) or at a sampled future time (t_c = the first).
     Returns ``(conflict (N, M), t_c (N, M))``.
     """
+    if _jit.ENABLED:
+        return compiled.obstacle_conflicts(clearance_along_path, times, safe_distance)
     hit = clearance_along_path <= safe_distance
     conflict = hit.any(axis=1)
     t_c = np.where(conflict, times[np.argmax(hit, axis=1)], np.inf)
@@ -138,6 +155,8 @@ def regulating_force(
     θ_F is the angle between the total away-from-obstacle repulsion F¹_rep and F_att; n⊥ is the
     horizontal unit vector perpendicular to F¹_rep on the ``side`` (+1 left, −1 right of it).
     """
+    if _jit.ENABLED:
+        return compiled.regulating_force(f_rep1, f_att, float(np.cos(np.pi - epsilon)), side)
     u_rep, n_rep = unit(f_rep1)
     u_att, n_att = unit(f_att)
     cos_theta = (u_rep * u_att).sum(axis=-1)
@@ -217,6 +236,10 @@ def force_to_action(
     between steps, zeros at the start): a turn on the spot keeps its side until the force is
     within 90° of the heading (see ``_keep_turn_side``).
     """
+    if _jit.ENABLED:
+        u, mag, horiz = compiled.command_directions(force)
+        return command_from_directions(u, mag, horiz, heading, gamma, low, high, gamma_bounds, dt,
+                                       force_saturation, turn_side)
     u, mag, err = _heading_error(force, heading)
     if turn_side is not None:
         err = _keep_turn_side(err, turn_side)
@@ -229,3 +252,26 @@ def force_to_action(
     zeta = stack_last(v, omega, mu)
     span = np.where(high > low, high - low, 1.0)
     return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)
+
+
+def command_from_directions(
+    u: np.ndarray,
+    mag: np.ndarray,
+    horiz: np.ndarray,
+    heading: np.ndarray,
+    gamma: np.ndarray,
+    low: np.ndarray,
+    high: np.ndarray,
+    gamma_bounds: tuple[float, float],
+    dt: float,
+    force_saturation: float,
+    turn_side: np.ndarray | None = None,
+) -> np.ndarray:
+    """:func:`force_to_action` (compiled) from the unit force ``u``, its norm and its horizontal
+    part, as ``compiled_forces.command_directions`` gives them.  The two angles are numpy's
+    ``arctan2`` between the kernels (libm's, which a kernel would call, differs in the last bit)."""
+    heading_to = np.arctan2(u[..., 1], u[..., 0])
+    climb_to = np.arctan2(u[..., 2], np.maximum(horiz, _TINY))
+    keep = turn_side is not None
+    return compiled.command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side if keep else _NO_TURN,
+                            keep, low, high, float(gamma_bounds[0]), float(gamma_bounds[1]), dt, force_saturation)

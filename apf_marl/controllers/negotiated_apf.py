@@ -37,15 +37,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from apf_marl._fast import clip, stack_last
-
+from apf_marl import _jit
+from apf_marl._fast import stack_last
+from apf_marl.controllers import compiled_negotiated as compiled
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
 from apf_marl.controllers.params import ApfParams, ControllerError
 from apf_marl.controllers.perception import Perception
 from apf_marl.world.obstacles import U_SHAPE
 
-__all__ = ["NegotiatedApf", "NegotiatedApfParams", "u_cavity_mask"]
+__all__ = ["Conflicts", "NegotiatedApf", "NegotiatedApfParams", "criticality", "detect", "negotiation", "u_cavity_mask"]
 
 
 @dataclass(frozen=True)
@@ -82,6 +83,95 @@ def predicted_velocity(p: Perception, prediction_speed: float) -> np.ndarray:
     cg = np.cos(p.gamma)
     direction = stack_last(cg * np.cos(p.heading), cg * np.sin(p.heading), np.sin(p.gamma))
     return p.velocity + direction * np.maximum(prediction_speed - p.speed, 0.0)[:, None]
+
+
+@dataclass(frozen=True)
+class Conflicts:
+    """Step 1's findings for N agents, and the nearest distances step 5's gains take."""
+
+    path: np.ndarray  # (N, S, 3) the predicted path, relative
+    obstacle: np.ndarray  # (N, M) conflict with each obstacle slot
+    obstacle_time: np.ndarray  # (N, M) its t_c (inf: none)
+    uav: np.ndarray  # (N, K) conflict with each neighbour slot
+    uav_time: np.ndarray  # (N, K) its t_c
+    criticality: np.ndarray  # (N,) E_i
+    clearance: np.ndarray  # (N, M) clearance to each obstacle slot (inf: invalid)
+    closest: np.ndarray  # (N, M, 3) the slots' closest surface points, relative
+    nearest_obstacle: np.ndarray  # (N,) ρ_min over obstacles (inf: none)
+    nearest_uav: np.ndarray  # (N,) ρ_min over neighbours (inf: none)
+
+
+def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray) -> Conflicts:
+    """Step 1, from latency-compensated data (seed 000 §2.1–§2.2), and E_i of step 2.
+
+    Obstacles: the predicted path, sampled at ``times`` over τ but not past the goal; it is
+    predicted at no less than ``prediction_speed`` along the heading (ours): a UAV that has just
+    slowed down still means to fly on, and predicting from its momentary speed switches the
+    obstacle conflict off and on between steps (chattering).  UAVs: ``forces.uav_conflicts``.
+    """
+    if _jit.ENABLED:
+        return Conflicts(*compiled.detect(
+            p.heading, p.gamma, p.velocity, p.speed, p.goal_distance, p.nb_position, p.nb_velocity, p.nb_valid,
+            times, c.prediction_speed, c.safe_distance, c.tau, p.obstacles.kernel_tables(),
+        ))
+    speed_now = np.maximum(p.speed, 1e-6)
+    v_pred = predicted_velocity(p, c.prediction_speed)
+    path = v_pred[:, None, :] * times[None, :, None]  # (N, S, 3) relative
+    pred_speed = np.maximum(speed_now, c.prediction_speed)
+    beyond_goal = (pred_speed[:, None] * times[None, :]) > p.goal_distance[:, None] + c.safe_distance
+    clear_path = p.obstacles.distance(path)  # (N, S, M)
+    clear_path = np.where(beyond_goal[..., None], np.inf, clear_path)
+    obs_conflict, obs_tc = forces.obstacle_conflicts(clear_path, times, c.safe_distance)
+    uav_conflict, uav_tc, _ = forces.uav_conflicts(
+        p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, c.safe_distance, c.tau
+    )
+    clearance, closest = p.obstacles.closest()
+    _, dist_nb = forces.unit(-p.nb_position)
+    dist_nb = np.where(p.nb_valid, dist_nb, np.inf)
+    return Conflicts(
+        path, obs_conflict, obs_tc, uav_conflict, uav_tc, criticality(p, uav_conflict), clearance, closest,
+        np.min(clearance, axis=1, initial=np.inf), np.min(dist_nb, axis=1, initial=np.inf),
+    )
+
+
+def criticality(p: Perception, uav_conflict: np.ndarray) -> np.ndarray:
+    """E_i = Σ_j R_ij over the neighbours in conflict, R_ij = ‖ξ_i − ξ_j‖ − (ξ_i − ξ_j)·(v_i − v_j)
+    when they close in, else 0 (seed 000 §2.3.5): ``(N,)``."""
+    if _jit.ENABLED:
+        return compiled.criticality(p.nb_position, p.velocity, p.nb_velocity, uav_conflict)
+    d = -p.nb_position  # ξ_i − ξ_j
+    v_rel = p.velocity[:, None, :] - p.nb_velocity
+    dv = (d * v_rel).sum(axis=-1)
+    threat = np.where(dv < 0.0, np.sqrt((d * d).sum(axis=-1)) - dv, 0.0)  # R_ij
+    return (threat * uav_conflict).sum(axis=1)
+
+
+def negotiation(
+    uav_conflict: np.ndarray, uav_tc: np.ndarray, e_msg: np.ndarray, p: Perception, token: np.ndarray,
+    high_warning_time: float, dt: float,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Steps 2–4: which UAV conflicts each agent resolves itself ``(N, K)``, and its intent ``(N,)``.
+
+    A conflict is HIGH when t_c ≤ ``high_warning_time``, else LOW.  On a LOW warning the agent
+    yields to a neighbour that reports a higher criticality (ties broken by the priority token),
+    and waits for one that has not answered yet while the time left before the HIGH threshold
+    exceeds a round trip; otherwise, and always on a HIGH warning, it resolves.  ``e_msg`` is
+    the agent's own broadcast criticality, tanh(E_i / criticality_scale).
+    """
+    nb_age = p.nb_age
+    if _jit.ENABLED:
+        return compiled.negotiation(uav_conflict, uav_tc, e_msg, p.nb_message, nb_age, token, high_warning_time, dt)
+    high = uav_conflict & (uav_tc <= high_warning_time)
+    low = uav_conflict & ~high
+    nb_e, nb_token = p.nb_message[..., 0], p.nb_message[..., 2]
+    engaged = nb_e > 0.0  # the neighbour has detected conflicts and told us its E_j
+    tie = np.abs(nb_e - e_msg[:, None]) <= 1e-3
+    outranked = engaged & ((nb_e > e_msg[:, None] + 1e-3) | (tie & (nb_token > token[:, None])))
+    round_trip = 2.0 * (nb_age + dt)
+    can_wait = (uav_tc - high_warning_time) > round_trip
+    yield_to = low & (outranked | (~engaged & can_wait))
+    resolve = uav_conflict & ~yield_to
+    return resolve, np.where(resolve.any(axis=1), 1.0, -1.0)
 
 
 def u_cavity_mask(points: np.ndarray, p: Perception) -> np.ndarray:
@@ -156,51 +246,19 @@ class NegotiatedApf(Controller):
         p = Perception.from_batch(observations, self.layout, compensate=True)
         n = observations.shape[0]
         token, vt_abs, vt_active = self._agent_memory(agents)
-        scale = c.length_scale
-        speed_now = np.maximum(p.speed, 1e-6)
 
-        # Step 1: conflict detection.  Obstacles: the predicted path, sampled over τ but not past the goal.
-        # The path is predicted at no less than prediction_speed along the heading (ours): a UAV
-        # that has just slowed down still means to fly on, and predicting from its momentary
-        # speed switches the obstacle conflict off and on between steps (chattering).
-        times = self._path_times
-        v_pred = predicted_velocity(p, c.prediction_speed)
-        path = v_pred[:, None, :] * times[None, :, None]  # (N, S, 3) relative
-        pred_speed = np.maximum(speed_now, c.prediction_speed)
-        beyond_goal = (pred_speed[:, None] * times[None, :]) > p.goal_distance[:, None] + c.safe_distance
-        clear_path = p.obstacles.distance(path)  # (N, S, M)
-        clear_path = np.where(beyond_goal[..., None], np.inf, clear_path)
-        obs_conflict, obs_tc = forces.obstacle_conflicts(clear_path, times, c.safe_distance)
-        uav_conflict, uav_tc, _ = forces.uav_conflicts(
-            p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, c.safe_distance, c.tau
-        )
+        # Step 1: conflict detection.
+        found = detect(p, c, self._path_times)
 
         # Steps 2–4: warning levels and criticality negotiation.
-        high = uav_conflict & (uav_tc <= c.high_warning_time)
-        low = uav_conflict & ~high
-        d = -p.nb_position  # ξ_i − ξ_j
-        v_rel = p.velocity[:, None, :] - p.nb_velocity
-        dv = (d * v_rel).sum(axis=-1)
-        threat = np.where(dv < 0.0, np.sqrt((d * d).sum(axis=-1)) - dv, 0.0)  # R_ij (seed 000 §2.3.5)
-        criticality = (threat * uav_conflict).sum(axis=1)  # E_i
-        e_msg = np.tanh(criticality / c.criticality_scale)
-        nb_e, nb_intent, nb_token = p.nb_message[..., 0], p.nb_message[..., 1], p.nb_message[..., 2]
-        engaged = nb_e > 0.0  # the neighbour has detected conflicts and told us its E_j
-        tie = np.abs(nb_e - e_msg[:, None]) <= 1e-3
-        outranked = engaged & ((nb_e > e_msg[:, None] + 1e-3) | (tie & (nb_token > token[:, None])))
-        round_trip = 2.0 * (p.nb_age + self.dt)
-        can_wait = (uav_tc - c.high_warning_time) > round_trip
-        # LOW: yield to a more critical neighbour; wait for one that has not answered yet while
-        # the rounds left before the HIGH threshold allow it; otherwise resolve.
-        yield_to = low & (outranked | (~engaged & can_wait))
-        resolve = uav_conflict & ~yield_to
-        intent = np.where(resolve.any(axis=1), 1.0, -1.0)
+        e_msg = np.tanh(found.criticality / c.criticality_scale)
+        resolve, intent = negotiation(found.uav, found.uav_time, e_msg, p, token, c.high_warning_time, self.dt)
 
         # Step 5: forces.  Virtual target for U-shaped traps (§2.3.4).
         vt_rel = vt_abs - p.position
         reached_vt = vt_active & (np.sqrt((vt_rel * vt_rel).sum(axis=1)) <= c.virtual_target_release)
         vt_active = vt_active & ~reached_vt
-        trap = (~vt_active & u_cavity_mask(path, p).any(axis=1)) | self._stalled(agents, p.position)
+        trap = (~vt_active & u_cavity_mask(found.path, p).any(axis=1)) | self._stalled(agents, p.position)
         if trap.any():
             new_vt, _ = self._scan_virtual_target(p, trap)
             vt_active = vt_active & ~trap
@@ -209,26 +267,55 @@ class NegotiatedApf(Controller):
         for i, a in enumerate(agents):
             self.memory[a]["target"] = (p.position[i] + vt_rel[i]) if vt_active[i] else None
         target = np.where(vt_active[:, None], vt_rel, p.goal)
+
+        # Steps 5–6: the total force and the bounded command.
+        out = np.zeros((n, self.action_size), dtype=np.float32)
+        turn = np.array([self.memory[a].get("turn", 0.0) for a in agents])
+        out[:, :3] = self._command(p, target, found, resolve, turn)
+        for i, a in enumerate(agents):
+            self.memory[a]["turn"] = float(turn[i])  # the side of a turn on the spot, for the next step
+        out[:, 3] = e_msg
+        out[:, 4] = intent
+        out[:, 5] = token
+        return out
+
+    def _command(
+        self, p: Perception, target: np.ndarray, found: Conflicts, resolve: np.ndarray, turn: np.ndarray
+    ) -> np.ndarray:
+        """Step 5's total force toward the relative ``target``, turned into the bounded command of
+        step 6 (``turn``, the side of each turn on the spot, is updated in place)."""
+        c = self.params
+        scale = c.length_scale
+        n = target.shape[0]
         t_dist = np.sqrt((target * target).sum(axis=1))
+        # adaptive gains (§2.3.2, normalisation in the module doc)
+        k_obs = c.k_rep * np.exp(np.minimum(found.nearest_obstacle, c.d1_obstacle) / c.d1_obstacle)
+        k_uav = c.k_rep * np.exp(np.minimum(found.nearest_uav, c.d1_uav) / c.d1_uav)
+        if _jit.ENABLED:
+            rho_g = t_dist[:, None] / scale
+            u, mag, horiz = compiled.forces(
+                target, t_dist, rho_g**c.goal_exponent, rho_g ** (c.goal_exponent - 1.0), found.clearance,
+                found.closest, found.obstacle, found.obstacle_time, k_obs, p.nb_position, p.nb_valid,
+                found.uav_time, resolve, k_uav, c.k_att, scale, c.tau, c.influence_obstacle, c.influence_uav,
+                c.goal_exponent, float(np.cos(np.pi - c.regulating_epsilon)), np.full(n, c.regulating_side),
+            )
+            return forces.command_from_directions(
+                u, mag, horiz, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt,
+                c.force_saturation, turn,
+            )
         u_target = target / np.maximum(t_dist, 1e-12)[:, None]
         f_att = forces.attraction(target, c.k_att, scale)
-
-        clearance, closest = p.obstacles.closest()
-        away, _ = forces.unit(-closest)
-        lam_obs = forces.conflict_coefficient(obs_tc, c.tau, obs_conflict)
-        rho_min = np.min(clearance, axis=1, initial=np.inf)
-        k_obs = c.k_rep * np.exp(np.minimum(rho_min, c.d1_obstacle) / c.d1_obstacle)
+        away, _ = forces.unit(-found.closest)
+        lam_obs = forces.conflict_coefficient(found.obstacle_time, c.tau, found.obstacle)
         f1o, f2o = forces.goal_weighted_repulsion(
-            away, clearance, u_target[:, None, :], t_dist[:, None], k_obs[:, None] * lam_obs,
+            away, found.clearance, u_target[:, None, :], t_dist[:, None], k_obs[:, None] * lam_obs,
             c.influence_obstacle, c.goal_exponent, scale,
         )
         f_rep1, f_rep2 = f1o.sum(axis=1), f2o.sum(axis=1)
         if p.nb_position.shape[1]:
             away_nb, dist_nb = forces.unit(-p.nb_position)
             dist_nb = np.where(p.nb_valid, dist_nb, np.inf)
-            rho_min_u = np.min(dist_nb, axis=1, initial=np.inf)
-            k_uav = c.k_rep * np.exp(np.minimum(rho_min_u, c.d1_uav) / c.d1_uav)
-            lam_uav = forces.conflict_coefficient(uav_tc, c.tau, resolve)
+            lam_uav = forces.conflict_coefficient(found.uav_time, c.tau, resolve)
             f1u, f2u = forces.goal_weighted_repulsion(
                 away_nb, dist_nb, u_target[:, None, :], t_dist[:, None], k_uav[:, None] * lam_uav,
                 c.influence_uav, c.goal_exponent, scale,
@@ -236,19 +323,9 @@ class NegotiatedApf(Controller):
             f_rep1, f_rep2 = f_rep1 + f1u.sum(axis=1), f_rep2 + f2u.sum(axis=1)
         f_ct = forces.regulating_force(f_rep1, f_att, c.regulating_epsilon, np.full(n, c.regulating_side))
         total = f_att + f_rep1 + f_rep2 + f_ct
-
-        # Step 6: bounded command.
-        out = np.zeros((n, self.action_size), dtype=np.float32)
-        turn = np.array([self.memory[a].get("turn", 0.0) for a in agents])
-        out[:, :3] = forces.force_to_action(
+        return forces.force_to_action(
             total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt, c.force_saturation, turn
         )
-        for i, a in enumerate(agents):
-            self.memory[a]["turn"] = float(turn[i])  # the side of a turn on the spot, for the next step
-        out[:, 3] = e_msg
-        out[:, 4] = intent
-        out[:, 5] = token
-        return out
 
     def _scan_virtual_target(self, p: Perception, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """§2.3.4 sector scan: radius = the largest distance to the sensed obstacles' far sides."""

@@ -20,9 +20,10 @@ from apf_marl.world.obstacles import BOX, CYLINDER, U_SHAPE, u_shape_boxes
 
 __all__ = ["Perception", "SlotGeometry", "dead_reckoning"]
 
-# stand-ins for the box tables when no box is sensed (the kernels then never read them)
+# stand-ins for the tables of shapes that were not sensed (the kernels then never read them)
 _NO_BOXES = (np.zeros((1, 1, 3), dtype=bool), np.zeros((1, 1, 3, 3)), np.zeros((1, 1, 3, 3)),
              np.zeros((1, 1, 1)), np.zeros((1, 1, 1)))
+_NO_SLOTS = (np.zeros((1, 1, 3)), np.zeros((1, 1)), np.zeros((1, 1)), np.zeros((1, 1), dtype=bool))
 
 
 def dead_reckoning(rel_position: np.ndarray, velocity: np.ndarray, age: np.ndarray) -> np.ndarray:
@@ -75,8 +76,11 @@ class SlotGeometry:
         )
         self.box_half = local_h
 
-    def _kernel_tables(self) -> tuple[np.ndarray, ...]:
-        """The arrays :mod:`apf_marl.controllers.compiled` takes, after the query points."""
+    def kernel_tables(self) -> tuple[np.ndarray, ...]:
+        """The arrays :mod:`apf_marl.controllers.compiled` takes, after the query points (with
+        nothing sensed, every slot is invalid and the kernels answer inf as :meth:`distance` does)."""
+        if not self.any:
+            return _NO_SLOTS + (self.valid,) + _NO_BOXES
         boxes = ((self.box_used, self.box_offset, self.box_half, self.box_cos, self.box_sin)
                  if self.has_box else _NO_BOXES)
         return (self.center, self.cyl_radius, self.half_height, self.is_cyl, self.valid) + boxes
@@ -97,7 +101,7 @@ class SlotGeometry:
         if not self.any:
             return np.full(points.shape[:2] + self.valid.shape[1:], np.inf)
         if _jit.ENABLED:
-            return compiled.slot_distance(points, *self._kernel_tables())
+            return compiled.slot_distance(points, *self.kernel_tables())
         rel = points[:, :, None, :] - self.center[:, None, :, :]  # (N, S, M, 3)
         d = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
         if self.has_box:
@@ -113,7 +117,7 @@ class SlotGeometry:
         if not self.any:
             return np.full(self.valid.shape, np.inf), np.zeros(self.valid.shape + (3,))
         if _jit.ENABLED:
-            return compiled.slot_closest(*self._kernel_tables())
+            return compiled.slot_closest(*self.kernel_tables())
         rel = -self.center  # the agent sits at the origin
         d, q = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
         if self.has_box:

@@ -369,3 +369,48 @@ def test_negotiated_act_is_bit_identical_on_random_observations(monkeypatch):
                 assert_same_bits(np.asarray(fast[key], dtype=float), np.asarray(ref[key], dtype=float))
         scans += sum(ctrls[0].memory[a]["target"] is not None for a in agents)
     assert scans > 0
+
+
+@pytest.mark.parametrize("subset", [False, True])
+def test_uav_contact_kernels_are_bit_identical(monkeypatch, subset):
+    """Pairwise distances and the swept UAV–UAV test among 150 UAVs in a small box: many
+    contacts, UAVs on top of each other, exact ties of s, and (``subset``) some UAVs ended."""
+    rng = np.random.default_rng(int(subset))
+    env = apf_marl.parallel_env("crossing_3uav")
+    env.reset(seed=0)
+    world = env.world
+    n = 150
+    a = rng.uniform(0, 40, (n, 3))
+    b = a + rng.uniform(-6, 6, (n, 3))
+    a[10:20], b[10:20] = a[0:10], b[0:10]  # duplicates: equal s for different pairs
+    world.n, world.radius, world.position = n, 1.5, b
+    fast, ref = both(monkeypatch, world.pairwise_distance)
+    assert_same_bits(fast, ref)
+    world.distance = ref
+    idx = np.flatnonzero(rng.random(n) < 0.7) if subset else np.arange(n)
+    move = b[idx] - a[idx]
+    length = np.sqrt((move * move).sum(axis=1))
+    fast, ref = both(monkeypatch, lambda: world._swept_uavs(idx, a[idx], move, length))
+    assert_same_bits(fast, ref)
+    assert (fast[1] >= 0).sum() > 20
+
+
+@pytest.mark.parametrize(("delay", "drop", "comm_range"), [(0.0, 0.0, None), (0.25, 0.3, 60.0)])
+def test_neighbour_block_kernel_is_bit_identical(monkeypatch, delay, drop, comm_range):
+    """The observation's neighbour slots over 30 steps of a link with latency, loss and range
+    (stale, missing and out-of-range senders), for more and fewer slots than senders."""
+    from apf_marl.world.link import DataLink
+
+    rng = np.random.default_rng(5)
+    n = 40
+    link = DataLink(n, 10, 0.1, delay, drop, comm_range, max_age=0.5)
+    position = rng.uniform(-100, 100, (n, 3))
+    for step in range(30):
+        position = position + rng.uniform(-3, 3, (n, 3))
+        payload = np.concatenate([position, rng.uniform(-5, 5, (n, 7))], axis=1)
+        link.broadcast(step, payload, rng.random(n) < 0.9, rng)
+        link.deliver(step)
+        for k in (3, n + 2):
+            fast, ref = both(monkeypatch, lambda: link.neighbour_block(step, position, k))
+            assert_same_bits(fast, ref)
+    assert (fast[..., -1] == 0).any() and (fast[..., -1] == 1).any()

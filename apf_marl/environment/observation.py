@@ -121,14 +121,7 @@ class ObservationLayout:
         ]
         rows = np.arange(n)[:, None]
         if K:
-            link = world.link
-            pick, ok = link.nearest(world.steps, pos, K)
-            got = link.received(np.broadcast_to(rows, pick.shape), pick)  # (n, K, 6 + m)
-            got[..., 0:3] -= pos[:, None, :]
-            age = link.age(world.steps)[rows, pick]
-            block = np.concatenate([got, age[..., None], np.ones((n, K, 1))], axis=2)
-            block[~ok] = 0.0
-            parts.append(block.reshape(n, -1))
+            parts.append(world.link.neighbour_block(world.steps, pos, K).reshape(n, -1))
         if M:
             obs = world.obstacles
             if obs.n:

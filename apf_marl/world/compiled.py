@@ -17,8 +17,8 @@ from apf_marl._jit import njit
 
 __all__ = [
     "bounds_and_obstacles", "box_closest", "box_distance", "clearance_within", "cylinder_closest",
-    "cylinder_distance", "fly", "ground_velocity", "integrate", "maximum", "minimum", "obstacle_block",
-    "smallest", "swept_obstacles",
+    "cylinder_distance", "first_entry", "fly", "ground_velocity", "integrate", "maximum", "minimum",
+    "neighbour_block", "obstacle_block", "pairwise_distance", "smallest", "swept_obstacles", "swept_uavs",
 ]
 
 
@@ -403,3 +403,89 @@ def bounds_and_obstacles(idx, a, b, goal, goal_radius, bounds_min, bounds_max, c
             if s_obs[r] < s_fail[i]:
                 s_fail[i], hit_obs[i], out[i] = s_obs[r], which[r], False
     return length, near, s_fail, hit_obs, out
+
+
+@njit
+def pairwise_distance(position):
+    """:meth:`apf_marl.world.world.World.pairwise_distance` (n > 1): ``(n, n)``, inf on the diagonal."""
+    n = position.shape[0]
+    out = np.empty((n, n))
+    for i in range(n):
+        for j in range(n):
+            dx = position[i, 0] - position[j, 0]
+            dy = position[i, 1] - position[j, 1]
+            dz = position[i, 2] - position[j, 2]
+            out[i, j] = math.sqrt(dx * dx + dy * dy + dz * dz) if i != j else np.inf
+    return out
+
+
+@njit
+def first_entry(rx, ry, rz, wx, wy, wz, radius):
+    """:func:`apf_marl.world.world.first_entry` of one relative path."""
+    a = 0.0 + wx * wx + wy * wy + wz * wz
+    b = 2.0 * (0.0 + rx * wx + ry * wy + rz * wz)
+    c = (0.0 + rx * rx + ry * ry + rz * rz) - radius * radius
+    if c <= 0.0:
+        return 0.0
+    disc = b * b - 4.0 * a * c
+    s = (-b - math.sqrt(maximum(disc, 0.0))) / (2.0 * a) if a != 0.0 else np.nan
+    if disc >= 0.0 and a > 0.0 and s >= 0.0 and s <= 1.0:
+        return s
+    return np.inf
+
+
+@njit
+def swept_uavs(idx, distance, a, move, length, reach):
+    """:meth:`apf_marl.world.world.World._swept_uavs`: per active UAV the earliest s of a UAV–UAV
+    contact and the UAV hit.  Pairs run in the reference's order (row-major ``nonzero``); an
+    equal s later in that order wins, as in its descending-s loop."""
+    m = idx.shape[0]
+    s_hit = np.full(m, np.inf)
+    other = np.full(m, -1, dtype=np.int64)
+    broad = reach + 2.0 * np.max(length)
+    for i in range(m):
+        for j in range(i + 1, m):
+            end = distance[idx[i], idx[j]]
+            if not (end < broad and end < reach + length[i] + length[j]):
+                continue
+            s = first_entry(a[j, 0] - a[i, 0], a[j, 1] - a[i, 1], a[j, 2] - a[i, 2], move[j, 0] - move[i, 0],
+                            move[j, 1] - move[i, 1], move[j, 2] - move[i, 2], reach)
+            if not np.isfinite(s):
+                continue
+            if s <= s_hit[i]:
+                s_hit[i], other[i] = s, idx[j]
+            if s <= s_hit[j]:
+                s_hit[j], other[j] = s, idx[i]
+    return s_hit, other
+
+
+@njit
+def neighbour_block(ring, last_step, history, now_step, max_age_steps, dt, positions, k):
+    """The neighbour slots of :meth:`ObservationLayout.encode`: ``(n, k, payload + 2)`` —
+    the k nearest valid senders by last received position (``DataLink.nearest``), their payload
+    with the position made relative, the packet's age and 1 (valid); invalid slots all zeros."""
+    n, payload = last_step.shape[0], ring.shape[2]
+    d2 = np.empty((n, n))
+    for r in range(n):
+        for c in range(n):
+            if now_step - last_step[r, c] > max_age_steps:
+                d2[r, c] = np.inf
+                continue
+            g = last_step[r, c] % history
+            dx = ring[g, c, 0] - positions[r, 0]
+            dy = ring[g, c, 1] - positions[r, 1]
+            dz = ring[g, c, 2] - positions[r, 2]
+            d2[r, c] = dx * dx + dy * dy + dz * dz
+    pick, ok = smallest(d2, k)
+    block = np.zeros((n, k, payload + 2))
+    for r in range(n):
+        for s in range(k):
+            if not ok[r, s]:
+                continue
+            c = pick[r, s]
+            g = last_step[r, c] % history
+            for f in range(payload):
+                block[r, s, f] = ring[g, c, f] - positions[r, f] if f < 3 else ring[g, c, f]
+            block[r, s, payload] = (now_step - last_step[r, c]) * dt
+            block[r, s, payload + 1] = 1.0
+    return block

@@ -117,23 +117,36 @@ class DataLink:
         """The k senders nearest each receiver by last received position, nearest first.
 
         Returns ``(senders (n, k), ok (n, k))``; ``ok`` is False for invalid or padding slots.
-        Ties are broken by sender index.  Most entries hold the latest generation, whose
-        distances come from one matrix product; only stale entries are gathered one by one.
+        Ties are broken by sender index.  Squared distances are formed from the differences of
+        positions (exact to rounding, unlike the ‖p‖² + ‖q‖² − 2 p·q of a matrix product, which
+        cancels in a field thousands of metres wide).
         """
+        return smallest(self._received_sq_distance(now_step, positions), k)
+
+    def neighbour_block(self, now_step: int, positions: np.ndarray, k: int) -> np.ndarray:
+        """The observation's neighbour slots ``(n, k, payload_size + 2)``: for the k nearest
+        senders (:meth:`nearest`), the last received payload with its position made relative
+        to the receiver, the packet's age (s) and 1 (valid); invalid or padding slots all zeros."""
+        if _jit.ENABLED:
+            return compiled.neighbour_block(self._ring, self.last_step, self.history, now_step,
+                                            self.max_age_steps, self.dt, positions, k)
+        pick, ok = self.nearest(now_step, positions, k)
+        rows = np.arange(self.n)[:, None]
+        got = self.received(np.broadcast_to(rows, pick.shape), pick)  # (n, k, payload)
+        got[..., 0:3] -= positions[:, None, :]
+        age = self.age(now_step)[rows, pick]
+        block = np.concatenate([got, age[..., None], np.ones((self.n, k, 1))], axis=2)
+        block[~ok] = 0.0
+        return block
+
+    def _received_sq_distance(self, now_step: int, positions: np.ndarray) -> np.ndarray:
+        """``(receiver, sender)`` squared distance to the last received position (inf: invalid)."""
         last = self.last_step
-        p = positions
-        sq = (p * p).sum(axis=1)
-        if self.latest == _NONE:
-            return smallest(np.full((self.n, self.n), np.inf), k)
-        q = self._ring[self.latest % self.history, :, :3]
-        d2 = sq[:, None] + (q * q).sum(axis=1)[None, :] - 2.0 * (p @ q.T)
-        valid = now_step - last <= self.max_age_steps
-        stale_r, stale_c = np.nonzero(valid & (last != self.latest))
-        if stale_r.size:
-            rel = self._ring[last[stale_r, stale_c] % self.history, stale_c, :3] - p[stale_r]
-            d2[stale_r, stale_c] = (rel * rel).sum(axis=1)
-        d2[~valid] = np.inf
-        return smallest(d2, k)
+        senders = np.arange(self.n)[None, :]
+        rel = self._ring[last % self.history, senders, :3] - positions[:, None, :]
+        d2 = (rel * rel).sum(axis=-1)
+        d2[now_step - last > self.max_age_steps] = np.inf
+        return d2
 
 
 def smallest(values: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:

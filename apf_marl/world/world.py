@@ -31,9 +31,9 @@ def first_entry(r0: np.ndarray, w: np.ndarray, radius: float | np.ndarray) -> np
 
     ``r0`` and ``w`` have shape ``(..., 3)``: the start offset and its change over the step.
     """
-    a = np.einsum("...k,...k->...", w, w)
-    b = 2.0 * np.einsum("...k,...k->...", r0, w)
-    c = np.einsum("...k,...k->...", r0, r0) - np.square(radius)
+    a = (w * w).sum(axis=-1)
+    b = 2.0 * (r0 * w).sum(axis=-1)
+    c = (r0 * r0).sum(axis=-1) - np.square(radius)
     disc = b * b - 4.0 * a * c
     with np.errstate(invalid="ignore", divide="ignore"):
         s = (-b - np.sqrt(np.maximum(disc, 0.0))) / (2.0 * a)
@@ -142,10 +142,11 @@ class World:
         """``(N, N)`` centre distances between UAVs now (inf on the diagonal)."""
         if self.n == 1:
             return np.full((1, 1), np.inf)
-        p = self.position
-        sq = np.einsum("ik,ik->i", p, p)
-        d2 = sq[:, None] + sq[None, :] - 2.0 * (p @ p.T)
-        d = np.sqrt(np.maximum(d2, 0.0))
+        if _jit.ENABLED:
+            return compiled.pairwise_distance(self.position)
+        # from the differences (exact to rounding; ‖p‖² + ‖q‖² − 2 p·q cancels far from the origin)
+        rel = self.position[:, None, :] - self.position[None, :, :]
+        d = np.sqrt((rel * rel).sum(axis=-1))
         np.fill_diagonal(d, np.inf)
         return d
 
@@ -305,6 +306,8 @@ class World:
         Exact for the linear relative motion over the step; broad phase on end distances.
         """
         reach = 2.0 * self.radius
+        if _jit.ENABLED:
+            return compiled.swept_uavs(idx, self.distance, a, move, length, reach)
         end = self.distance if idx.size == self.n else self.distance[np.ix_(idx, idx)]
         ci, cj = np.nonzero(end < reach + 2.0 * length.max())
         keep = (ci < cj) & (end[ci, cj] < reach + length[ci] + length[cj])

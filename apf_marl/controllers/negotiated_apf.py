@@ -180,8 +180,10 @@ def u_cavity_mask(points: np.ndarray, p: Perception) -> np.ndarray:
     The cavity is the region enclosed by the U's three walls (within its height).
     """
     g = p.obstacles
+    if not g.any or not g.has_box:
+        return np.zeros(points.shape[:2], dtype=bool)
     is_u = g.valid & (g.kind == U_SHAPE)  # (N, M)
-    if not g.any or not g.has_box or not is_u.any():
+    if not is_u.any():
         return np.zeros(points.shape[:2], dtype=bool)
     rel = points[:, :, None, :] - g.center[:, None, :, :]  # (N, S, M, 3)
     c, s = g.box_cos[:, None, :, 0], g.box_sin[:, None, :, 0]
@@ -212,6 +214,7 @@ class NegotiatedApf(Controller):
                 f"got {self.layout.message_size}"
             )
         self._path_times = np.linspace(0.0, self.params.tau, int(self.params.path_samples))
+        self._regulating_cos = float(np.cos(np.pi - self.params.regulating_epsilon))  # as forces.regulating_force forms it
 
     # -- memory ---------------------------------------------------------------------------------
     def _stalled(self, agents: list[str], position: np.ndarray) -> np.ndarray:
@@ -297,7 +300,7 @@ class NegotiatedApf(Controller):
                 target, t_dist, rho_g**c.goal_exponent, rho_g ** (c.goal_exponent - 1.0), found.clearance,
                 found.closest, found.obstacle, found.obstacle_time, k_obs, p.nb_position, p.nb_valid,
                 found.uav_time, resolve, k_uav, c.k_att, scale, c.tau, c.influence_obstacle, c.influence_uav,
-                c.goal_exponent, float(np.cos(np.pi - c.regulating_epsilon)), np.full(n, c.regulating_side),
+                c.goal_exponent, self._regulating_cos, np.full(n, c.regulating_side),
             )
             return forces.command_from_directions(
                 u, mag, horiz, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt,

@@ -212,8 +212,11 @@ class UavSwarmEnv(ParallelEnv):
         if not math.isfinite(stacked.sum()) and not np.isfinite(stacked).all():  # sum: the cheap test
             bad = [a for a, row in zip(self.agents, stacked) if not np.all(np.isfinite(row))]
             raise ValueError(f"actions of {bad} contain NaN or inf")
+        clipped = np.minimum(np.maximum(stacked, -1.0), 1.0)
+        if len(self.agents) == self.world.n:  # all live: self.agents is possible_agents, in order
+            return clipped
         full = np.zeros((self.world.n, dim))
-        full[[self._index[a] for a in self.agents]] = np.minimum(np.maximum(stacked, -1.0), 1.0)
+        full[[self._index[a] for a in self.agents]] = clipped
         return full
 
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:

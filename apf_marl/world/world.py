@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -55,13 +56,15 @@ class StepEvents:
     uav_hit: np.ndarray
     out_of_bounds: np.ndarray
 
-    @property
-    def ended(self) -> np.ndarray:
-        return self.reached | (self.obstacle_hit >= 0) | (self.uav_hit >= 0) | self.out_of_bounds
-
-    @property
+    @cached_property
     def failed(self) -> np.ndarray:
+        """Collided or left the bounds (computed once: the event arrays are read-only by contract)."""
         return (self.obstacle_hit >= 0) | (self.uav_hit >= 0) | self.out_of_bounds
+
+    @cached_property
+    def ended(self) -> np.ndarray:
+        """Reached the goal or failed."""
+        return self.reached | self.failed
 
 
 class World:

@@ -306,6 +306,13 @@ def _before(a: float, ia: int, b: float, ib: int) -> bool:
 
 
 @njit
+def _ahead(v: float, b: float) -> bool:
+    """``_before(v, j, b, i)`` for an index j above i — as in :func:`smallest`, where columns
+    arrive in index order: by value, nan last (an equal value stays behind)."""
+    return v < b or (b != b and v == v)
+
+
+@njit
 def smallest(values, k):
     """:func:`apf_marl.world.link.smallest`: column indices of the k smallest entries of each row
     in stable-sort order, and which of them are finite."""
@@ -318,10 +325,10 @@ def smallest(values, k):
         count = 0
         for j in range(cols):  # insertion into the sorted first kk (stable: ties keep index order)
             v = values[i, j]
-            if count == kk and not _before(v, j, best[kk - 1], chosen[i, kk - 1]):
+            if count == kk and not _ahead(v, best[kk - 1]):
                 continue
             pos = count if count < kk else kk - 1
-            while pos > 0 and _before(v, j, best[pos - 1], chosen[i, pos - 1]):
+            while pos > 0 and _ahead(v, best[pos - 1]):
                 best[pos] = best[pos - 1]
                 chosen[i, pos] = chosen[i, pos - 1]
                 pos -= 1
@@ -411,11 +418,12 @@ def pairwise_distance(position):
     n = position.shape[0]
     out = np.empty((n, n))
     for i in range(n):
-        for j in range(n):
+        out[i, i] = np.inf
+        for j in range(i + 1, n):  # p_j − p_i is exactly −(p_i − p_j): the same squares
             dx = position[i, 0] - position[j, 0]
             dy = position[i, 1] - position[j, 1]
             dz = position[i, 2] - position[j, 2]
-            out[i, j] = math.sqrt(dx * dx + dy * dy + dz * dz) if i != j else np.inf
+            out[i, j] = out[j, i] = math.sqrt(dx * dx + dy * dy + dz * dz)
     return out
 
 
@@ -460,18 +468,20 @@ def swept_uavs(idx, distance, a, move, length, reach):
 
 
 @njit
-def neighbour_block(ring, last_step, history, now_step, max_age_steps, dt, positions, k):
+def neighbour_block(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
     """The neighbour slots of :meth:`ObservationLayout.encode`: ``(n, k, payload + 2)`` —
     the k nearest valid senders by last received position (``DataLink.nearest``), their payload
     with the position made relative, the packet's age and 1 (valid); invalid slots all zeros."""
     n, payload = last_step.shape[0], ring.shape[2]
     d2 = np.empty((n, n))
+    g_latest = latest % history  # most entries hold the latest generation
     for r in range(n):
         for c in range(n):
-            if now_step - last_step[r, c] > max_age_steps:
+            sent = last_step[r, c]
+            if now_step - sent > max_age_steps:
                 d2[r, c] = np.inf
                 continue
-            g = last_step[r, c] % history
+            g = g_latest if sent == latest else sent % history
             dx = ring[g, c, 0] - positions[r, 0]
             dy = ring[g, c, 1] - positions[r, 1]
             dz = ring[g, c, 2] - positions[r, 2]

@@ -128,7 +128,7 @@ class DataLink:
         senders (:meth:`nearest`), the last received payload with its position made relative
         to the receiver, the packet's age (s) and 1 (valid); invalid or padding slots all zeros."""
         if _jit.ENABLED:
-            return compiled.neighbour_block(self._ring, self.last_step, self.history, now_step,
+            return compiled.neighbour_block(self._ring, self.last_step, self.latest, self.history, now_step,
                                             self.max_age_steps, self.dt, positions, k)
         pick, ok = self.nearest(now_step, positions, k)
         rows = np.arange(self.n)[:, None]

@@ -100,7 +100,7 @@ def test_event_detection_kernel_is_bit_identical(monkeypatch, seed):
     world.bounds_min, world.bounds_max = np.array([-95.0, -95.0, 0.0]), np.array([95.0, 95.0, 52.0])
     world.goal = b + rng.uniform(-8, 8, (n, 3))
     world.position = b
-    world.distance = np.full((n, n), np.inf)  # UAV–UAV hits are numpy's in both runs
+    world.distance = np.full((n, n), np.inf)  # no UAV–UAV contacts here (see the next test)
     world.clearance = field.clearance_within(b, 50.0)
     start = field.center - rng.uniform(-0.3, 0.3, field.center.shape) if field.moving else None
     idx = np.arange(n)
@@ -196,23 +196,36 @@ def test_observations_do_not_depend_on_the_kernels(monkeypatch, scenario):
 @pytest.mark.parametrize("acceleration", [None, 1.5])
 def test_world_steps_do_not_depend_on_the_kernels(monkeypatch, acceleration):
     """Raw ``World.step`` under random actions (values outside [-1, 1] too), with a speed-rate limit
-    or without: every state array the step writes."""
+    or without: every state array the step writes, the moving obstacles' too (fast enough here to
+    reflect at the bounds)."""
     import copy
     import dataclasses
 
-    env = apf_marl.parallel_env("crossing_3uav")
+    moving = [  # fast enough to reflect at the bounds within the 40 steps
+        {"type": "cylinder", "center": [40.0, 40.0], "radius": 10.0, "height": [0.0, 100.0], "velocity": [150.0, -90.0, 0.0]},
+        {"type": "box", "center": [-80.0, 60.0, 40.0], "size": [20.0, 10.0, 30.0], "yaw": 0.4, "velocity": [-120.0, 60.0, 20.0]},
+        {"type": "u_shape", "center": [0.0, -150.0], "width": 40.0, "depth": 30.0, "thickness": 4.0,
+         "height": [0.0, 60.0], "yaw": 1.0, "velocity": [0.0, -100.0, 0.0]},
+    ]
+    env = apf_marl.parallel_env({**FOUR_WAY, "obstacles": moving}, link={"delay": 0.2, "drop": 0.3})
     env.reset(seed=2)
     env.world.limits = dataclasses.replace(env.world.limits, max_acceleration=acceleration)
     worlds = [copy.deepcopy(env.world) for _ in range(2)]
     rng = np.random.default_rng(2)
+    flips = 0
     for _ in range(40):
         action = rng.uniform(-1.5, 1.5, (env.world.n, 3 + env.world.message_size))
+        before = worlds[0].obstacles.velocity.copy()
         for world, compiled_on in zip(worlds, (True, False)):
             monkeypatch.setattr(_jit, "ENABLED", compiled_on)
             world.step(action)
         fast, ref = ([getattr(w, k) for k in ("position", "speed", "heading", "gamma", "velocity", "command",
-                                                "message", "clearance", "active")] for w in worlds)
+                                                "message", "clearance", "distance", "active")]
+                     + [getattr(w.obstacles, k) for k in ("center", "velocity", "descriptor")]
+                     + [w.link._ring, w.link.last_step, np.array([w.link.sent, w.link.lost])] for w in worlds)
         assert_same_bits(tuple(fast), tuple(ref))
+        flips += int((np.sign(before) != np.sign(worlds[0].obstacles.velocity)).sum())
+    assert flips > 0
 
 
 def spread(rng: np.random.Generator, shape, low: float = -3.0, high: float = 3.0) -> np.ndarray:
@@ -340,14 +353,17 @@ def random_observations(rng: np.random.Generator, layout, n: int, position: np.n
     return np.concatenate([own, nb.reshape(n, -1), ob.reshape(n, -1)], axis=1).astype(np.float32)
 
 
-def test_negotiated_act_is_bit_identical_on_random_observations(monkeypatch):
+@pytest.mark.parametrize("goal_exponent", [1.0, 1.5])
+def test_negotiated_act_is_bit_identical_on_random_observations(monkeypatch, goal_exponent):
     """The negotiated APF's whole act (detection, negotiation, virtual targets, forces, command)
-    with the kernels and with numpy, on the same random observations: actions and memory."""
+    with the kernels and with numpy, on the same random observations: actions and memory (with
+    seed 000's n = 1, whose powers the kernel forms itself, and a fractional n from numpy)."""
     from apf_marl.environment.observation import ObservationLayout
 
     env = apf_marl.parallel_env("crossing_3uav")
     layout = ObservationLayout(n_neighbors=5, n_obstacles=6, message_size=4)
-    ctrls = [controllers.make("negotiated_apf", scenario=env.scenario, layout=layout) for _ in range(2)]
+    ctrls = [controllers.make("negotiated_apf", scenario=env.scenario, layout=layout, goal_exponent=goal_exponent)
+             for _ in range(2)]
     for ctrl in ctrls:
         ctrl.reset(seed=4)
     rng = np.random.default_rng(4)
@@ -373,8 +389,9 @@ def test_negotiated_act_is_bit_identical_on_random_observations(monkeypatch):
 
 @pytest.mark.parametrize("subset", [False, True])
 def test_uav_contact_kernels_are_bit_identical(monkeypatch, subset):
-    """Pairwise distances and the swept UAV–UAV test among 150 UAVs in a small box: many
-    contacts, UAVs on top of each other, exact ties of s, and (``subset``) some UAVs ended."""
+    """Pairwise distances and the events of a step among 150 UAVs in a small box: many UAV–UAV
+    contacts, UAVs on top of each other, exact ties of s, goal entries, and (``subset``) some
+    UAVs ended."""
     rng = np.random.default_rng(int(subset))
     env = apf_marl.parallel_env("crossing_3uav")
     env.reset(seed=0)
@@ -384,15 +401,20 @@ def test_uav_contact_kernels_are_bit_identical(monkeypatch, subset):
     b = a + rng.uniform(-6, 6, (n, 3))
     a[10:20], b[10:20] = a[0:10], b[0:10]  # duplicates: equal s for different pairs
     world.n, world.radius, world.position = n, 1.5, b
+    world.goal = b + rng.uniform(-8, 8, (n, 3))
+    world.clearance = world.obstacles.clearance_within(b, 50.0)
     fast, ref = both(monkeypatch, world.pairwise_distance)
     assert_same_bits(fast, ref)
     world.distance = ref
     idx = np.flatnonzero(rng.random(n) < 0.7) if subset else np.arange(n)
-    move = b[idx] - a[idx]
-    length = np.sqrt((move * move).sum(axis=1))
-    fast, ref = both(monkeypatch, lambda: world._swept_uavs(idx, a[idx], move, length))
+
+    def detect():
+        e = world._detect(idx, a[idx], b[idx], None)
+        return e.reached, e.obstacle_hit, e.uav_hit, e.out_of_bounds
+
+    fast, ref = both(monkeypatch, detect)
     assert_same_bits(fast, ref)
-    assert (fast[1] >= 0).sum() > 20
+    assert (fast[2] >= 0).sum() > 20 and fast[0].sum() > 5
 
 
 @pytest.mark.parametrize(("delay", "drop", "comm_range"), [(0.0, 0.0, None), (0.25, 0.3, 60.0)])
@@ -414,3 +436,44 @@ def test_neighbour_block_kernel_is_bit_identical(monkeypatch, delay, drop, comm_
             fast, ref = both(monkeypatch, lambda: link.neighbour_block(step, position, k))
             assert_same_bits(fast, ref)
     assert (fast[..., -1] == 0).any() and (fast[..., -1] == 1).any()
+
+
+FOUR_WAY = {  # UAVs crossing within 200 m, at different distances from their goals
+    "name": "four_way", "dt": 0.1, "max_steps": 400,
+    "bounds": {"min": [-300.0, -300.0, 0.0], "max": [300.0, 300.0, 200.0]},
+    "uav": {"speed": [0.0, 20.0], "turn_rate": [-0.5, 0.5], "climb_rate": [-0.5, 0.5]},
+    "agents": [{"start": [-100.0, 0.0, 50.0], "goal": [100.0, 0.0, 50.0]},
+               {"start": [120.0, 5.0, 50.0], "goal": [-60.0, 5.0, 50.0]},
+               {"start": [0.0, -90.0, 52.0], "goal": [0.0, 140.0, 52.0]},
+               {"start": [3.0, 110.0, 48.0], "goal": [3.0, -50.0, 48.0]},
+               {"start": [-100.0, 4.0, 50.0], "goal": [40.0, 4.0, 50.0]}],  # beside the first: too close
+    "obstacles": [{"type": "cylinder", "center": [40.0, 40.0], "radius": 10.0, "height": [0.0, 100.0]}],
+}
+
+
+def test_env_steps_do_not_depend_on_the_kernels(monkeypatch):
+    """What ``UavSwarmEnv.step`` returns — observations, rewards, terminations, truncations and
+    infos — with the kernels and with numpy, the same actions in both (noisy negotiated APF
+    commands: close encounters, separation penalties, agents ending)."""
+    envs = [apf_marl.parallel_env(FOUR_WAY, link={"delay": 0.2, "drop": 0.2}) for _ in range(2)]
+    ctrl = controllers.make("negotiated_apf", envs[0])
+    out = [env.reset(seed=7)[0] for env in envs]
+    rng = np.random.default_rng(7)
+    penalties = 0
+    ended = 0
+    while envs[0].agents:
+        actions = ctrl.act({a: out[0][a] for a in envs[0].agents})
+        actions = {a: np.clip(v + rng.normal(0, 0.3, v.shape), -1, 1).astype(np.float32) for a, v in actions.items()}
+        steps = []
+        for env, compiled_on in zip(envs, (True, False)):
+            monkeypatch.setattr(_jit, "ENABLED", compiled_on)
+            steps.append(env.step(actions))
+        (obs_f, rew_f, term_f, trunc_f, info_f), (obs_r, rew_r, term_r, trunc_r, info_r) = steps
+        assert obs_f.keys() == obs_r.keys() and term_f == term_r and trunc_f == trunc_r and info_f == info_r
+        for a in obs_f:
+            assert_same_bits(obs_f[a], obs_r[a])
+            assert_same_bits(np.float64(rew_f[a]), np.float64(rew_r[a]))
+        penalties += sum(info["min_separation"] < envs[0].scenario.uav.safe_distance for info in info_f.values())
+        out[0] = obs_f
+        ended += sum(term_f.values())
+    assert ended > 0 and penalties > 0

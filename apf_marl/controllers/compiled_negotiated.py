@@ -148,15 +148,24 @@ def _sum_slots(f, out):
 
 
 @njit
-def forces(target, t_dist, power_n, power_n1, clearance, closest, obs_conflict, obs_tc, k_obs, nb_position,
+def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_conflict, obs_tc, k_obs, nb_position,
            nb_valid, uav_tc, resolve, k_uav, k_att, scale, tau, influence_obstacle, influence_uav, n, cos_limit,
            side):
-    """Step 5 of :meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf.act_batch` (the total
-    force) and the first half of step 6: ``forces.command_directions`` of the total."""
+    """Step 5 of :meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf._command` (the total
+    force) and the first half of step 6: ``forces.command_directions`` of the total.  With
+    ``unit_exponent`` (n = 1) the powers ρ_g¹ = ρ_g and ρ_g⁰ = 1 are formed here, otherwise
+    ``power_n`` and ``power_n1`` ``(N, 1)`` come from numpy."""
     rows = target.shape[0]
     u_target = np.empty((rows, 1, 3))
     f_att = np.empty((rows, 3))
+    t_dist = np.empty(rows)
+    if unit_exponent:
+        power_n = np.empty((rows, 1))
+        power_n1 = np.ones((rows, 1))
     for i in range(rows):
+        t_dist[i] = math.sqrt(target[i, 0] * target[i, 0] + target[i, 1] * target[i, 1] + target[i, 2] * target[i, 2])
+        if unit_exponent:
+            power_n[i, 0] = t_dist[i] / scale
         d = maximum(t_dist[i], 1e-12)
         for c in range(3):
             u_target[i, 0, c] = target[i, c] / d
@@ -188,6 +197,6 @@ def forces(target, t_dist, power_n, power_n1, clearance, closest, obs_conflict, 
         _sum_slots(g1, u1)
         _sum_slots(g2, u2)
         f_rep1, f_rep2 = f_rep1 + u1, f_rep2 + u2
-    f_ct = regulating_force(f_rep1, f_att, cos_limit, side)
+    f_ct = regulating_force(f_rep1, f_att, cos_limit, np.full(rows, side))
     total = f_att + f_rep1 + f_rep2 + f_ct
     return command_directions(total)

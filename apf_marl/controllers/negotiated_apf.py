@@ -46,6 +46,8 @@ from apf_marl.controllers.params import ApfParams, ControllerError
 from apf_marl.controllers.perception import Perception
 from apf_marl.world.obstacles import U_SHAPE
 
+_NO_POWERS = (np.zeros((1, 1)), np.zeros((1, 1)))  # the kernel's ρ_g powers when it forms them itself
+
 __all__ = ["Conflicts", "NegotiatedApf", "NegotiatedApfParams", "criticality", "detect", "negotiation", "u_cavity_mask"]
 
 
@@ -258,10 +260,15 @@ class NegotiatedApf(Controller):
         resolve, intent = negotiation(found.uav, found.uav_time, e_msg, p, token, c.high_warning_time, self.dt)
 
         # Step 5: forces.  Virtual target for U-shaped traps (§2.3.4).
-        vt_rel = vt_abs - p.position
-        reached_vt = vt_active & (np.sqrt((vt_rel * vt_rel).sum(axis=1)) <= c.virtual_target_release)
-        vt_active = vt_active & ~reached_vt
-        trap = (~vt_active & u_cavity_mask(found.path, p).any(axis=1)) | self._stalled(agents, p.position)
+        if vt_active.any():
+            vt_rel = vt_abs - p.position
+            reached_vt = vt_active & (np.sqrt((vt_rel * vt_rel).sum(axis=1)) <= c.virtual_target_release)
+            vt_active = vt_active & ~reached_vt
+        else:  # no virtual target held (most steps): nothing to release
+            vt_rel = vt_abs
+        trap = self._stalled(agents, p.position)
+        if p.obstacles.has_box:  # a U-shape's cavity on the predicted path (none without boxes)
+            trap = (~vt_active & u_cavity_mask(found.path, p).any(axis=1)) | trap
         if trap.any():
             new_vt, _ = self._scan_virtual_target(p, trap)
             vt_active = vt_active & ~trap
@@ -269,7 +276,7 @@ class NegotiatedApf(Controller):
             vt_active = vt_active | trap
         for i, a in enumerate(agents):
             self.memory[a]["target"] = (p.position[i] + vt_rel[i]) if vt_active[i] else None
-        target = np.where(vt_active[:, None], vt_rel, p.goal)
+        target = np.where(vt_active[:, None], vt_rel, p.goal) if vt_active.any() else p.goal
 
         # Steps 5–6: the total force and the bounded command.
         out = np.zeros((n, self.action_size), dtype=np.float32)
@@ -290,22 +297,26 @@ class NegotiatedApf(Controller):
         c = self.params
         scale = c.length_scale
         n = target.shape[0]
-        t_dist = np.sqrt((target * target).sum(axis=1))
         # adaptive gains (§2.3.2, normalisation in the module doc)
         k_obs = c.k_rep * np.exp(np.minimum(found.nearest_obstacle, c.d1_obstacle) / c.d1_obstacle)
         k_uav = c.k_rep * np.exp(np.minimum(found.nearest_uav, c.d1_uav) / c.d1_uav)
         if _jit.ENABLED:
-            rho_g = t_dist[:, None] / scale
+            if c.goal_exponent == 1.0:  # ρ_g¹ = ρ_g and ρ_g⁰ = 1 exactly: the kernel forms them
+                powers = _NO_POWERS
+            else:
+                rho_g = np.sqrt((target * target).sum(axis=1))[:, None] / scale
+                powers = (rho_g**c.goal_exponent, rho_g ** (c.goal_exponent - 1.0))
             u, mag, horiz = compiled.forces(
-                target, t_dist, rho_g**c.goal_exponent, rho_g ** (c.goal_exponent - 1.0), found.clearance,
-                found.closest, found.obstacle, found.obstacle_time, k_obs, p.nb_position, p.nb_valid,
-                found.uav_time, resolve, k_uav, c.k_att, scale, c.tau, c.influence_obstacle, c.influence_uav,
-                c.goal_exponent, self._regulating_cos, np.full(n, c.regulating_side),
+                target, c.goal_exponent == 1.0, *powers, found.clearance, found.closest, found.obstacle,
+                found.obstacle_time, k_obs, p.nb_position, p.nb_valid, found.uav_time, resolve, k_uav, c.k_att,
+                scale, c.tau, c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos,
+                c.regulating_side,
             )
             return forces.command_from_directions(
                 u, mag, horiz, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt,
                 c.force_saturation, turn,
             )
+        t_dist = np.sqrt((target * target).sum(axis=1))
         u_target = target / np.maximum(t_dist, 1e-12)[:, None]
         f_att = forces.attraction(target, c.k_att, scale)
         away, _ = forces.unit(-found.closest)

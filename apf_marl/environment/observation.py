@@ -25,6 +25,7 @@ import numpy as np
 from gymnasium import spaces
 
 from apf_marl import _jit
+from apf_marl.environment import compiled as compiled_env
 from apf_marl.world import compiled
 from apf_marl.world.link import smallest
 from apf_marl.world.world import World
@@ -109,6 +110,13 @@ class ObservationLayout:
         """``(N, size)`` float32 observations of every UAV of ``world`` (ended ones included)."""
         n, K, M = world.n, self.n_neighbors, self.n_obstacles
         pos = world.position
+        if _jit.ENABLED:
+            link, obs = world.link, world.obstacles
+            return compiled_env.observations(
+                pos, world.velocity, world.speed, world.heading, world.gamma, world.goal, K, link._ring,
+                link.last_step, link.latest, link.history, world.steps, link.max_age_steps, link.dt, M,
+                obs.n > 0, world.clearance, float(sensing_range), obs.descriptor,
+            )
         to_goal = world.goal - pos
         parts = [
             pos,

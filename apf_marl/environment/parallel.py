@@ -12,7 +12,8 @@ from gymnasium import spaces
 from gymnasium.utils import seeding
 from pettingzoo import ParallelEnv
 
-from apf_marl import scenarios
+from apf_marl import _jit, scenarios
+from apf_marl.environment import compiled as compiled_env
 from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.environment.rewards import step_rewards
 from apf_marl.scenarios.spec import AgentSpec, Scenario
@@ -226,20 +227,29 @@ class UavSwarmEnv(ParallelEnv):
         was_active = world.active.copy()
         d_prev = self._goal_distance
         events = world.step(action)
-        to_goal = world.goal - world.position
-        d_now = self._goal_distance = np.sqrt((to_goal * to_goal).sum(axis=1))
-        dist = world.distance
-        if not was_active.all():
-            dist = np.where(was_active[None, :], dist, np.inf)
-        min_sep = dist.min(axis=1)
-        rewards = step_rewards(
-            s.rewards,
-            (d_prev - d_now) / (s.uav.speed[1] * s.dt),
-            events.reached,
-            events.failed,
-            min_sep < s.uav.safe_distance,
-            clip(action[:, 1:3], -1.0, 1.0),
-        )
+        if _jit.ENABLED:
+            w = s.rewards
+            d_now, min_sep, rewards = compiled_env.step_outcome(
+                world.goal, world.position, world.distance, was_active, d_prev, action, events.reached,
+                events.failed, s.uav.speed[1] * s.dt, s.uav.safe_distance, w.progress, w.goal, w.collision,
+                w.separation, w.control,
+            )
+        else:
+            to_goal = world.goal - world.position
+            d_now = np.sqrt((to_goal * to_goal).sum(axis=1))
+            dist = world.distance
+            if not was_active.all():
+                dist = np.where(was_active[None, :], dist, np.inf)
+            min_sep = dist.min(axis=1)
+            rewards = step_rewards(
+                s.rewards,
+                (d_prev - d_now) / (s.uav.speed[1] * s.dt),
+                events.reached,
+                events.failed,
+                min_sep < s.uav.safe_distance,
+                clip(action[:, 1:3], -1.0, 1.0),
+            )
+        self._goal_distance = d_now
         truncate = bool(world.steps >= s.max_steps)
         obs = self.layout.encode(world, s.uav.sensing_range)
         names = self.possible_agents

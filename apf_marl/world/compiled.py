@@ -16,9 +16,9 @@ import numpy as np
 from apf_marl._jit import njit
 
 __all__ = [
-    "bounds_and_obstacles", "box_closest", "box_distance", "clearance_within", "cylinder_closest",
-    "cylinder_distance", "first_entry", "fly", "ground_velocity", "integrate", "maximum", "minimum",
-    "neighbour_block", "obstacle_block", "pairwise_distance", "smallest", "swept_obstacles", "swept_uavs",
+    "advance", "bounds_and_obstacles", "broadcast_mask", "box_closest", "box_distance", "clearance_within", "cylinder_closest",
+    "cylinder_distance", "events", "first_entry", "fly", "ground_velocity", "integrate", "maximum", "minimum",
+    "neighbour_block", "obstacle_block", "pairwise_distance", "smallest", "step", "swept_obstacles", "swept_uavs",
 ]
 
 
@@ -499,3 +499,114 @@ def neighbour_block(ring, last_step, latest, history, now_step, max_age_steps, d
             block[r, s, payload] = (now_step - last_step[r, c]) * dt
             block[r, s, payload + 1] = 1.0
     return block
+
+
+@njit
+def events(idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving, radius, distance,
+           center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin):
+    """:meth:`apf_marl.world.world.World._detect` whole: ``(reached, obstacle_hit, uav_hit,
+    out_of_bounds)`` over all UAVs, from :func:`bounds_and_obstacles`, the goal entry
+    (:func:`first_entry`) and :func:`swept_uavs`, combined as the reference does."""
+    n = goal.shape[0]
+    length, near, s_fail, hit_obs, out = bounds_and_obstacles(
+        idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving, radius, center,
+        cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin)
+    s_goal = np.full(n, np.inf)
+    hit_uav = np.full(n, -1)
+    move = b - a
+    for r in range(idx.shape[0]):
+        if near[r]:
+            i = idx[r]
+            s_goal[i] = first_entry(a[r, 0] - goal[i, 0], a[r, 1] - goal[i, 1], a[r, 2] - goal[i, 2],
+                                    move[r, 0], move[r, 1], move[r, 2], goal_radius)
+    if idx.shape[0] > 1:
+        s_uav, other = swept_uavs(idx, distance, a, move, length, 2.0 * radius)
+        for r in range(idx.shape[0]):
+            i = idx[r]
+            if s_uav[r] < s_fail[i]:
+                s_fail[i], hit_uav[i], out[i], hit_obs[i] = s_uav[r], other[r], False, -1
+    reached = np.zeros(n, dtype=np.bool_)
+    obstacle_hit = np.full(n, -1)
+    uav_hit = np.full(n, -1)
+    out_of_bounds = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        reached[i] = np.isfinite(s_goal[i]) and s_goal[i] < s_fail[i]
+        if np.isfinite(s_fail[i]) and not reached[i]:
+            obstacle_hit[i], uav_hit[i], out_of_bounds[i] = hit_obs[i], hit_uav[i], out[i]
+    return reached, obstacle_hit, uav_hit, out_of_bounds
+
+
+@njit
+def advance(center, velocity, half_extent, descriptor, dt, bounds_min, bounds_max):
+    """:meth:`apf_marl.world.obstacles.ObstacleField.advance` (moving fields), in place."""
+    for o in range(center.shape[0]):
+        for k in range(3):
+            c = center[o, k] + velocity[o, k] * dt
+            lo, hi = bounds_min[k] + half_extent[o, k], bounds_max[k] - half_extent[o, k]
+            below, above = c < lo, c > hi
+            if below:
+                c = 2 * lo - c
+            if above:
+                c = 2 * hi - c
+            center[o, k] = c
+            if below or above:
+                velocity[o, k] = -velocity[o, k]
+            descriptor[o, 3 + k] = center[o, k]
+            descriptor[o, 11 + k] = velocity[o, k]
+
+
+@njit
+def step(idx, action, position, speed, heading, gamma, command, message, low, high, max_acceleration, g_lo, g_hi,
+         wind, dt, active, moving, center, velocity, half_extent, descriptor, bounds_min, bounds_max, horizon,
+         bound_radius, goal, goal_radius, radius, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset,
+         box_half, box_cos, box_sin):
+    """:meth:`apf_marl.world.world.World.step` up to the broadcast, in place (UAV state, obstacles,
+    ``active``): :func:`fly`, :func:`advance`, :func:`clearance_within`, :func:`pairwise_distance`,
+    :func:`events` and :func:`ground_velocity`.  Returns ``(clearance, distance, reached,
+    obstacle_hit, uav_hit, out_of_bounds, velocity)``."""
+    a, b = fly(idx, action, position, speed, heading, gamma, command, message, low, high, max_acceleration, g_lo,
+               g_hi, wind, dt)
+    n_obs = center.shape[0]
+    shift = np.zeros((n_obs, 3))
+    l_obs = np.zeros(n_obs)
+    if moving:
+        start = center.copy()
+        advance(center, velocity, half_extent, descriptor, dt, bounds_min, bounds_max)
+        for o in range(n_obs):  # World._obstacle_shift
+            for k in range(3):
+                shift[o, k] = center[o, k] - start[o, k]
+            l_obs[o] = math.sqrt(shift[o, 0] * shift[o, 0] + shift[o, 1] * shift[o, 1] + shift[o, 2] * shift[o, 2])
+    clearance = clearance_within(position, horizon, center, bound_radius, cyl_slot, cyl_radius, cyl_half_h,
+                                 box_slot, box_gather, box_offset, box_half, box_cos, box_sin)
+    distance = pairwise_distance(position)
+    reached, obstacle_hit, uav_hit, out_of_bounds = events(
+        idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving, radius, distance,
+        center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin)
+    for r in range(idx.shape[0]):
+        i = idx[r]
+        if reached[i] or obstacle_hit[i] >= 0 or uav_hit[i] >= 0 or out_of_bounds[i]:
+            active[i] = False
+    return clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, ground_velocity(speed, heading,
+                                                                                              gamma, wind)
+
+
+@njit
+def broadcast_mask(ring, slot, position, velocity, message, senders):
+    """:meth:`apf_marl.world.link.DataLink.broadcast` without a range limit, before loss: the
+    senders' payloads (position, velocity, message) into ring row ``slot``, and the
+    ``(receiver, sender)`` mask of live pairs with its count."""
+    n, m = position.shape[0], message.shape[1]
+    for i in range(n):
+        for k in range(3):
+            ring[slot, i, k] = position[i, k]
+            ring[slot, i, 3 + k] = velocity[i, k]
+        for k in range(m):
+            ring[slot, i, 6 + k] = message[i, k]
+    mask = np.empty((n, n), dtype=np.bool_)
+    count = 0
+    for r in range(n):
+        for c in range(n):
+            live = senders[r] and senders[c] and r != c
+            mask[r, c] = live
+            count += live
+    return mask, count

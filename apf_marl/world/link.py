@@ -85,11 +85,26 @@ class DataLink:
             pos = payload[:, :3]
             sq = np.einsum("ik,ik->i", pos, pos)
             mask &= sq[:, None] + sq[None, :] - 2.0 * (pos @ pos.T) <= self.range**2
-        attempted = int(np.count_nonzero(mask))
+        self._send(step, mask, int(np.count_nonzero(mask)), rng)
+
+    def broadcast_state(
+        self, step: int, position: np.ndarray, velocity: np.ndarray, message: np.ndarray, senders: np.ndarray,
+        rng: np.random.Generator,
+    ) -> None:
+        """:meth:`broadcast` of the payload [position, velocity, message] (the world's packets)."""
+        if _jit.ENABLED and self.range is None:
+            mask, attempted = compiled.broadcast_mask(self._ring, step % self.history, position, velocity, message,
+                                                      senders)
+            self._send(step, mask, attempted, rng)
+        else:
+            self.broadcast(step, np.concatenate([position, velocity, message], axis=1), senders, rng)
+
+    def _send(self, step: int, mask: np.ndarray, attempted: int, rng: np.random.Generator) -> None:
+        """Apply loss to the ``attempted`` packets of ``mask`` and queue them."""
+        self.sent += attempted
         if self.drop > 0.0:
             mask &= rng.random((self.n, self.n), dtype=np.float32) >= self.drop
-        self.sent += attempted
-        self.lost += attempted - int(np.count_nonzero(mask))
+            self.lost += attempted - int(np.count_nonzero(mask))
         self._pending.append((step, mask))
 
     def deliver(self, now_step: int) -> None:

@@ -152,6 +152,16 @@ class ObstacleField:
         return np.stack([c * hx + s * hy, s * hx + c * hy, hz], axis=1)
 
     @property
+    def half_extent(self) -> np.ndarray:
+        """Half extents ``(n, 3)`` of each obstacle's axis-aligned bounding box (read-only)."""
+        return self._half_extent
+
+    @property
+    def bound_radius(self) -> np.ndarray:
+        """Radius ``(n,)`` of each obstacle's bounding sphere about its centre (read-only)."""
+        return self._bound_radius
+
+    @property
     def moving(self) -> bool:
         """Whether any obstacle moves (fixed at construction: reflection only flips signs)."""
         return self._moving

@@ -137,8 +137,7 @@ class World:
         return air + self.wind[None, :]
 
     def _broadcast(self) -> None:
-        payload = np.concatenate([self.position, self.velocity, self.message], axis=1)
-        self.link.broadcast(self.steps, payload, self.active, self.rng)
+        self.link.broadcast_state(self.steps, self.position, self.velocity, self.message, self.active, self.rng)
         self.link.deliver(self.steps)
 
     def pairwise_distance(self) -> np.ndarray:
@@ -161,21 +160,29 @@ class World:
         are the message broadcast with the UAV's next packet.
         """
         idx = np.flatnonzero(self.active)
-        if _jit.ENABLED:
-            lim = self.limits
-            p0, pos = compiled.fly(idx, action, self.position, self.speed, self.heading, self.gamma, self.command,
-                                   self.message, lim.low(), lim.high(), *lim.kernel_bounds(), self.wind, self.dt)
-        else:
-            command = command_from_action(action[idx, :3], self.limits)
-            p0 = self.position[idx]
-            pos, speed, heading, gamma = integrate(
-                p0, self.speed[idx], self.heading[idx], self.gamma[idx],
-                command, self.limits, self.wind, self.dt,
+        if _jit.ENABLED:  # the whole step up to the broadcast in one kernel
+            lim, field = self.limits, self.obstacles
+            (self.clearance, self.distance, *ended, self.velocity) = compiled.step(
+                idx, action, self.position, self.speed, self.heading, self.gamma, self.command, self.message,
+                lim.low(), lim.high(), *lim.kernel_bounds(), self.wind, self.dt, self.active, field.moving,
+                field.center, field.velocity, field.half_extent, field.descriptor, self.bounds_min,
+                self.bounds_max, self.clearance_horizon, field.bound_radius, self.goal, self.goal_radius,
+                self.radius, *field.kernel_geometry(),
             )
-            self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx] = pos, speed, heading, gamma
-            self.command[idx] = command
-            if self.message_size:
-                self.message[idx] = clip(action[idx, 3:], -1.0, 1.0)
+            self.steps += 1
+            self.time = self.steps * self.dt
+            self._broadcast()
+            return StepEvents(*ended)
+        command = command_from_action(action[idx, :3], self.limits)
+        p0 = self.position[idx]
+        pos, speed, heading, gamma = integrate(
+            p0, self.speed[idx], self.heading[idx], self.gamma[idx],
+            command, self.limits, self.wind, self.dt,
+        )
+        self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx] = pos, speed, heading, gamma
+        self.command[idx] = command
+        if self.message_size:
+            self.message[idx] = clip(action[idx, 3:], -1.0, 1.0)
         obstacle_start = self.obstacles.center.copy() if self.obstacles.moving else None
         self.obstacles.advance(self.dt, self.bounds_min, self.bounds_max)
         self.clearance = self.obstacles.clearance_within(self.position, self.clearance_horizon)
@@ -192,37 +199,37 @@ class World:
         self, idx: np.ndarray, a: np.ndarray, b: np.ndarray, obstacle_start: np.ndarray | None
     ) -> StepEvents:
         """Events along each active UAV's segment a → b (rows of ``idx``); cheap bounds first."""
+        if _jit.ENABLED:
+            field = self.obstacles
+            shift, l_obs = self._obstacle_shift(obstacle_start)
+            return StepEvents(*compiled.events(
+                idx, a, b, self.goal, self.goal_radius, self.bounds_min, self.bounds_max, self.clearance,
+                shift, l_obs, obstacle_start is not None, self.radius, self.distance, field.center,
+                *field.kernel_geometry(),
+            ))
         n = self.n
         s_goal = np.full(n, NO_EVENT)
         hit_uav = np.full(n, -1)
         move = b - a
-        if _jit.ENABLED:
-            field = self.obstacles
-            shift, l_obs = self._obstacle_shift(obstacle_start)
-            length, near, s_fail, hit_obs, out = compiled.bounds_and_obstacles(
-                idx, a, b, self.goal, self.goal_radius, self.bounds_min, self.bounds_max, self.clearance,
-                shift, l_obs, obstacle_start is not None, self.radius, field.center, *field.kernel_geometry(),
-            )
-        else:
-            s_fail = np.full(n, NO_EVENT)
-            hit_obs = np.full(n, -1)
-            out = np.zeros(n, dtype=bool)
-            length = np.sqrt((move * move).sum(axis=1))
-            # goal: distance along the segment is at least the end distance minus the step length
-            to_goal = b - self.goal[idx]
-            near = np.sqrt((to_goal * to_goal).sum(axis=1)) - length <= self.goal_radius
-            # leaving the (convex) bounds: only a segment whose end is outside can
-            outside = ((b < self.bounds_min) | (b > self.bounds_max)).any(axis=1)
-            if outside.any():
-                s_out = self._exit_parameter(a[outside], b[outside])
-                s_fail[idx[outside]] = s_out
-                out[idx[outside]] = True
-            if self.obstacles.n:
-                s_obs, which = self._swept_obstacles(idx, a, b, length, obstacle_start)
-                first = s_obs < s_fail[idx]
-                if first.any():
-                    rows = idx[first]
-                    s_fail[rows], hit_obs[rows], out[rows] = s_obs[first], which[first], False
+        s_fail = np.full(n, NO_EVENT)
+        hit_obs = np.full(n, -1)
+        out = np.zeros(n, dtype=bool)
+        length = np.sqrt((move * move).sum(axis=1))
+        # goal: distance along the segment is at least the end distance minus the step length
+        to_goal = b - self.goal[idx]
+        near = np.sqrt((to_goal * to_goal).sum(axis=1)) - length <= self.goal_radius
+        # leaving the (convex) bounds: only a segment whose end is outside can
+        outside = ((b < self.bounds_min) | (b > self.bounds_max)).any(axis=1)
+        if outside.any():
+            s_out = self._exit_parameter(a[outside], b[outside])
+            s_fail[idx[outside]] = s_out
+            out[idx[outside]] = True
+        if self.obstacles.n:
+            s_obs, which = self._swept_obstacles(idx, a, b, length, obstacle_start)
+            first = s_obs < s_fail[idx]
+            if first.any():
+                rows = idx[first]
+                s_fail[rows], hit_obs[rows], out[rows] = s_obs[first], which[first], False
         if near.any():
             rows = idx[near]
             s_goal[rows] = first_entry(a[near] - self.goal[rows], move[near], self.goal_radius)
@@ -309,8 +316,6 @@ class World:
         Exact for the linear relative motion over the step; broad phase on end distances.
         """
         reach = 2.0 * self.radius
-        if _jit.ENABLED:
-            return compiled.swept_uavs(idx, self.distance, a, move, length, reach)
         end = self.distance if idx.size == self.n else self.distance[np.ix_(idx, idx)]
         ci, cj = np.nonzero(end < reach + 2.0 * length.max())
         keep = (ci < cj) & (end[ci, cj] < reach + length[ci] + length[cj])

@@ -1,0 +1,75 @@
+"""Compiled kernels of the env's per-step work (used when :data:`apf_marl._jit.ENABLED`).
+
+:func:`observations` is :meth:`ObservationLayout.encode` whole and :func:`step_outcome` the
+goal distances, separations and rewards of :meth:`UavSwarmEnv.step`
+(:func:`apf_marl.environment.rewards.step_rewards`).  Each mirrors its numpy reference
+operation for operation (see :mod:`apf_marl.world.compiled`); ``tests/test_compiled.py`` checks
+that the results are bit-identical.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from apf_marl._jit import njit
+from apf_marl.world.compiled import maximum, minimum, neighbour_block, obstacle_block
+
+__all__ = ["observations", "step_outcome"]
+
+
+@njit
+def observations(position, velocity, speed, heading, gamma, goal, k, ring, last_step, latest, history, now_step,
+                 max_age_steps, dt, m, has_obstacles, clearance, sensing_range, descriptor):
+    """``(N, size)`` float32 observations, as :meth:`ObservationLayout.encode` builds them."""
+    n = position.shape[0]
+    payload = ring.shape[2] + 2
+    size = 13 + k * payload + m * 16
+    out = np.zeros((n, size), dtype=np.float32)
+    for i in range(n):
+        gx, gy, gz = goal[i, 0] - position[i, 0], goal[i, 1] - position[i, 1], goal[i, 2] - position[i, 2]
+        own = (position[i, 0], position[i, 1], position[i, 2], velocity[i, 0], velocity[i, 1], velocity[i, 2],
+               speed[i], heading[i], gamma[i], gx, gy, gz, math.sqrt(gx * gx + gy * gy + gz * gz))
+        for f in range(13):
+            out[i, f] = own[f]
+    if k:
+        block = neighbour_block(ring, last_step, latest, history, now_step, max_age_steps, dt, position, k)
+        for i in range(n):
+            for s in range(k):
+                for f in range(payload):
+                    out[i, 13 + s * payload + f] = block[i, s, f]
+    if m and has_obstacles:
+        block = obstacle_block(clearance, sensing_range, descriptor, position, m)
+        start = 13 + k * payload
+        for i in range(n):
+            for s in range(m):
+                for f in range(16):
+                    out[i, start + s * 16 + f] = block[i, s, f]
+    return out
+
+
+@njit
+def step_outcome(goal, position, distance, was_active, d_prev, action, reached, failed, progress_scale,
+                 safe_distance, w_progress, w_goal, w_collision, w_separation, w_control):
+    """Goal distances, each UAV's nearest separation (to UAVs active before the step) and the
+    rewards of :meth:`UavSwarmEnv.step`: ``(d_now, min_separation, rewards)``."""
+    n = position.shape[0]
+    d_now = np.empty(n)
+    min_sep = np.empty(n)
+    rewards = np.empty(n)
+    for i in range(n):
+        gx, gy, gz = goal[i, 0] - position[i, 0], goal[i, 1] - position[i, 1], goal[i, 2] - position[i, 2]
+        d_now[i] = math.sqrt(gx * gx + gy * gy + gz * gz)
+        sep = np.inf
+        for j in range(n):
+            sep = minimum(sep, distance[i, j] if was_active[j] else np.inf)
+        min_sep[i] = sep
+        a_turn = minimum(maximum(action[i, 1], -1.0), 1.0)
+        a_climb = minimum(maximum(action[i, 2], -1.0), 1.0)
+        effort = (0.0 + a_turn * a_turn + a_climb * a_climb) / 2
+        progress = (d_prev[i] - d_now[i]) / progress_scale
+        rewards[i] = (w_progress * progress + w_goal * (1.0 if reached[i] else 0.0)
+                      + w_collision * (1.0 if failed[i] else 0.0)
+                      + w_separation * (1.0 if sep < safe_distance else 0.0) + w_control * effort)
+    return d_now, min_sep, rewards

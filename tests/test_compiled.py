@@ -477,3 +477,27 @@ def test_env_steps_do_not_depend_on_the_kernels(monkeypatch):
         out[0] = obs_f
         ended += sum(term_f.values())
     assert ended > 0 and penalties > 0
+
+
+@pytest.mark.parametrize("compensate", [True, False])
+def test_perception_does_not_depend_on_the_kernels(monkeypatch, compensate):
+    """``Perception.from_batch`` on random observations: every decoded and dead-reckoned field,
+    and the obstacle slots' types (a one-hot with ties and a nan too)."""
+    from apf_marl.controllers.perception import Perception
+    from apf_marl.environment.observation import ObservationLayout
+
+    layout = ObservationLayout(n_neighbors=4, n_obstacles=5, message_size=3)
+    rng = np.random.default_rng(int(compensate))
+    obs = random_observations(rng, layout, 30, rng.uniform(-100, 100, (30, 3))).astype(np.float64)
+    start = layout.obstacle_slice.start
+    obs[0, start:start + 3] = [1.0, 1.0, 0.0]  # a tie
+    obs[1, start:start + 3] = [0.0, np.nan, 1.0]
+    obs[1, start + 15] = 1.0
+
+    def perceive():
+        p = Perception.from_batch(obs, layout, compensate=compensate)
+        return (p.position, p.velocity, p.speed, p.heading, p.gamma, p.goal, p.goal_distance, p.nb_position,
+                p.nb_velocity, p.nb_message, p.nb_age, p.nb_valid, p.obstacles.kind, p.obstacles.valid)
+
+    fast, ref = both(monkeypatch, perceive)
+    assert_same_bits(fast, ref)

@@ -13,7 +13,7 @@ import numpy as np
 from apf_marl._jit import njit
 from apf_marl.world.compiled import box_closest, box_distance, cylinder_closest, cylinder_distance, minimum
 
-__all__ = ["slot_closest", "slot_distance"]
+__all__ = ["perceive", "slot_closest", "slot_distance"]
 
 
 @njit
@@ -77,3 +77,34 @@ def slot_closest(center, cyl_radius, half_height, is_cyl, valid, box_used, box_o
             closest[i, k, 1] = qy + center[i, k, 1]
             closest[i, k, 2] = qz + center[i, k, 2]
     return dist, closest
+
+
+@njit
+def perceive(nb, ob, m, compensate):
+    """What :meth:`apf_marl.controllers.perception.Perception.from_batch` computes from the
+    neighbour ``(N, K, 8 + m)`` and obstacle ``(N, M, 16)`` views: the neighbours' positions
+    (dead-reckoned when ``compensate``), their valid flags, the obstacle slots' valid flags and
+    types (the argmax of the one-hot, −1 for an invalid slot)."""
+    n, k_slots, m_slots = nb.shape[0], nb.shape[1], ob.shape[1]
+    position = np.empty((n, k_slots, 3))
+    nb_valid = np.empty((n, k_slots), dtype=np.bool_)
+    ob_valid = np.empty((n, m_slots), dtype=np.bool_)
+    kind = np.empty((n, m_slots), dtype=np.int64)
+    for i in range(n):
+        for k in range(k_slots):
+            age = nb[i, k, 6 + m]
+            for c in range(3):
+                position[i, k, c] = nb[i, k, c] + nb[i, k, 3 + c] * age if compensate else nb[i, k, c]
+            nb_valid[i, k] = nb[i, k, 7 + m] > 0.5
+        for k in range(m_slots):
+            ob_valid[i, k] = ob[i, k, 15] > 0.5
+            best = 0
+            for c in range(3):  # np.argmax: the first maximum, a nan first of all
+                v = ob[i, k, c]
+                if v != v:
+                    best = c
+                    break
+                if v > ob[i, k, best]:
+                    best = c
+            kind[i, k] = best if ob_valid[i, k] else -1
+    return position, nb_valid, ob_valid, kind

@@ -14,7 +14,7 @@ import numpy as np
 from apf_marl import _jit
 from apf_marl._fast import stack_last
 from apf_marl.controllers import compiled
-from apf_marl.environment.observation import ObservationLayout, decode
+from apf_marl.environment.observation import ObservationLayout, decode, fields, split
 from apf_marl.world.geometry import box_closest_rel, box_distance_rel, cylinder_closest_rel, cylinder_distance_rel
 from apf_marl.world.obstacles import BOX, CYLINDER, U_SHAPE, u_shape_boxes
 
@@ -155,11 +155,18 @@ class Perception:
 
     @classmethod
     def from_batch(cls, obs: np.ndarray, layout: ObservationLayout, compensate: bool = True) -> "Perception":
-        f = decode(np.asarray(obs, dtype=np.float64), layout)
-        nb = f["neighbors"]
-        rel = nb["rel_position"]
-        if compensate:
-            rel = dead_reckoning(rel, nb["velocity"], nb["age"])
+        obs = np.asarray(obs, dtype=np.float64)
+        if _jit.ENABLED:
+            own, goal, nb_view, ob_view = split(obs, layout)
+            rel, nb_valid, ob_valid, kind = compiled.perceive(nb_view, ob_view, layout.message_size, compensate)
+            f = fields(own, goal, nb_view, ob_view, layout.message_size, nb_valid, ob_valid, kind)
+            nb = f["neighbors"]
+        else:
+            f = decode(obs, layout)
+            nb = f["neighbors"]
+            rel = nb["rel_position"]
+            if compensate:
+                rel = dead_reckoning(rel, nb["velocity"], nb["age"])
         return cls(
             position=f["position"],
             velocity=f["velocity"],

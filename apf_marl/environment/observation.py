@@ -30,7 +30,7 @@ from apf_marl.world import compiled
 from apf_marl.world.link import smallest
 from apf_marl.world.world import World
 
-__all__ = ["ObservationLayout", "decode"]
+__all__ = ["ObservationLayout", "decode", "fields", "split"]
 
 OWN_FIELDS = ("x", "y", "z", "vx", "vy", "vz", "speed", "heading", "gamma")
 GOAL_FIELDS = ("goal_dx", "goal_dy", "goal_dz", "goal_distance")
@@ -49,28 +49,28 @@ class ObservationLayout:
     message_size: int
     gamma_bounds: tuple[float, float] = (-np.pi / 2, np.pi / 2)
 
-    @property
+    @cached_property
     def neighbor_size(self) -> int:
         return 8 + self.message_size
 
-    @property
+    @cached_property
     def own_slice(self) -> slice:
         return slice(0, 9)
 
-    @property
+    @cached_property
     def goal_slice(self) -> slice:
         return slice(9, 13)
 
-    @property
+    @cached_property
     def neighbor_slice(self) -> slice:
         return slice(13, 13 + self.n_neighbors * self.neighbor_size)
 
-    @property
+    @cached_property
     def obstacle_slice(self) -> slice:
         start = self.neighbor_slice.stop
         return slice(start, start + self.n_obstacles * len(OBSTACLE_FIELDS))
 
-    @property
+    @cached_property
     def size(self) -> int:
         return self.obstacle_slice.stop
 
@@ -150,14 +150,29 @@ class ObservationLayout:
 
 def decode(obs: np.ndarray, layout: ObservationLayout) -> dict[str, Any]:
     """Named fields of one observation ``(size,)`` or a batch ``(..., size)``."""
-    obs = np.asarray(obs)
-    lead = obs.shape[:-1]
-    own = obs[..., layout.own_slice]
-    goal = obs[..., layout.goal_slice]
-    nb = obs[..., layout.neighbor_slice].reshape(*lead, layout.n_neighbors, layout.neighbor_size)
-    ob = obs[..., layout.obstacle_slice].reshape(*lead, layout.n_obstacles, len(OBSTACLE_FIELDS))
+    own, goal, nb, ob = split(obs, layout)
     m = layout.message_size
     ob_valid = ob[..., 15] > 0.5
+    return fields(own, goal, nb, ob, m, nb[..., 7 + m] > 0.5, ob_valid,
+                  np.where(ob_valid, ob[..., 0:3].argmax(axis=-1), -1))
+
+
+def split(obs: np.ndarray, layout: ObservationLayout) -> tuple[np.ndarray, ...]:
+    """Views of the own ``(..., 9)``, goal ``(..., 4)``, neighbour ``(..., K, 8 + m)`` and obstacle
+    ``(..., M, 16)`` parts of observations ``(..., size)``."""
+    obs = np.asarray(obs)
+    lead = obs.shape[:-1]
+    nb = obs[..., layout.neighbor_slice].reshape(*lead, layout.n_neighbors, layout.neighbor_size)
+    ob = obs[..., layout.obstacle_slice].reshape(*lead, layout.n_obstacles, len(OBSTACLE_FIELDS))
+    return obs[..., layout.own_slice], obs[..., layout.goal_slice], nb, ob
+
+
+def fields(
+    own: np.ndarray, goal: np.ndarray, nb: np.ndarray, ob: np.ndarray, m: int, nb_valid: np.ndarray,
+    ob_valid: np.ndarray, ob_type: np.ndarray,
+) -> dict[str, Any]:
+    """:func:`decode`'s dict from the :func:`split` views and the three fields it computes: the
+    neighbour and obstacle valid flags and the obstacle type (−1: invalid slot)."""
     return {
         "position": own[..., 0:3],
         "velocity": own[..., 3:6],
@@ -171,10 +186,10 @@ def decode(obs: np.ndarray, layout: ObservationLayout) -> dict[str, Any]:
             "velocity": nb[..., 3:6],
             "message": nb[..., 6 : 6 + m],
             "age": nb[..., 6 + m],
-            "valid": nb[..., 7 + m] > 0.5,
+            "valid": nb_valid,
         },
         "obstacles": {
-            "type": np.where(ob_valid, ob[..., 0:3].argmax(axis=-1), -1),
+            "type": ob_type,
             "rel_center": ob[..., 3:6],
             "size": ob[..., 6:9],
             "thickness": ob[..., 9],

@@ -147,6 +147,21 @@ def test_predict_is_the_sb3_seam(name):
     np.testing.assert_array_equal(batch[0][:3], single[:3])  # the command; tokens are per agent
 
 
+def test_negotiated_memory_is_per_agent_and_forgotten_at_episode_start():
+    """SB3's ``episode_start`` clears one row's memory (a new priority token) and leaves the
+    others'; many episode starts do not grow the memory."""
+    env = apf_marl.parallel_env("u_trap")
+    obs, _ = env.reset(seed=0)
+    ctrl = controllers.make("negotiated_apf", env)
+    batch = np.stack([obs["uav_0"]] * 2)
+    first, _ = ctrl.predict(batch)
+    kept, _ = ctrl.predict(batch, episode_start=np.array([False, True]))
+    assert kept[0][5] == first[0][5] and kept[1][5] != first[1][5]  # slot 5: the priority token
+    for _ in range(200):
+        ctrl.predict(batch, episode_start=np.array([True, True]))
+    assert sorted(ctrl.memory) == ["env_0", "env_1"]
+
+
 def test_negotiation_travels_over_the_link():
     """With every packet lost, no UAV hears a neighbour: the message slots it sends change nothing
     it receives, and the run equals one where messages are zeroed before they are sent."""

@@ -104,10 +104,10 @@ def _neighbour_distances(nb_position, nb_valid):
 
 @njit
 def detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_velocity, nb_valid, times,
-           prediction_speed, safe_distance, tau, tables):
+           prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, tables):
     """:func:`apf_marl.controllers.negotiated_apf.detect`: ``(path, obstacle conflict, its t_c,
-    UAV conflict, its t_c, criticality, clearance, closest points, nearest obstacle, nearest UAV)``;
-    ``tables`` are :meth:`SlotGeometry.kernel_tables`."""
+    UAV conflict, its t_c, criticality, clearance, closest points, gain exponent for obstacles,
+    for UAVs)``; ``tables`` are :meth:`SlotGeometry.kernel_tables`."""
     n, samples = speed.shape[0], times.shape[0]
     path = np.empty((n, samples, 3))
     beyond = np.empty((n, samples), dtype=np.bool_)
@@ -132,8 +132,11 @@ def detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_veloc
     crit = criticality(nb_position, velocity, nb_velocity, uav_conflict)
     clearance, closest = slot_closest(*tables)
     _, nb_distance = _neighbour_distances(nb_position, nb_valid)
-    return (path, obs_conflict, obs_tc, uav_conflict, uav_tc, crit, clearance, closest, _row_min(clearance),
-            _row_min(nb_distance))
+    gain_obs, gain_uav = _row_min(clearance), _row_min(nb_distance)
+    for i in range(n):
+        gain_obs[i] = minimum(gain_obs[i], d1_obstacle) / d1_obstacle
+        gain_uav[i] = minimum(gain_uav[i], d1_uav) / d1_uav
+    return path, obs_conflict, obs_tc, uav_conflict, uav_tc, crit, clearance, closest, gain_obs, gain_uav
 
 
 @njit
@@ -148,13 +151,14 @@ def _sum_slots(f, out):
 
 
 @njit
-def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_conflict, obs_tc, k_obs, nb_position,
-           nb_valid, uav_tc, resolve, k_uav, k_att, scale, tau, influence_obstacle, influence_uav, n, cos_limit,
-           side):
+def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_conflict, obs_tc, k_rep, e_obs,
+           nb_position, nb_valid, uav_tc, resolve, e_uav, k_att, scale, tau, influence_obstacle, influence_uav, n,
+           cos_limit, side):
     """Step 5 of :meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf._command` (the total
     force) and the first half of step 6: ``forces.command_directions`` of the total.  With
     ``unit_exponent`` (n = 1) the powers ρ_g¹ = ρ_g and ρ_g⁰ = 1 are formed here, otherwise
-    ``power_n`` and ``power_n1`` ``(N, 1)`` come from numpy."""
+    ``power_n`` and ``power_n1`` ``(N, 1)`` come from numpy; so do the gains' exponentials
+    ``e_obs``, ``e_uav`` (k = k_rep·e)."""
     rows = target.shape[0]
     u_target = np.empty((rows, 1, 3))
     f_att = np.empty((rows, 3))
@@ -176,7 +180,7 @@ def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_con
     eta = np.empty((rows, m))
     for i in range(rows):
         for k in range(m):
-            eta[i, k] = k_obs[i] * lam[i, k]
+            eta[i, k] = (k_rep * e_obs[i]) * lam[i, k]
     f1, f2 = goal_weighted_repulsion(away.reshape(rows, m, 3), clearance, u_target, power_n, power_n1, eta,
                                      influence_obstacle, n, scale)
     f_rep1 = np.zeros((rows, 3))
@@ -190,7 +194,7 @@ def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_con
         eta_u = np.empty((rows, slots))
         for i in range(rows):
             for k in range(slots):
-                eta_u[i, k] = k_uav[i] * lam_u[i, k]
+                eta_u[i, k] = (k_rep * e_uav[i]) * lam_u[i, k]
         g1, g2 = goal_weighted_repulsion(away_nb, dist_nb, u_target, power_n, power_n1, eta_u, influence_uav, n,
                                          scale)
         u1, u2 = np.zeros((rows, 3)), np.zeros((rows, 3))

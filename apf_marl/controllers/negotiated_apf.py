@@ -89,7 +89,7 @@ def predicted_velocity(p: Perception, prediction_speed: float) -> np.ndarray:
 
 @dataclass(frozen=True)
 class Conflicts:
-    """Step 1's findings for N agents, and the nearest distances step 5's gains take."""
+    """Step 1's findings for N agents, and the exponents of step 5's adaptive gains."""
 
     path: np.ndarray  # (N, S, 3) the predicted path, relative
     obstacle: np.ndarray  # (N, M) conflict with each obstacle slot
@@ -99,8 +99,8 @@ class Conflicts:
     criticality: np.ndarray  # (N,) E_i
     clearance: np.ndarray  # (N, M) clearance to each obstacle slot (inf: invalid)
     closest: np.ndarray  # (N, M, 3) the slots' closest surface points, relative
-    nearest_obstacle: np.ndarray  # (N,) ρ_min over obstacles (inf: none)
-    nearest_uav: np.ndarray  # (N,) ρ_min over neighbours (inf: none)
+    gain_obstacle: np.ndarray  # (N,) min(ρ_min, d¹)/d¹ over obstacles: the adaptive gain's exponent
+    gain_uav: np.ndarray  # (N,) the same over neighbours
 
 
 def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray) -> Conflicts:
@@ -114,7 +114,7 @@ def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray) -> Conflict
     if _jit.ENABLED:
         return Conflicts(*compiled.detect(
             p.heading, p.gamma, p.velocity, p.speed, p.goal_distance, p.nb_position, p.nb_velocity, p.nb_valid,
-            times, c.prediction_speed, c.safe_distance, c.tau, p.obstacles.kernel_tables(),
+            times, c.prediction_speed, c.safe_distance, c.tau, c.d1_obstacle, c.d1_uav, p.obstacles.kernel_tables(),
         ))
     speed_now = np.maximum(p.speed, 1e-6)
     v_pred = predicted_velocity(p, c.prediction_speed)
@@ -132,7 +132,8 @@ def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray) -> Conflict
     dist_nb = np.where(p.nb_valid, dist_nb, np.inf)
     return Conflicts(
         path, obs_conflict, obs_tc, uav_conflict, uav_tc, criticality(p, uav_conflict), clearance, closest,
-        np.min(clearance, axis=1, initial=np.inf), np.min(dist_nb, axis=1, initial=np.inf),
+        np.minimum(np.min(clearance, axis=1, initial=np.inf), c.d1_obstacle) / c.d1_obstacle,
+        np.minimum(np.min(dist_nb, axis=1, initial=np.inf), c.d1_uav) / c.d1_uav,
     )
 
 
@@ -297,9 +298,8 @@ class NegotiatedApf(Controller):
         c = self.params
         scale = c.length_scale
         n = target.shape[0]
-        # adaptive gains (§2.3.2, normalisation in the module doc)
-        k_obs = c.k_rep * np.exp(np.minimum(found.nearest_obstacle, c.d1_obstacle) / c.d1_obstacle)
-        k_uav = c.k_rep * np.exp(np.minimum(found.nearest_uav, c.d1_uav) / c.d1_uav)
+        # adaptive gains k_rep·exp(min(ρ_min, d¹)/d¹) (§2.3.2, normalisation in the module doc)
+        e_obs, e_uav = np.exp(found.gain_obstacle), np.exp(found.gain_uav)
         if _jit.ENABLED:
             if c.goal_exponent == 1.0:  # ρ_g¹ = ρ_g and ρ_g⁰ = 1 exactly: the kernel forms them
                 powers = _NO_POWERS
@@ -308,7 +308,7 @@ class NegotiatedApf(Controller):
                 powers = (rho_g**c.goal_exponent, rho_g ** (c.goal_exponent - 1.0))
             u, mag, horiz = compiled.forces(
                 target, c.goal_exponent == 1.0, *powers, found.clearance, found.closest, found.obstacle,
-                found.obstacle_time, k_obs, p.nb_position, p.nb_valid, found.uav_time, resolve, k_uav, c.k_att,
+                found.obstacle_time, c.k_rep, e_obs, p.nb_position, p.nb_valid, found.uav_time, resolve, e_uav, c.k_att,
                 scale, c.tau, c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos,
                 c.regulating_side,
             )
@@ -316,6 +316,7 @@ class NegotiatedApf(Controller):
                 u, mag, horiz, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt,
                 c.force_saturation, turn,
             )
+        k_obs, k_uav = c.k_rep * e_obs, c.k_rep * e_uav
         t_dist = np.sqrt((target * target).sum(axis=1))
         u_target = target / np.maximum(t_dist, 1e-12)[:, None]
         f_att = forces.attraction(target, c.k_att, scale)

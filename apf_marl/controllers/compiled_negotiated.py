@@ -17,6 +17,7 @@ import numpy as np
 from apf_marl._jit import njit
 from apf_marl.controllers.compiled import slot_closest, slot_distance
 from apf_marl.controllers.compiled_forces import (
+    command,
     command_directions,
     conflict_coefficient,
     goal_weighted_repulsion,
@@ -28,7 +29,7 @@ from apf_marl.controllers.compiled_forces import (
 )
 from apf_marl.world.compiled import maximum, minimum
 
-__all__ = ["criticality", "detect", "forces", "negotiation"]
+__all__ = ["action", "criticality", "detect", "forces", "negotiation"]
 
 
 @njit
@@ -204,3 +205,19 @@ def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_con
     f_ct = regulating_force(f_rep1, f_att, cos_limit, np.full(rows, side))
     total = f_att + f_rep1 + f_rep2 + f_ct
     return command_directions(total)
+
+
+@njit
+def action(mag, horiz, heading_to, climb_to, heading, gamma, turn_side, low, high, g_lo, g_hi, dt, force_saturation,
+           e_msg, intent, token, size):
+    """The negotiated APF's float32 actions ``(N, size)``: the bounded command of step 6
+    (``compiled_forces.command``, ``turn_side`` updated in place), then the message slots —
+    tanh(E_i / scale), the intent and the priority token — and zeros."""
+    cmd = command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side, True, low, high, g_lo, g_hi, dt,
+                  force_saturation)
+    n = mag.shape[0]
+    out = np.zeros((n, size), dtype=np.float32)
+    for i in range(n):
+        out[i, 0], out[i, 1], out[i, 2] = cmd[i, 0], cmd[i, 1], cmd[i, 2]
+        out[i, 3], out[i, 4], out[i, 5] = e_msg[i], intent[i], token[i]
+    return out

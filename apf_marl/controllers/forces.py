@@ -17,6 +17,7 @@ from apf_marl.controllers import compiled_forces as compiled
 
 __all__ = [
     "attraction",
+    "command_angles",
     "command_from_directions",
     "conflict_coefficient",
     "force_to_action",
@@ -270,8 +271,13 @@ def command_from_directions(
     """:func:`force_to_action` (compiled) from the unit force ``u``, its norm and its horizontal
     part, as ``compiled_forces.command_directions`` gives them.  The two angles are numpy's
     ``arctan2`` between the kernels (libm's, which a kernel would call, differs in the last bit)."""
-    heading_to = np.arctan2(u[..., 1], u[..., 0])
-    climb_to = np.arctan2(u[..., 2], np.maximum(horiz, _TINY))
+    heading_to, climb_to = command_angles(u, horiz)
     keep = turn_side is not None
     return compiled.command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side if keep else _NO_TURN,
                             keep, low, high, float(gamma_bounds[0]), float(gamma_bounds[1]), dt, force_saturation)
+
+
+def command_angles(u: np.ndarray, horiz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The force's heading and flight-path angles, arctan2(u_y, u_x) and arctan2(u_z, horizontal
+    part), with numpy between the kernels, on the arrays :func:`force_to_action` takes them of."""
+    return np.arctan2(u[..., 1], u[..., 0]), np.arctan2(u[..., 2], np.maximum(horiz, _TINY))

@@ -279,43 +279,54 @@ class NegotiatedApf(Controller):
             self.memory[a]["target"] = (p.position[i] + vt_rel[i]) if vt_active[i] else None
         target = np.where(vt_active[:, None], vt_rel, p.goal) if vt_active.any() else p.goal
 
-        # Steps 5–6: the total force and the bounded command.
-        out = np.zeros((n, self.action_size), dtype=np.float32)
+        # Steps 5–6: the total force and the bounded command; the messages for the link.
         turn = np.array([self.memory[a].get("turn", 0.0) for a in agents])
-        out[:, :3] = self._command(p, target, found, resolve, turn)
+        if _jit.ENABLED:
+            out = self._action_compiled(p, target, found, resolve, turn, e_msg, intent, token)
+        else:
+            out = np.zeros((n, self.action_size), dtype=np.float32)
+            out[:, :3] = self._command(p, target, found, resolve, turn)
+            out[:, 3] = e_msg
+            out[:, 4] = intent
+            out[:, 5] = token
         for i, a in enumerate(agents):
             self.memory[a]["turn"] = float(turn[i])  # the side of a turn on the spot, for the next step
-        out[:, 3] = e_msg
-        out[:, 4] = intent
-        out[:, 5] = token
         return out
+
+    def _action_compiled(
+        self, p: Perception, target: np.ndarray, found: Conflicts, resolve: np.ndarray, turn: np.ndarray,
+        e_msg: np.ndarray, intent: np.ndarray, token: np.ndarray,
+    ) -> np.ndarray:
+        """Steps 5–6 with the kernels (:meth:`_command` and the action's message slots), numpy's
+        ``exp``, powers and ``arctan2`` between them."""
+        c = self.params
+        e_obs, e_uav = np.exp(found.gain_obstacle), np.exp(found.gain_uav)
+        if c.goal_exponent == 1.0:  # ρ_g¹ = ρ_g and ρ_g⁰ = 1 exactly: the kernel forms them
+            powers = _NO_POWERS
+        else:
+            rho_g = np.sqrt((target * target).sum(axis=1))[:, None] / c.length_scale
+            powers = (rho_g**c.goal_exponent, rho_g ** (c.goal_exponent - 1.0))
+        u, mag, horiz = compiled.forces(
+            target, c.goal_exponent == 1.0, *powers, found.clearance, found.closest, found.obstacle,
+            found.obstacle_time, c.k_rep, e_obs, p.nb_position, p.nb_valid, found.uav_time, resolve, e_uav, c.k_att,
+            c.length_scale, c.tau, c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos,
+            c.regulating_side,
+        )
+        heading_to, climb_to = forces.command_angles(u, horiz)
+        return compiled.action(mag, horiz, heading_to, climb_to, p.heading, p.gamma, turn, self.low, self.high,
+                               float(self.gamma_bounds[0]), float(self.gamma_bounds[1]), self.dt,
+                               c.force_saturation, e_msg, intent, token, self.action_size)
 
     def _command(
         self, p: Perception, target: np.ndarray, found: Conflicts, resolve: np.ndarray, turn: np.ndarray
     ) -> np.ndarray:
         """Step 5's total force toward the relative ``target``, turned into the bounded command of
-        step 6 (``turn``, the side of each turn on the spot, is updated in place)."""
+        step 6 (``turn``, the side of each turn on the spot, is updated in place); numpy."""
         c = self.params
         scale = c.length_scale
         n = target.shape[0]
         # adaptive gains k_rep·exp(min(ρ_min, d¹)/d¹) (§2.3.2, normalisation in the module doc)
         e_obs, e_uav = np.exp(found.gain_obstacle), np.exp(found.gain_uav)
-        if _jit.ENABLED:
-            if c.goal_exponent == 1.0:  # ρ_g¹ = ρ_g and ρ_g⁰ = 1 exactly: the kernel forms them
-                powers = _NO_POWERS
-            else:
-                rho_g = np.sqrt((target * target).sum(axis=1))[:, None] / scale
-                powers = (rho_g**c.goal_exponent, rho_g ** (c.goal_exponent - 1.0))
-            u, mag, horiz = compiled.forces(
-                target, c.goal_exponent == 1.0, *powers, found.clearance, found.closest, found.obstacle,
-                found.obstacle_time, c.k_rep, e_obs, p.nb_position, p.nb_valid, found.uav_time, resolve, e_uav, c.k_att,
-                scale, c.tau, c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos,
-                c.regulating_side,
-            )
-            return forces.command_from_directions(
-                u, mag, horiz, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt,
-                c.force_saturation, turn,
-            )
         k_obs, k_uav = c.k_rep * e_obs, c.k_rep * e_uav
         t_dist = np.sqrt((target * target).sum(axis=1))
         u_target = target / np.maximum(t_dist, 1e-12)[:, None]

@@ -216,9 +216,12 @@ def test_world_steps_do_not_depend_on_the_kernels(monkeypatch, acceleration):
     for _ in range(40):
         action = rng.uniform(-1.5, 1.5, (env.world.n, 3 + env.world.message_size))
         before = worlds[0].obstacles.velocity.copy()
+        events = []
         for world, compiled_on in zip(worlds, (True, False)):
             monkeypatch.setattr(_jit, "ENABLED", compiled_on)
-            world.step(action)
+            ev = world.step(action)
+            events.append((ev.reached, ev.obstacle_hit, ev.uav_hit, ev.out_of_bounds, ev.failed, ev.ended))
+        assert_same_bits(*events)
         fast, ref = ([getattr(w, k) for k in ("position", "speed", "heading", "gamma", "velocity", "command",
                                                 "message", "clearance", "distance", "active")]
                      + [getattr(w.obstacles, k) for k in ("center", "velocity", "descriptor")]

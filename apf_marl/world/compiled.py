@@ -563,7 +563,7 @@ def step(idx, action, position, speed, heading, gamma, command, message, low, hi
     """:meth:`apf_marl.world.world.World.step` up to the broadcast, in place (UAV state, obstacles,
     ``active``): :func:`fly`, :func:`advance`, :func:`clearance_within`, :func:`pairwise_distance`,
     :func:`events` and :func:`ground_velocity`.  Returns ``(clearance, distance, reached,
-    obstacle_hit, uav_hit, out_of_bounds, velocity)``."""
+    obstacle_hit, uav_hit, out_of_bounds, failed, ended, velocity)``."""
     a, b = fly(idx, action, position, speed, heading, gamma, command, message, low, high, max_acceleration, g_lo,
                g_hi, wind, dt)
     n_obs = center.shape[0]
@@ -582,12 +582,16 @@ def step(idx, action, position, speed, heading, gamma, command, message, low, hi
     reached, obstacle_hit, uav_hit, out_of_bounds = events(
         idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving, radius, distance,
         center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin)
+    failed = np.empty(reached.shape[0], dtype=np.bool_)
+    ended = np.empty(reached.shape[0], dtype=np.bool_)
+    for i in range(reached.shape[0]):  # StepEvents.failed and .ended
+        failed[i] = obstacle_hit[i] >= 0 or uav_hit[i] >= 0 or out_of_bounds[i]
+        ended[i] = reached[i] or failed[i]
     for r in range(idx.shape[0]):
-        i = idx[r]
-        if reached[i] or obstacle_hit[i] >= 0 or uav_hit[i] >= 0 or out_of_bounds[i]:
-            active[i] = False
-    return clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, ground_velocity(speed, heading,
-                                                                                              gamma, wind)
+        if ended[idx[r]]:
+            active[idx[r]] = False
+    return (clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, failed, ended,
+            ground_velocity(speed, heading, gamma, wind))
 
 
 @njit

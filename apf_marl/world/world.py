@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 
@@ -55,16 +54,16 @@ class StepEvents:
     obstacle_hit: np.ndarray
     uav_hit: np.ndarray
     out_of_bounds: np.ndarray
+    failed: np.ndarray | None = None
+    """Collided or left the bounds (derived from the above when not given)."""
+    ended: np.ndarray | None = None
+    """Reached the goal or failed (derived when not given)."""
 
-    @cached_property
-    def failed(self) -> np.ndarray:
-        """Collided or left the bounds (computed once: the event arrays are read-only by contract)."""
-        return (self.obstacle_hit >= 0) | (self.uav_hit >= 0) | self.out_of_bounds
-
-    @cached_property
-    def ended(self) -> np.ndarray:
-        """Reached the goal or failed."""
-        return self.reached | self.failed
+    def __post_init__(self) -> None:
+        if self.failed is None:
+            self.failed = (self.obstacle_hit >= 0) | (self.uav_hit >= 0) | self.out_of_bounds
+        if self.ended is None:
+            self.ended = self.reached | self.failed
 
 
 class World:
@@ -162,7 +161,7 @@ class World:
         idx = np.flatnonzero(self.active)
         if _jit.ENABLED:  # the whole step up to the broadcast in one kernel
             lim, field = self.limits, self.obstacles
-            (self.clearance, self.distance, *ended, self.velocity) = compiled.step(
+            (self.clearance, self.distance, *events, self.velocity) = compiled.step(
                 idx, action, self.position, self.speed, self.heading, self.gamma, self.command, self.message,
                 lim.low(), lim.high(), *lim.kernel_bounds(), self.wind, self.dt, self.active, field.moving,
                 field.center, field.velocity, field.half_extent, field.descriptor, self.bounds_min,
@@ -172,7 +171,7 @@ class World:
             self.steps += 1
             self.time = self.steps * self.dt
             self._broadcast()
-            return StepEvents(*ended)
+            return StepEvents(*events)
         command = command_from_action(action[idx, :3], self.limits)
         p0 = self.position[idx]
         pos, speed, heading, gamma = integrate(

@@ -21,7 +21,7 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
-# The 300-field Monte Carlo of seed 000 §3.5 (about half an hour on 2 cores; resumable).
+# The 300-field Monte Carlo of seed 000 §3.5 (about 17 minutes on 2 cores; resumable).
 baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,a_apf,b_apf --scenario monte_carlo_5km \
 		--episodes 300 --seed 0 --workers 2 --out baselines/monte_carlo_5km --resume

@@ -18,7 +18,6 @@ from apf_marl.controllers import compiled_forces as compiled
 __all__ = [
     "attraction",
     "command_angles",
-    "command_from_directions",
     "conflict_coefficient",
     "force_to_action",
     "goal_weighted_repulsion",
@@ -237,10 +236,13 @@ def force_to_action(
     between steps, zeros at the start): a turn on the spot keeps its side until the force is
     within 90° of the heading (see ``_keep_turn_side``).
     """
-    if _jit.ENABLED:
+    if _jit.ENABLED:  # numpy's arctan2 between the two kernels (libm's, a kernel's, differs in the last bit)
         u, mag, horiz = compiled.command_directions(force)
-        return command_from_directions(u, mag, horiz, heading, gamma, low, high, gamma_bounds, dt,
-                                       force_saturation, turn_side)
+        heading_to, climb_to = command_angles(u, horiz)
+        keep = turn_side is not None
+        return compiled.command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side if keep else _NO_TURN,
+                                keep, low, high, float(gamma_bounds[0]), float(gamma_bounds[1]), dt,
+                                force_saturation)
     u, mag, err = _heading_error(force, heading)
     if turn_side is not None:
         err = _keep_turn_side(err, turn_side)
@@ -253,28 +255,6 @@ def force_to_action(
     zeta = stack_last(v, omega, mu)
     span = np.where(high > low, high - low, 1.0)
     return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)
-
-
-def command_from_directions(
-    u: np.ndarray,
-    mag: np.ndarray,
-    horiz: np.ndarray,
-    heading: np.ndarray,
-    gamma: np.ndarray,
-    low: np.ndarray,
-    high: np.ndarray,
-    gamma_bounds: tuple[float, float],
-    dt: float,
-    force_saturation: float,
-    turn_side: np.ndarray | None = None,
-) -> np.ndarray:
-    """:func:`force_to_action` (compiled) from the unit force ``u``, its norm and its horizontal
-    part, as ``compiled_forces.command_directions`` gives them.  The two angles are numpy's
-    ``arctan2`` between the kernels (libm's, which a kernel would call, differs in the last bit)."""
-    heading_to, climb_to = command_angles(u, horiz)
-    keep = turn_side is not None
-    return compiled.command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side if keep else _NO_TURN,
-                            keep, low, high, float(gamma_bounds[0]), float(gamma_bounds[1]), dt, force_saturation)
 
 
 def command_angles(u: np.ndarray, horiz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

@@ -26,7 +26,6 @@ from gymnasium import spaces
 
 from apf_marl import _jit
 from apf_marl.environment import compiled as compiled_env
-from apf_marl.world import compiled
 from apf_marl.world.link import smallest
 from apf_marl.world.world import World
 
@@ -133,15 +132,12 @@ class ObservationLayout:
         if M:
             obs = world.obstacles
             if obs.n:
-                if _jit.ENABLED:
-                    block = compiled.obstacle_block(world.clearance, float(sensing_range), obs.descriptor, pos, M)
-                else:
-                    sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
-                    pick, ok = smallest(sensed, M)
-                    block = obs.descriptor[pick]  # (n, M, 16)
-                    block[..., 3:6] -= pos[:, None, :]
-                    block[..., 14] = world.clearance[rows, pick]
-                    block[~ok] = 0.0
+                sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
+                pick, ok = smallest(sensed, M)
+                block = obs.descriptor[pick]  # (n, M, 16)
+                block[..., 3:6] -= pos[:, None, :]
+                block[..., 14] = world.clearance[rows, pick]
+                block[~ok] = 0.0
                 parts.append(block.reshape(n, -1))
             else:
                 parts.append(np.zeros((n, M * len(OBSTACLE_FIELDS))))

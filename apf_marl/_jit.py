@@ -16,6 +16,10 @@ from typing import Any, Callable
 
 __all__ = ["AVAILABLE", "ENABLED", "njit"]
 
+# numba vectorises loops of exp, pow, ... with Intel's SVML when that library is installed, whose
+# results differ from the C library's the numpy reference uses (apf_marl._libm): keep it off.
+os.environ.setdefault("NUMBA_DISABLE_INTEL_SVML", "1")
+
 try:
     import numba
 except ImportError:  # the fast extra is not installed: the numpy reference runs

@@ -4,9 +4,8 @@ Each kernel mirrors one function of :mod:`apf_marl.controllers.forces` operation
 and ``tests/test_compiled.py`` checks that the results are bit-identical.  Sums follow numpy's
 order: a sum over the last, contiguous axis of a row is numpy's pairwise sum
 (:func:`pairwise_sum`), a sum over another axis runs in index order from +0.0.  The
-transcendental functions whose numpy results differ from libm's (``arctan2``, ``tanh``, ``exp``,
-fractional powers) are not called here: the caller computes them with numpy between two kernels
-(``sin``, ``cos`` and ``sqrt`` agree with libm and are called here).
+transcendental functions are the C library's, as :mod:`apf_marl._libm` applies them in the
+reference.
 """
 
 from __future__ import annotations

@@ -13,6 +13,7 @@ waypoint following: while escaping, the current waypoint replaces the goal in th
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -212,7 +213,7 @@ class BApf(TrapEscapeApf):
         e1 = to_goal / max(np.linalg.norm(to_goal), 1e-9)
         e2 = np.array([-e1[1], e1[0], 0.0])
         me = -centre
-        theta_u = float(np.arctan2(me @ e2, me @ e1))  # where the UAV stands round the obstacle
+        theta_u = math.atan2(float(me @ e2), float(me @ e1))  # where the UAV stands round the obstacle
         side = 1.0 if float(f_rep @ e2) <= 0.0 else -1.0
         # walk round toward the goal side (θ → 0), one vertex every 60°, starting next to the UAV
         step = -np.sign(theta_u) * np.pi / 3 if abs(theta_u) > 1e-6 else side * np.pi / 3

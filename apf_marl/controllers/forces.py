@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from apf_marl import _jit
+from apf_marl import _jit, _libm
 from apf_marl._fast import clip, stack_last
 from apf_marl.controllers import compiled_forces as compiled
 
@@ -80,14 +80,14 @@ def goal_weighted_repulsion(
     rho_g = goal_distance / scale
     if _jit.ENABLED:
         eta = eta if np.shape(eta) == distance.shape else np.broadcast_to(eta, distance.shape)
-        return compiled.goal_weighted_repulsion(away, distance, to_goal, rho_g**n, rho_g ** (n - 1.0), eta,
+        return compiled.goal_weighted_repulsion(away, distance, to_goal, _libm.power(rho_g, n), _libm.power(rho_g, n - 1.0), eta,
                                                 influence, n, scale)
     rho = np.maximum(distance, 1e-3) / scale
     rho0 = influence / scale
     inside = distance <= influence
     base = np.where(inside, 1.0 / rho - 1.0 / rho0, 0.0)
-    f1 = eta * base * rho_g**n / rho**2
-    f2 = 0.5 * n * eta * base**2 * rho_g ** (n - 1.0)
+    f1 = eta * base * _libm.power(rho_g, n) / rho**2
+    f2 = 0.5 * n * eta * base**2 * _libm.power(rho_g, n - 1.0)
     return f1[..., None] * away, f2[..., None] * to_goal
 
 
@@ -193,7 +193,7 @@ def _heading_error(force: np.ndarray, heading: np.ndarray) -> tuple[np.ndarray, 
     """Unit force, its norm and the heading error to it in [−π, π) (0 for a vertical/zero force)."""
     u, mag = unit(force)
     horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
-    phi_d = np.where(horiz > _TINY, np.arctan2(u[..., 1], u[..., 0]), heading)
+    phi_d = np.where(horiz > _TINY, _libm.arctan2(u[..., 1], u[..., 0]), heading)
     err = np.mod(phi_d - heading + np.pi, 2 * np.pi) - np.pi
     return u, mag, err
 
@@ -236,7 +236,7 @@ def force_to_action(
     between steps, zeros at the start): a turn on the spot keeps its side until the force is
     within 90° of the heading (see ``_keep_turn_side``).
     """
-    if _jit.ENABLED:  # numpy's arctan2 between the two kernels (libm's, a kernel's, differs in the last bit)
+    if _jit.ENABLED:
         u, mag, horiz = compiled.command_directions(force)
         heading_to, climb_to = command_angles(u, horiz)
         keep = turn_side is not None
@@ -247,7 +247,7 @@ def force_to_action(
     if turn_side is not None:
         err = _keep_turn_side(err, turn_side)
     horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
-    gamma_d = clip(np.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
+    gamma_d = clip(_libm.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
     gamma_d = np.where(mag > _TINY, gamma_d, 0.0)
     omega = clip(err / dt, low[1], high[1])
     mu = clip((gamma_d - gamma) / dt, low[2], high[2])
@@ -260,4 +260,4 @@ def force_to_action(
 def command_angles(u: np.ndarray, horiz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """The force's heading and flight-path angles, arctan2(u_y, u_x) and arctan2(u_z, horizontal
     part), with numpy between the kernels, on the arrays :func:`force_to_action` takes them of."""
-    return np.arctan2(u[..., 1], u[..., 0]), np.arctan2(u[..., 2], np.maximum(horiz, _TINY))
+    return _libm.arctan2(u[..., 1], u[..., 0]), _libm.arctan2(u[..., 2], np.maximum(horiz, _TINY))

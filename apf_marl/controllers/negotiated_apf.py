@@ -37,7 +37,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from apf_marl import _jit
+from apf_marl import _jit, _libm
 from apf_marl._fast import stack_last
 from apf_marl.controllers import compiled_negotiated as compiled
 from apf_marl.controllers import forces
@@ -257,7 +257,7 @@ class NegotiatedApf(Controller):
         found = detect(p, c, self._path_times)
 
         # Steps 2–4: warning levels and criticality negotiation.
-        e_msg = np.tanh(found.criticality / c.criticality_scale)
+        e_msg = _libm.tanh(found.criticality / c.criticality_scale)
         resolve, intent = negotiation(found.uav, found.uav_time, e_msg, p, token, c.high_warning_time, self.dt)
 
         # Step 5: forces.  Virtual target for U-shaped traps (§2.3.4).
@@ -300,12 +300,12 @@ class NegotiatedApf(Controller):
         """Steps 5–6 with the kernels (:meth:`_command` and the action's message slots), numpy's
         ``exp``, powers and ``arctan2`` between them."""
         c = self.params
-        e_obs, e_uav = np.exp(found.gain_obstacle), np.exp(found.gain_uav)
+        e_obs, e_uav = _libm.exp(found.gain_obstacle), _libm.exp(found.gain_uav)
         if c.goal_exponent == 1.0:  # ρ_g¹ = ρ_g and ρ_g⁰ = 1 exactly: the kernel forms them
             powers = _NO_POWERS
         else:
             rho_g = np.sqrt((target * target).sum(axis=1))[:, None] / c.length_scale
-            powers = (rho_g**c.goal_exponent, rho_g ** (c.goal_exponent - 1.0))
+            powers = (_libm.power(rho_g, c.goal_exponent), _libm.power(rho_g, c.goal_exponent - 1.0))
         u, mag, horiz = compiled.forces(
             target, c.goal_exponent == 1.0, *powers, found.clearance, found.closest, found.obstacle,
             found.obstacle_time, c.k_rep, e_obs, p.nb_position, p.nb_valid, found.uav_time, resolve, e_uav, c.k_att,
@@ -326,7 +326,7 @@ class NegotiatedApf(Controller):
         scale = c.length_scale
         n = target.shape[0]
         # adaptive gains k_rep·exp(min(ρ_min, d¹)/d¹) (§2.3.2, normalisation in the module doc)
-        e_obs, e_uav = np.exp(found.gain_obstacle), np.exp(found.gain_uav)
+        e_obs, e_uav = _libm.exp(found.gain_obstacle), _libm.exp(found.gain_uav)
         k_obs, k_uav = c.k_rep * e_obs, c.k_rep * e_uav
         t_dist = np.sqrt((target * target).sum(axis=1))
         u_target = target / np.maximum(t_dist, 1e-12)[:, None]

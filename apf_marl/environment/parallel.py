@@ -160,7 +160,7 @@ class UavSwarmEnv(ParallelEnv):
         goal = np.array([a.goal for a in agents], dtype=float)
         to_goal = goal - start
         heading = np.array(
-            [a.heading if a.heading is not None else np.arctan2(d[1], d[0]) for a, d in zip(agents, to_goal)]
+            [a.heading if a.heading is not None else math.atan2(float(d[1]), float(d[0])) for a, d in zip(agents, to_goal)]
         )
         speed = np.array([a.speed if a.speed is not None else s.uav.speed[1] for a in agents])
         speed = clip(speed, *s.uav.speed)

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
+from apf_marl import _libm
 from apf_marl.environment.observation import OBSTACLE_FIELDS, ObservationLayout
 from apf_marl.scenarios.spec import Scenario
 
@@ -78,7 +79,7 @@ class PolicyFeatures:
         parts = [
             unit_xy,
             unit[:, 2:3],
-            np.tanh(dist / self.reach)[:, None],
+            _libm.tanh(dist / self.reach)[:, None],
             (np.minimum(dist, self.reach) / self.reach)[:, None],
             (2.0 * (obs[:, 6] - self.v_min) / span - 1.0)[:, None],
             (obs[:, 8] / max(self.gamma_max, 1e-9))[:, None],

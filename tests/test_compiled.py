@@ -381,12 +381,11 @@ def test_negotiated_act_is_bit_identical_on_random_observations(monkeypatch, goa
             monkeypatch.setattr(_jit, "ENABLED", compiled_on)
             acts.append(ctrl.act_batch(obs.astype(np.float64), agents))
         assert_same_bits(acts[0], acts[1])
-        for a in agents:
-            fast, ref = ctrls[0].memory[a], ctrls[1].memory[a]
-            assert fast.keys() == ref.keys()
-            for key in fast:
-                assert_same_bits(np.asarray(fast[key], dtype=float), np.asarray(ref[key], dtype=float))
-        scans += sum(ctrls[0].memory[a]["target"] is not None for a in agents)
+        fast, ref = ctrls[0].memory.arrays, ctrls[1].memory.arrays
+        assert fast.keys() == ref.keys()
+        for key in fast:
+            assert_same_bits(fast[key], ref[key])
+        scans += int(fast["active"].sum())
     assert scans > 0
 
 

@@ -215,3 +215,22 @@ def test_negotiated_apf_no_longer_rocks_in_place_on_monte_carlo_field_210():
     env = apf_marl.parallel_env("monte_carlo_5km")
     ep = run_episode(env, controllers.make("negotiated_apf", env), seed=episode_seed(0, 210))
     assert ep.success, ep.events
+
+
+def test_row_memory_reuses_forgotten_rows_and_grows():
+    from apf_marl.controllers.memory import RowMemory
+
+    mem = RowMemory(token=((), np.float64), target=((3,), np.float64))
+    new = []
+    agents = [f"a{i}" for i in range(6)]  # more than the initial capacity
+    rows = mem.rows(agents, new.append)
+    assert rows.tolist() == list(range(6)) and new == list(range(6))
+    mem.arrays["token"][rows] = np.arange(6.0)
+    mem.arrays["target"][rows[2]] = [1.0, 2.0, 3.0]
+    assert mem.rows(agents, new.append) is rows and len(new) == 6  # the same agents: nothing new
+    assert mem.pop("a2")["target"].tolist() == [1.0, 2.0, 3.0] and "a2" not in mem and len(mem) == 5
+    assert mem.pop("a2", "gone") == "gone"
+    rows = mem.rows(["a5", "b"], new.append)
+    assert rows.tolist() == [5, 2] and new[-1] == 2  # b takes a2's row, zeroed
+    assert mem["b"]["token"] == 0.0 and mem["b"]["target"].tolist() == [0.0, 0.0, 0.0]
+    assert mem["a4"]["token"] == 4.0 and sorted(mem) == ["a0", "a1", "a3", "a4", "a5", "b"]

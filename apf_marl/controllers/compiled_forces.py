@@ -18,7 +18,7 @@ from apf_marl._jit import njit
 from apf_marl.world.compiled import maximum, minimum
 
 __all__ = [
-    "command", "command_directions", "conflict_coefficient", "goal_weighted_repulsion", "obstacle_conflicts",
+    "conflict_coefficient", "force_to_action", "goal_weighted_repulsion", "obstacle_conflicts",
     "pairwise_sum", "regulating_force", "uav_conflicts", "unit_rows",
 ]
 
@@ -189,28 +189,16 @@ def regulating_force(f_rep1, f_att, cos_limit, side):
 
 
 @njit
-def command_directions(force):
-    """First half of :func:`forces.force_to_action`: the unit force, its norm and its horizontal
-    part, whose angles the caller takes with numpy's ``arctan2``."""
+def force_to_action(force, heading, gamma, turn_side, keep_side, low, high, g_lo, g_hi, dt, force_saturation):
+    """:func:`forces.force_to_action`: the bounded command ``(N, 3)`` in [-1, 1] toward ``force``
+    ``(N, 3)``; ``turn_side`` is read and updated in place when ``keep_side``."""
     u, mag = unit_rows(force)
     n = force.shape[0]
-    horiz = np.empty(n)
-    for i in range(n):
-        horiz[i] = math.sqrt(u[i, 0] * u[i, 0] + u[i, 1] * u[i, 1])
-    return u, mag, horiz
-
-
-@njit
-def command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side, keep_side, low, high, g_lo, g_hi, dt,
-            force_saturation):
-    """Second half of :func:`forces.force_to_action` from the angles of the force (``heading_to``
-    = arctan2(u_y, u_x), ``climb_to`` = arctan2(u_z, max(horiz, tiny))): ``(N, 3)`` in [-1, 1].
-    ``turn_side`` is read and updated in place when ``keep_side``."""
-    n = mag.shape[0]
     out = np.empty((n, 3))
     two_pi = 2 * np.pi
     for i in range(n):
-        phi_d = heading_to[i] if horiz[i] > _TINY else heading[i]
+        horiz = math.sqrt(u[i, 0] * u[i, 0] + u[i, 1] * u[i, 1])
+        phi_d = math.atan2(u[i, 1], u[i, 0]) if horiz > _TINY else heading[i]
         err = (phi_d - heading[i] + np.pi) % two_pi - np.pi
         if keep_side:
             ts = turn_side[i]
@@ -218,7 +206,8 @@ def command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side, keep_si
             if behind and ts != 0.0 and _sign(err) != ts:
                 err = err + ts * 2.0 * np.pi
             turn_side[i] = _sign(err) if behind else 0.0
-        gamma_d = minimum(maximum(climb_to[i], g_lo), g_hi) if mag[i] > _TINY else 0.0
+        climb_to = math.atan2(u[i, 2], maximum(horiz, _TINY))
+        gamma_d = minimum(maximum(climb_to, g_lo), g_hi) if mag[i] > _TINY else 0.0
         omega = minimum(maximum(err / dt, low[1]), high[1])
         mu = minimum(maximum((gamma_d - gamma[i]) / dt, low[2]), high[2])
         v = minimum(maximum(high[0] * minimum(1.0, mag[i] / force_saturation) * maximum(math.cos(err), 0.0),

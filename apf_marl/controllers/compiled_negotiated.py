@@ -1,11 +1,12 @@
 """Compiled kernels of the negotiated APF's flow (used when :data:`apf_marl._jit.ENABLED`).
 
 :func:`detect` is step 1 (with the criticality of step 2 and the nearest distances the gains of
-step 5 need), :func:`negotiation` the decision of steps 2–4 and :func:`forces` the total force of
-step 5 up to the direction step 6 steers to.  Each mirrors its numpy reference in
-:mod:`apf_marl.controllers.negotiated_apf` operation for operation (see
+step 5 need), :func:`negotiation` the decision of steps 2–4, :func:`plan` both with the virtual
+targets' release and the trap test, :func:`forces` the total force of step 5 and :func:`action`
+step 6 with the message slots; :func:`act` runs them all in one call.  Each mirrors its numpy
+reference in :mod:`apf_marl.controllers.negotiated_apf` operation for operation (see
 :mod:`apf_marl.controllers.compiled_forces` for the rules), and ``tests/test_compiled.py`` checks
-that the results are bit-identical; numpy's ``tanh``, ``exp`` and powers run between the kernels.
+that the results are bit-identical.
 """
 
 from __future__ import annotations
@@ -17,9 +18,8 @@ import numpy as np
 from apf_marl._jit import njit
 from apf_marl.controllers.compiled import slot_closest, slot_distance
 from apf_marl.controllers.compiled_forces import (
-    command,
-    command_directions,
     conflict_coefficient,
+    force_to_action,
     goal_weighted_repulsion,
     obstacle_conflicts,
     pairwise_sum,
@@ -28,8 +28,9 @@ from apf_marl.controllers.compiled_forces import (
     unit_rows,
 )
 from apf_marl.world.compiled import maximum, minimum
+from apf_marl.world.obstacles import U_SHAPE
 
-__all__ = ["action", "criticality", "detect", "forces", "negotiation"]
+__all__ = ["act", "action", "criticality", "detect", "forces", "negotiation", "plan"]
 
 
 @njit
@@ -152,26 +153,20 @@ def _sum_slots(f, out):
 
 
 @njit
-def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_conflict, obs_tc, k_rep, e_obs,
-           nb_position, nb_valid, uav_tc, resolve, e_uav, k_att, scale, tau, influence_obstacle, influence_uav, n,
-           cos_limit, side):
-    """Step 5 of :meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf._command` (the total
-    force) and the first half of step 6: ``forces.command_directions`` of the total.  With
-    ``unit_exponent`` (n = 1) the powers ρ_g¹ = ρ_g and ρ_g⁰ = 1 are formed here, otherwise
-    ``power_n`` and ``power_n1`` ``(N, 1)`` come from numpy; so do the gains' exponentials
-    ``e_obs``, ``e_uav`` (k = k_rep·e)."""
+def forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc, resolve,
+           gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n, cos_limit, side):
+    """Step 5 of :meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf._command`: the total
+    force ``(N, 3)`` toward the relative ``target``, with the adaptive gains k_rep·exp(``gain_*``)."""
     rows = target.shape[0]
     u_target = np.empty((rows, 1, 3))
     f_att = np.empty((rows, 3))
-    t_dist = np.empty(rows)
-    if unit_exponent:
-        power_n = np.empty((rows, 1))
-        power_n1 = np.ones((rows, 1))
+    power_n = np.empty((rows, 1))
+    power_n1 = np.empty((rows, 1))
     for i in range(rows):
-        t_dist[i] = math.sqrt(target[i, 0] * target[i, 0] + target[i, 1] * target[i, 1] + target[i, 2] * target[i, 2])
-        if unit_exponent:
-            power_n[i, 0] = t_dist[i] / scale
-        d = maximum(t_dist[i], 1e-12)
+        t_dist = math.sqrt(target[i, 0] * target[i, 0] + target[i, 1] * target[i, 1] + target[i, 2] * target[i, 2])
+        rho_g = t_dist / scale
+        power_n[i, 0], power_n1[i, 0] = rho_g**n, rho_g ** (n - 1.0)
+        d = maximum(t_dist, 1e-12)
         for c in range(3):
             u_target[i, 0, c] = target[i, c] / d
             f_att[i, c] = k_att * target[i, c] / scale
@@ -180,8 +175,9 @@ def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_con
     lam = conflict_coefficient(obs_tc, tau, obs_conflict)
     eta = np.empty((rows, m))
     for i in range(rows):
+        k_obs = k_rep * math.exp(gain_obs[i])
         for k in range(m):
-            eta[i, k] = (k_rep * e_obs[i]) * lam[i, k]
+            eta[i, k] = k_obs * lam[i, k]
     f1, f2 = goal_weighted_repulsion(away.reshape(rows, m, 3), clearance, u_target, power_n, power_n1, eta,
                                      influence_obstacle, n, scale)
     f_rep1 = np.zeros((rows, 3))
@@ -194,8 +190,9 @@ def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_con
         lam_u = conflict_coefficient(uav_tc, tau, resolve)
         eta_u = np.empty((rows, slots))
         for i in range(rows):
+            k_uav = k_rep * math.exp(gain_uav[i])
             for k in range(slots):
-                eta_u[i, k] = (k_rep * e_uav[i]) * lam_u[i, k]
+                eta_u[i, k] = k_uav * lam_u[i, k]
         g1, g2 = goal_weighted_repulsion(away_nb, dist_nb, u_target, power_n, power_n1, eta_u, influence_uav, n,
                                          scale)
         u1, u2 = np.zeros((rows, 3)), np.zeros((rows, 3))
@@ -203,21 +200,126 @@ def forces(target, unit_exponent, power_n, power_n1, clearance, closest, obs_con
         _sum_slots(g2, u2)
         f_rep1, f_rep2 = f_rep1 + u1, f_rep2 + u2
     f_ct = regulating_force(f_rep1, f_att, cos_limit, np.full(rows, side))
-    total = f_att + f_rep1 + f_rep2 + f_ct
-    return command_directions(total)
+    return f_att + f_rep1 + f_rep2 + f_ct
 
 
 @njit
-def action(mag, horiz, heading_to, climb_to, heading, gamma, turn_side, low, high, g_lo, g_hi, dt, force_saturation,
-           e_msg, intent, token, size):
-    """The negotiated APF's float32 actions ``(N, size)``: the bounded command of step 6
-    (``compiled_forces.command``, ``turn_side`` updated in place), then the message slots —
-    tanh(E_i / scale), the intent and the priority token — and zeros."""
-    cmd = command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side, True, low, high, g_lo, g_hi, dt,
-                  force_saturation)
-    n = mag.shape[0]
+def action(total, heading, gamma, turn_side, low, high, g_lo, g_hi, dt, force_saturation, e_msg, intent, token,
+           size):
+    """The negotiated APF's float32 actions ``(N, size)``: the bounded command of step 6 toward
+    the force ``total`` (``turn_side`` updated in place), then the message slots — tanh(E_i /
+    scale), the intent and the priority token — and zeros."""
+    cmd = force_to_action(total, heading, gamma, turn_side, True, low, high, g_lo, g_hi, dt, force_saturation)
+    n = total.shape[0]
     out = np.zeros((n, size), dtype=np.float32)
     for i in range(n):
         out[i, 0], out[i, 1], out[i, 2] = cmd[i, 0], cmd[i, 1], cmd[i, 2]
         out[i, 3], out[i, 4], out[i, 5] = e_msg[i], intent[i], token[i]
     return out
+
+
+@njit
+def _u_cavity_any(path, kind, center, half_height, valid, box_half, box_cos, box_sin):
+    """``u_cavity_mask(path, p).any(axis=1)``: whether a point of each agent's predicted path
+    ``(N, S, 3)`` lies in the cavity of a sensed U-shape, ``(N,)``."""
+    n, samples, m = path.shape[0], path.shape[1], valid.shape[1]
+    out = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        for k in range(m):
+            if not (valid[i, k] and kind[i, k] == U_SHAPE):
+                continue
+            c, s = box_cos[i, k, 0], box_sin[i, k, 0]
+            depth = 2.0 * (box_half[i, k, 1, 0] + box_half[i, k, 0, 0])  # arm length + base thickness
+            width = 2.0 * box_half[i, k, 0, 1]
+            thick = 2.0 * box_half[i, k, 0, 0]
+            for j in range(samples):
+                rx, ry = path[i, j, 0] - center[i, k, 0], path[i, j, 1] - center[i, k, 1]
+                rz = path[i, j, 2] - center[i, k, 2]
+                lx, ly = c * rx + s * ry, c * ry - s * rx
+                if (lx > -depth / 2 + thick and lx < depth / 2 and abs(ly) < width / 2 - thick
+                        and abs(rz) <= half_height[i, k]):
+                    out[i] = True
+    return out
+
+
+@njit
+def plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, nb_velocity, nb_valid, nb_message,
+         nb_age, tables, kind, has_box, times, rows, token_mem, target_mem, active_mem, anchor_mem, anchored_mem,
+         age_mem, window, prm, dt):
+    """:meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf._plan`: steps 1–4, the release of
+    reached virtual targets and the trap test, the stall memory (rows ``rows`` of the ``*_mem``
+    arrays) updated in place.  ``prm`` is ``NegotiatedApf.kernel_params``.  Returns the ten
+    fields of ``Conflicts``, then ``e_msg, token, resolve, intent, vt_active, vt_rel, trap``."""
+    (prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, criticality_scale, high_warning_time, release,
+     stall_distance) = prm[:9]
+    found = detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_velocity, nb_valid, times,
+                   prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, tables)
+    n = speed.shape[0]
+    e_msg, token = np.empty(n), np.empty(n)
+    for i in range(n):
+        e_msg[i] = math.tanh(found[5][i] / criticality_scale)
+        token[i] = token_mem[rows[i]]
+    resolve, intent = negotiation(found[3], found[4], e_msg, nb_message, nb_age, token, high_warning_time, dt)
+    vt_active = np.empty(n, dtype=np.bool_)
+    vt_rel = np.empty((n, 3))
+    trap = np.zeros(n, dtype=np.bool_)
+    for i in range(n):
+        r = rows[i]
+        for c in range(3):
+            vt_rel[i, c] = target_mem[r, c] - position[i, c]
+        reach = math.sqrt(vt_rel[i, 0] * vt_rel[i, 0] + vt_rel[i, 1] * vt_rel[i, 1] + vt_rel[i, 2] * vt_rel[i, 2])
+        vt_active[i] = active_mem[r] and not reach <= release
+        if not anchored_mem[r]:  # the stall test (NegotiatedApf._stalled)
+            anchor_mem[r, :] = position[i, :]
+            age_mem[r] = 0
+            anchored_mem[r] = True
+        age_mem[r] += 1
+        if age_mem[r] >= window:
+            dx, dy, dz = position[i, 0] - anchor_mem[r, 0], position[i, 1] - anchor_mem[r, 1], position[i, 2] - anchor_mem[r, 2]
+            trap[i] = math.sqrt(dx * dx + dy * dy + dz * dz) < stall_distance
+            anchor_mem[r, :] = position[i, :]
+            age_mem[r] = 0
+    if has_box:
+        cavity = _u_cavity_any(found[0], kind, tables[0], tables[2], tables[4], tables[7], tables[8], tables[9])
+        for i in range(n):
+            trap[i] = (not vt_active[i] and cavity[i]) or trap[i]
+    return found + (e_msg, token, resolve, intent, vt_active, vt_rel, trap)
+
+
+@njit
+def act(heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb_velocity, nb_valid,
+        nb_message, nb_age, tables, kind, has_box, times, rows, token_mem, target_mem, active_mem, anchor_mem,
+        anchored_mem, age_mem, turn_mem, window, prm, low, high, g_lo, g_hi, dt, size):
+    """:meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf.act_batch` after the perception:
+    :func:`plan`, then, unless an agent is trapped and must scan for a virtual target (in
+    Python), steps 5–6 and the memory of virtual targets and turn sides.  Returns ``(done,
+    actions (N, size) float32 — empty unless done, *plan's results)``."""
+    planned = plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, nb_velocity, nb_valid,
+                   nb_message, nb_age, tables, kind, has_box, times, rows, token_mem, target_mem, active_mem,
+                   anchor_mem, anchored_mem, age_mem, window, prm, dt)
+    (_, _, _, _, uav_tc, _, clearance, closest, gain_obs, gain_uav, e_msg, token, resolve, intent, vt_active,
+     vt_rel, trap) = planned
+    obs_conflict, obs_tc = planned[1], planned[2]
+    (k_rep, k_att, scale, influence_obstacle, influence_uav, n_exp, cos_limit, side, force_saturation) = prm[9:]
+    tau = prm[2]
+    n = speed.shape[0]
+    done = not trap.any()
+    out = np.zeros((0, size), dtype=np.float32)
+    if done:
+        target = np.empty((n, 3))
+        turn = np.empty(n)
+        for i in range(n):
+            r = rows[i]
+            active_mem[r] = vt_active[i]
+            for c in range(3):
+                target_mem[r, c] = position[i, c] + vt_rel[i, c] if vt_active[i] else 0.0
+                target[i, c] = vt_rel[i, c] if vt_active[i] else goal[i, c]
+            turn[i] = turn_mem[r]
+        total = forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc,
+                       resolve, gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n_exp,
+                       cos_limit, side)
+        out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, dt, force_saturation, e_msg, intent,
+                     token, size)
+        for i in range(n):
+            turn_mem[rows[i]] = turn[i]
+    return (done, out) + planned

@@ -17,7 +17,6 @@ from apf_marl.controllers import compiled_forces as compiled
 
 __all__ = [
     "attraction",
-    "command_angles",
     "conflict_coefficient",
     "force_to_action",
     "goal_weighted_repulsion",
@@ -237,12 +236,9 @@ def force_to_action(
     within 90° of the heading (see ``_keep_turn_side``).
     """
     if _jit.ENABLED:
-        u, mag, horiz = compiled.command_directions(force)
-        heading_to, climb_to = command_angles(u, horiz)
         keep = turn_side is not None
-        return compiled.command(mag, horiz, heading_to, climb_to, heading, gamma, turn_side if keep else _NO_TURN,
-                                keep, low, high, float(gamma_bounds[0]), float(gamma_bounds[1]), dt,
-                                force_saturation)
+        return compiled.force_to_action(force, heading, gamma, turn_side if keep else _NO_TURN, keep, low, high,
+                                        float(gamma_bounds[0]), float(gamma_bounds[1]), dt, force_saturation)
     u, mag, err = _heading_error(force, heading)
     if turn_side is not None:
         err = _keep_turn_side(err, turn_side)
@@ -256,8 +252,3 @@ def force_to_action(
     span = np.where(high > low, high - low, 1.0)
     return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)
 
-
-def command_angles(u: np.ndarray, horiz: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The force's heading and flight-path angles, arctan2(u_y, u_x) and arctan2(u_z, horizontal
-    part), with numpy between the kernels, on the arrays :func:`force_to_action` takes them of."""
-    return _libm.arctan2(u[..., 1], u[..., 0]), _libm.arctan2(u[..., 2], np.maximum(horiz, _TINY))

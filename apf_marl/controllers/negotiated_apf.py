@@ -42,11 +42,10 @@ from apf_marl._fast import stack_last
 from apf_marl.controllers import compiled_negotiated as compiled
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
+from apf_marl.controllers.memory import RowMemory
 from apf_marl.controllers.params import ApfParams, ControllerError
 from apf_marl.controllers.perception import Perception
 from apf_marl.world.obstacles import U_SHAPE
-
-_NO_POWERS = (np.zeros((1, 1)), np.zeros((1, 1)))  # the kernel's ρ_g powers when it forms them itself
 
 __all__ = ["Conflicts", "NegotiatedApf", "NegotiatedApfParams", "criticality", "detect", "negotiation", "u_cavity_mask"]
 
@@ -216,42 +215,74 @@ class NegotiatedApf(Controller):
                 f"negotiated_apf needs link.message_size >= 3 (criticality, intent, priority), "
                 f"got {self.layout.message_size}"
             )
-        self._path_times = np.linspace(0.0, self.params.tau, int(self.params.path_samples))
-        self._regulating_cos = float(np.cos(np.pi - self.params.regulating_epsilon))  # as forces.regulating_force forms it
+        c = self.params
+        self._path_times = np.linspace(0.0, c.tau, int(c.path_samples))
+        self._regulating_cos = float(np.cos(np.pi - c.regulating_epsilon))  # as forces.regulating_force forms it
+        self._stall_window = max(1, int(round(c.stall_window / self.dt)))
+        self.kernel_params = tuple(float(v) for v in (  # the order compiled_negotiated.plan and act unpack
+            c.prediction_speed, c.safe_distance, c.tau, c.d1_obstacle, c.d1_uav, c.criticality_scale,
+            c.high_warning_time, c.virtual_target_release, c.stall_distance, c.k_rep, c.k_att, c.length_scale,
+            c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos, c.regulating_side,
+            c.force_saturation,
+        ))
 
     # -- memory ---------------------------------------------------------------------------------
-    def _stalled(self, agents: list[str], position: np.ndarray) -> np.ndarray:
+    def reset(self, seed: int | None = None) -> None:
+        """Forget every agent's memory; ``seed`` seeds the priority tokens."""
+        super().reset(seed)
+        # per agent: its priority token, its virtual target (absolute) and whether it holds one,
+        # the stall test's anchor, whether it is set and the steps since, the side of a turn
+        self.memory = RowMemory(
+            token=((), np.float64), target=((3,), np.float64), active=((), np.bool_), anchor=((3,), np.float64),
+            anchored=((), np.bool_), age=((), np.int64), turn=((), np.float64),
+        )
+
+    def _new_agent(self, row: int) -> None:
+        self.memory.arrays["token"][row] = self.rng.uniform(-1.0, 1.0)
+
+    def _stalled(self, rows: np.ndarray, position: np.ndarray) -> np.ndarray:
         """Per agent: moved less than ``stall_distance`` over the last ``stall_window`` (ours:
         a force equilibrium the regulating force did not break, or a virtual target out of
         reach, is a potential well too, and triggers a new sector scan)."""
-        window = max(1, int(round(self.params.stall_window / self.dt)))
-        out = np.zeros(len(agents), dtype=bool)
-        for i, a in enumerate(agents):
-            mem = self.memory[a]
-            if mem.get("anchor") is None:
-                mem["anchor"], mem["age"] = position[i].copy(), 0
-            mem["age"] += 1
-            if mem["age"] >= window:
-                out[i] = np.linalg.norm(position[i] - mem["anchor"]) < self.params.stall_distance
-                mem["anchor"], mem["age"] = position[i].copy(), 0
-        return out
-
-    def _agent_memory(self, agents: list[str]) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-        """Priority tokens, virtual targets (absolute) and whether one is active, per agent."""
-        for a in agents:
-            if a not in self.memory:
-                self.memory[a] = {"token": float(self.rng.uniform(-1.0, 1.0)), "target": None, "anchor": None}
-        token = np.array([self.memory[a]["token"] for a in agents])
-        active = np.array([self.memory[a]["target"] is not None for a in agents])
-        target = np.array([self.memory[a]["target"] if self.memory[a]["target"] is not None else np.zeros(3) for a in agents])
-        return token, target, active
+        m = self.memory.arrays
+        fresh = ~m["anchored"][rows]
+        m["anchor"][rows[fresh]] = position[fresh]
+        m["age"][rows[fresh]] = 0
+        m["anchored"][rows] = True
+        m["age"][rows] += 1
+        due = m["age"][rows] >= self._stall_window
+        moved = position - m["anchor"][rows]
+        stalled = due & (np.sqrt((moved * moved).sum(axis=1)) < self.params.stall_distance)
+        m["anchor"][rows[due]] = position[due]
+        m["age"][rows[due]] = 0
+        return stalled
 
     # -- the flow -------------------------------------------------------------------------------
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
-        c = self.params
         p = Perception.from_batch(observations, self.layout, compensate=True)
-        n = observations.shape[0]
-        token, vt_abs, vt_active = self._agent_memory(agents)
+        rows = self.memory.rows(agents, self._new_agent)
+        if not _jit.ENABLED:
+            return self._finish(p, rows, *self._plan(p, rows))
+        m = self.memory.arrays
+        g = p.obstacles
+        done, out, *planned = compiled.act(
+            p.heading, p.gamma, p.velocity, p.speed, p.position, p.goal, p.goal_distance, p.nb_position,
+            p.nb_velocity, p.nb_valid, p.nb_message, p.nb_age, g.kernel_tables(), g.kind, g.has_box,
+            self._path_times, rows, m["token"], m["target"], m["active"], m["anchor"], m["anchored"], m["age"],
+            m["turn"], self._stall_window, self.kernel_params, self.low, self.high, float(self.gamma_bounds[0]),
+            float(self.gamma_bounds[1]), self.dt, self.action_size,
+        )
+        if done:
+            return out
+        return self._finish(p, rows, Conflicts(*planned[:10]), *planned[10:])  # a trapped agent scans (numpy)
+
+    def _plan(self, p: Perception, rows: np.ndarray) -> tuple:
+        """Steps 1–4, the release of reached virtual targets and the trap test (numpy; the kernel
+        is ``compiled_negotiated.plan``): ``(found, e_msg, token, resolve, intent, vt_active,
+        vt_rel, trap)``, virtual targets relative."""
+        c = self.params
+        m = self.memory.arrays
+        token = m["token"][rows]
 
         # Step 1: conflict detection.
         found = detect(p, c, self._path_times)
@@ -260,62 +291,48 @@ class NegotiatedApf(Controller):
         e_msg = _libm.tanh(found.criticality / c.criticality_scale)
         resolve, intent = negotiation(found.uav, found.uav_time, e_msg, p, token, c.high_warning_time, self.dt)
 
-        # Step 5: forces.  Virtual target for U-shaped traps (§2.3.4).
-        if vt_active.any():
-            vt_rel = vt_abs - p.position
-            reached_vt = vt_active & (np.sqrt((vt_rel * vt_rel).sum(axis=1)) <= c.virtual_target_release)
-            vt_active = vt_active & ~reached_vt
-        else:  # no virtual target held (most steps): nothing to release
-            vt_rel = vt_abs
-        trap = self._stalled(agents, p.position)
+        # Step 5's virtual target for U-shaped traps (§2.3.4): released when reached; a new one is
+        # scanned for when the UAV stalls or its predicted path enters a U's cavity.
+        vt_rel = m["target"][rows] - p.position
+        vt_active = m["active"][rows] & ~(np.sqrt((vt_rel * vt_rel).sum(axis=1)) <= c.virtual_target_release)
+        trap = self._stalled(rows, p.position)
         if p.obstacles.has_box:  # a U-shape's cavity on the predicted path (none without boxes)
             trap = (~vt_active & u_cavity_mask(found.path, p).any(axis=1)) | trap
+        return found, e_msg, token, resolve, intent, vt_active, vt_rel, trap
+
+    def _finish(
+        self, p: Perception, rows: np.ndarray, found: Conflicts, e_msg: np.ndarray, token: np.ndarray,
+        resolve: np.ndarray, intent: np.ndarray, vt_active: np.ndarray, vt_rel: np.ndarray, trap: np.ndarray,
+    ) -> np.ndarray:
+        """The virtual-target scan of trapped agents, then steps 5–6 and the messages for the link."""
+        m = self.memory.arrays
         if trap.any():
             new_vt, _ = self._scan_virtual_target(p, trap)
-            vt_active = vt_active & ~trap
             vt_rel = np.where(trap[:, None], new_vt, vt_rel)
             vt_active = vt_active | trap
-        for i, a in enumerate(agents):
-            self.memory[a]["target"] = (p.position[i] + vt_rel[i]) if vt_active[i] else None
-        target = np.where(vt_active[:, None], vt_rel, p.goal) if vt_active.any() else p.goal
-
-        # Steps 5–6: the total force and the bounded command; the messages for the link.
-        turn = np.array([self.memory[a].get("turn", 0.0) for a in agents])
+        m["active"][rows] = vt_active
+        m["target"][rows] = np.where(vt_active[:, None], p.position + vt_rel, 0.0)
+        target = np.where(vt_active[:, None], vt_rel, p.goal)
+        turn = m["turn"][rows]  # the side of a turn on the spot, updated for the next step
+        c = self.params
         if _jit.ENABLED:
-            out = self._action_compiled(p, target, found, resolve, turn, e_msg, intent, token)
+            total = compiled.forces(
+                target, found.clearance, found.closest, found.obstacle, found.obstacle_time, found.gain_obstacle,
+                p.nb_position, p.nb_valid, found.uav_time, resolve, found.gain_uav, c.k_rep, c.k_att,
+                c.length_scale, c.tau, c.influence_obstacle, c.influence_uav, c.goal_exponent,
+                self._regulating_cos, c.regulating_side,
+            )
+            out = compiled.action(total, p.heading, p.gamma, turn, self.low, self.high, float(self.gamma_bounds[0]),
+                                  float(self.gamma_bounds[1]), self.dt, c.force_saturation, e_msg, intent, token,
+                                  self.action_size)
         else:
-            out = np.zeros((n, self.action_size), dtype=np.float32)
+            out = np.zeros((target.shape[0], self.action_size), dtype=np.float32)
             out[:, :3] = self._command(p, target, found, resolve, turn)
             out[:, 3] = e_msg
             out[:, 4] = intent
             out[:, 5] = token
-        for i, a in enumerate(agents):
-            self.memory[a]["turn"] = float(turn[i])  # the side of a turn on the spot, for the next step
+        m["turn"][rows] = turn
         return out
-
-    def _action_compiled(
-        self, p: Perception, target: np.ndarray, found: Conflicts, resolve: np.ndarray, turn: np.ndarray,
-        e_msg: np.ndarray, intent: np.ndarray, token: np.ndarray,
-    ) -> np.ndarray:
-        """Steps 5–6 with the kernels (:meth:`_command` and the action's message slots), numpy's
-        ``exp``, powers and ``arctan2`` between them."""
-        c = self.params
-        e_obs, e_uav = _libm.exp(found.gain_obstacle), _libm.exp(found.gain_uav)
-        if c.goal_exponent == 1.0:  # ρ_g¹ = ρ_g and ρ_g⁰ = 1 exactly: the kernel forms them
-            powers = _NO_POWERS
-        else:
-            rho_g = np.sqrt((target * target).sum(axis=1))[:, None] / c.length_scale
-            powers = (_libm.power(rho_g, c.goal_exponent), _libm.power(rho_g, c.goal_exponent - 1.0))
-        u, mag, horiz = compiled.forces(
-            target, c.goal_exponent == 1.0, *powers, found.clearance, found.closest, found.obstacle,
-            found.obstacle_time, c.k_rep, e_obs, p.nb_position, p.nb_valid, found.uav_time, resolve, e_uav, c.k_att,
-            c.length_scale, c.tau, c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos,
-            c.regulating_side,
-        )
-        heading_to, climb_to = forces.command_angles(u, horiz)
-        return compiled.action(mag, horiz, heading_to, climb_to, p.heading, p.gamma, turn, self.low, self.high,
-                               float(self.gamma_bounds[0]), float(self.gamma_bounds[1]), self.dt,
-                               c.force_saturation, e_msg, intent, token, self.action_size)
 
     def _command(
         self, p: Perception, target: np.ndarray, found: Conflicts, resolve: np.ndarray, turn: np.ndarray

@@ -503,3 +503,32 @@ def test_perception_does_not_depend_on_the_kernels(monkeypatch, compensate):
 
     fast, ref = both(monkeypatch, perceive)
     assert_same_bits(fast, ref)
+
+
+def test_negotiated_kernel_perception_equals_perception(monkeypatch):
+    """The negotiated APF's kernel reads its observations itself (``compiled.perception``): the
+    same fields as numpy's ``Perception.from_batch``, and slot tables that answer every obstacle
+    query (distances of random points, closest points) as ``SlotGeometry`` does."""
+    from apf_marl.controllers import compiled as cc
+    from apf_marl.controllers.perception import Perception
+    from apf_marl.environment.observation import ObservationLayout
+
+    layout = ObservationLayout(n_neighbors=4, n_obstacles=6, message_size=3)
+    rng = np.random.default_rng(7)
+    obs = random_observations(rng, layout, 40, rng.uniform(-100, 100, (40, 3))).astype(np.float64)
+    monkeypatch.setattr(_jit, "ENABLED", False)
+    p = Perception.from_batch(obs, layout, compensate=True)
+    g = p.obstacles
+    assert g.has_box and g.is_cyl.any() and (g.kind == 2).any()
+    (heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb_velocity, nb_valid, nb_message,
+     nb_age, tables, kind, has_box) = cc.perception(obs, layout.neighbor_slice.start, layout.n_neighbors,
+                                                    layout.obstacle_slice.start, layout.n_obstacles,
+                                                    layout.message_size, True)
+    assert has_box
+    assert_same_bits((heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb_velocity,
+                      nb_valid, nb_message, nb_age, kind),
+                     (p.heading, p.gamma, p.velocity, p.speed, p.position, p.goal, p.goal_distance, p.nb_position,
+                      p.nb_velocity, p.nb_valid, p.nb_message, p.nb_age, g.kind))
+    points = rng.uniform(-150, 150, (40, 30, 3))
+    assert_same_bits(cc.slot_distance(points, *tables), g.distance(points))
+    assert_same_bits(cc.slot_closest(*tables), g.closest())

@@ -8,12 +8,15 @@ that the results are bit-identical.  Offsets are formed as in the reference: a b
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from apf_marl._jit import njit
 from apf_marl.world.compiled import box_closest, box_distance, cylinder_closest, cylinder_distance, minimum
+from apf_marl.world.obstacles import BOX, CYLINDER, U_SHAPE
 
-__all__ = ["perceive", "slot_closest", "slot_distance"]
+__all__ = ["perceive", "perception", "slot_closest", "slot_distance", "slot_tables"]
 
 
 @njit
@@ -108,3 +111,85 @@ def perceive(nb, ob, m, compensate):
                     best = c
             kind[i, k] = best if ob_valid[i, k] else -1
     return position, nb_valid, ob_valid, kind
+
+
+@njit
+def slot_tables(ob, valid, kind):
+    """:class:`apf_marl.controllers.perception.SlotGeometry`'s tables (``kernel_tables``' order)
+    from the obstacle block ``(N, M, 16)``, its valid flags and types; formed for every slot,
+    which changes no answer (the queries skip invalid slots and box tables of cylinders)."""
+    n, m = valid.shape
+    center = np.empty((n, m, 3))
+    cyl_radius, half_height = np.empty((n, m)), np.empty((n, m))
+    is_cyl = np.empty((n, m), dtype=np.bool_)
+    box_used = np.zeros((n, m, 3), dtype=np.bool_)
+    box_offset, box_half = np.empty((n, m, 3, 3)), np.empty((n, m, 3, 3))
+    box_cos, box_sin = np.empty((n, m, 1)), np.empty((n, m, 1))
+    local = np.empty((3, 3))
+    for i in range(n):
+        for k in range(m):
+            for c in range(3):
+                center[i, k, c] = ob[i, k, 3 + c]
+            depth, width, height, thickness = ob[i, k, 6], ob[i, k, 7], ob[i, k, 8], ob[i, k, 9]
+            cyl_radius[i, k], half_height[i, k] = depth / 2, height / 2
+            is_cyl[i, k] = valid[i, k] and kind[i, k] == CYLINDER
+            shaped = valid[i, k] and (kind[i, k] == BOX or kind[i, k] == U_SHAPE)
+            h = box_half[i, k]
+            if kind[i, k] == BOX:  # one box, centred
+                local[:, :] = 0.0
+                h[0, 0], h[0, 1], h[0, 2] = depth / 2, width / 2, height / 2
+                box_used[i, k, 0] = shaped
+            else:  # obstacles.u_shape_boxes: base, +y arm, −y arm
+                half_t, half_w = thickness / 2, width / 2
+                local[:, :] = 0.0
+                local[0, 0] = -depth / 2 + half_t
+                local[1, 0], local[1, 1] = half_t, half_w - half_t
+                local[2, 0], local[2, 1] = half_t, -width / 2 + half_t
+                h[0, 0], h[0, 1] = half_t, half_w
+                for b in range(1, 3):
+                    h[b, 0], h[b, 1] = (depth - thickness) / 2, half_t
+                box_used[i, k, :] = shaped
+            if kind[i, k] == BOX:  # the arms' rows of a box keep u_shape_boxes' values (unused)
+                half_t = thickness / 2
+                for b in range(1, 3):
+                    h[b, 0], h[b, 1] = (depth - thickness) / 2, half_t
+            for b in range(3):
+                h[b, 2] = height / 2
+            cs, sn = math.cos(ob[i, k, 10]), math.sin(ob[i, k, 10])
+            box_cos[i, k, 0], box_sin[i, k, 0] = cs, sn
+            for b in range(3):
+                box_offset[i, k, b, 0] = cs * local[b, 0] - sn * local[b, 1]
+                box_offset[i, k, b, 1] = sn * local[b, 0] + cs * local[b, 1]
+                box_offset[i, k, b, 2] = local[b, 2]
+    return center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half, box_cos, box_sin
+
+
+@njit
+def perception(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, compensate):
+    """What the negotiated APF's kernel reads of :class:`Perception` for a batch of observations
+    ``(N, size)`` (``Perception.from_batch`` and ``SlotGeometry``): ``(heading, gamma, velocity,
+    speed, position, goal, goal_distance, nb_position, nb_velocity, nb_valid, nb_message, nb_age,
+    tables, kind, has_box)``."""
+    n = obs.shape[0]
+    nb_size = 8 + m
+    nb = np.empty((n, n_neighbors, nb_size))
+    ob = np.empty((n, n_obstacles, 16))
+    position, velocity, goal = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
+    speed, heading, gamma, goal_distance = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
+    for i in range(n):
+        for c in range(3):
+            position[i, c], velocity[i, c], goal[i, c] = obs[i, c], obs[i, 3 + c], obs[i, 9 + c]
+        speed[i], heading[i], gamma[i], goal_distance[i] = obs[i, 6], obs[i, 7], obs[i, 8], obs[i, 12]
+        for k in range(n_neighbors):
+            for c in range(nb_size):
+                nb[i, k, c] = obs[i, nb_start + k * nb_size + c]
+        for k in range(n_obstacles):
+            for c in range(16):
+                ob[i, k, c] = obs[i, ob_start + k * 16 + c]
+    nb_position, nb_valid, ob_valid, kind = perceive(nb, ob, m, compensate)
+    has_box = False
+    for i in range(n):
+        for k in range(n_obstacles):
+            has_box = has_box or (ob_valid[i, k] and (kind[i, k] == BOX or kind[i, k] == U_SHAPE))
+    return (heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb[:, :, 3:6], nb_valid,
+            nb[:, :, 6:6 + m], nb[:, :, 6 + m], slot_tables(ob, ob_valid, kind), kind, has_box)

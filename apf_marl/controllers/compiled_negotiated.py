@@ -16,7 +16,7 @@ import math
 import numpy as np
 
 from apf_marl._jit import njit
-from apf_marl.controllers.compiled import slot_closest, slot_distance
+from apf_marl.controllers.compiled import perception, slot_closest, slot_distance
 from apf_marl.controllers.compiled_forces import (
     conflict_coefficient,
     force_to_action,
@@ -247,9 +247,10 @@ def plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, 
          nb_age, tables, kind, has_box, times, rows, token_mem, target_mem, active_mem, anchor_mem, anchored_mem,
          age_mem, window, prm, dt):
     """:meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf._plan`: steps 1–4, the release of
-    reached virtual targets and the trap test, the stall memory (rows ``rows`` of the ``*_mem``
-    arrays) updated in place.  ``prm`` is ``NegotiatedApf.kernel_params``.  Returns the ten
-    fields of ``Conflicts``, then ``e_msg, token, resolve, intent, vt_active, vt_rel, trap``."""
+    reached virtual targets and the trap test, reading the memory (rows ``rows`` of the ``*_mem``
+    arrays) and writing nothing.  ``prm`` is ``NegotiatedApf.kernel_params``.  Returns the ten
+    fields of ``Conflicts``, then ``e_msg, token, resolve, intent, vt_active, vt_rel, trap`` and
+    the stall test's new anchors ``(N, 3)`` and ages ``(N,)`` for the memory."""
     (prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, criticality_scale, high_warning_time, release,
      stall_distance) = prm[:9]
     found = detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_velocity, nb_valid, times,
@@ -263,63 +264,67 @@ def plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, 
     vt_active = np.empty(n, dtype=np.bool_)
     vt_rel = np.empty((n, 3))
     trap = np.zeros(n, dtype=np.bool_)
+    anchor, age = np.empty((n, 3)), np.empty(n, dtype=np.int64)
     for i in range(n):
         r = rows[i]
         for c in range(3):
             vt_rel[i, c] = target_mem[r, c] - position[i, c]
         reach = math.sqrt(vt_rel[i, 0] * vt_rel[i, 0] + vt_rel[i, 1] * vt_rel[i, 1] + vt_rel[i, 2] * vt_rel[i, 2])
         vt_active[i] = active_mem[r] and not reach <= release
-        if not anchored_mem[r]:  # the stall test (NegotiatedApf._stalled)
-            anchor_mem[r, :] = position[i, :]
-            age_mem[r] = 0
-            anchored_mem[r] = True
-        age_mem[r] += 1
-        if age_mem[r] >= window:
-            dx, dy, dz = position[i, 0] - anchor_mem[r, 0], position[i, 1] - anchor_mem[r, 1], position[i, 2] - anchor_mem[r, 2]
+        # the stall test (NegotiatedApf._stalled)
+        anchor[i, :] = anchor_mem[r, :] if anchored_mem[r] else position[i, :]
+        age[i] = (age_mem[r] if anchored_mem[r] else 0) + 1
+        if age[i] >= window:
+            dx, dy, dz = position[i, 0] - anchor[i, 0], position[i, 1] - anchor[i, 1], position[i, 2] - anchor[i, 2]
             trap[i] = math.sqrt(dx * dx + dy * dy + dz * dz) < stall_distance
-            anchor_mem[r, :] = position[i, :]
-            age_mem[r] = 0
+            anchor[i, :] = position[i, :]
+            age[i] = 0
     if has_box:
         cavity = _u_cavity_any(found[0], kind, tables[0], tables[2], tables[4], tables[7], tables[8], tables[9])
         for i in range(n):
             trap[i] = (not vt_active[i] and cavity[i]) or trap[i]
-    return found + (e_msg, token, resolve, intent, vt_active, vt_rel, trap)
+    return found + (e_msg, token, resolve, intent, vt_active, vt_rel, trap, anchor, age)
 
 
 @njit
-def act(heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb_velocity, nb_valid,
-        nb_message, nb_age, tables, kind, has_box, times, rows, token_mem, target_mem, active_mem, anchor_mem,
-        anchored_mem, age_mem, turn_mem, window, prm, low, high, g_lo, g_hi, dt, size):
-    """:meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf.act_batch` after the perception:
-    :func:`plan`, then, unless an agent is trapped and must scan for a virtual target (in
-    Python), steps 5–6 and the memory of virtual targets and turn sides.  Returns ``(done,
-    actions (N, size) float32 — empty unless done, *plan's results)``."""
+def act(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, times, rows, token_mem, target_mem, active_mem,
+        anchor_mem, anchored_mem, age_mem, turn_mem, window, prm, low, high, g_lo, g_hi, dt, size):
+    """:meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf.act_batch` from the observations
+    ``(N, size)``: the perception (``compiled.perception``), :func:`plan`, then, unless an agent
+    is trapped and must scan for a virtual target (in Python), the memory and steps 5–6.  Returns
+    ``(done, actions (N, size) float32)``: with an agent trapped, ``(False, empty)`` and nothing
+    written (the caller runs :func:`plan` again).  Only the two are returned because numba boxes
+    each returned array (~1 µs apiece)."""
+    (heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb_velocity, nb_valid, nb_message,
+     nb_age, tables, kind, has_box) = perception(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, True)
     planned = plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, nb_velocity, nb_valid,
                    nb_message, nb_age, tables, kind, has_box, times, rows, token_mem, target_mem, active_mem,
                    anchor_mem, anchored_mem, age_mem, window, prm, dt)
     (_, _, _, _, uav_tc, _, clearance, closest, gain_obs, gain_uav, e_msg, token, resolve, intent, vt_active,
-     vt_rel, trap) = planned
+     vt_rel, trap, anchor, age) = planned
     obs_conflict, obs_tc = planned[1], planned[2]
     (k_rep, k_att, scale, influence_obstacle, influence_uav, n_exp, cos_limit, side, force_saturation) = prm[9:]
     tau = prm[2]
     n = speed.shape[0]
-    done = not trap.any()
-    out = np.zeros((0, size), dtype=np.float32)
-    if done:
-        target = np.empty((n, 3))
-        turn = np.empty(n)
-        for i in range(n):
-            r = rows[i]
-            active_mem[r] = vt_active[i]
-            for c in range(3):
-                target_mem[r, c] = position[i, c] + vt_rel[i, c] if vt_active[i] else 0.0
-                target[i, c] = vt_rel[i, c] if vt_active[i] else goal[i, c]
-            turn[i] = turn_mem[r]
-        total = forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc,
-                       resolve, gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n_exp,
-                       cos_limit, side)
-        out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, dt, force_saturation, e_msg, intent,
-                     token, size)
-        for i in range(n):
-            turn_mem[rows[i]] = turn[i]
-    return (done, out) + planned
+    if trap.any():
+        return False, np.zeros((0, size), dtype=np.float32)
+    target = np.empty((n, 3))
+    turn = np.empty(n)
+    for i in range(n):
+        r = rows[i]
+        anchor_mem[r, :] = anchor[i, :]
+        age_mem[r] = age[i]
+        anchored_mem[r] = True
+        active_mem[r] = vt_active[i]
+        for c in range(3):
+            target_mem[r, c] = position[i, c] + vt_rel[i, c] if vt_active[i] else 0.0
+            target[i, c] = vt_rel[i, c] if vt_active[i] else goal[i, c]
+        turn[i] = turn_mem[r]
+    total = forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc,
+                   resolve, gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n_exp,
+                   cos_limit, side)
+    out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, dt, force_saturation, e_msg, intent,
+                 token, size)
+    for i in range(n):
+        turn_mem[rows[i]] = turn[i]
+    return True, out

@@ -259,22 +259,32 @@ class NegotiatedApf(Controller):
 
     # -- the flow -------------------------------------------------------------------------------
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
-        p = Perception.from_batch(observations, self.layout, compensate=True)
         rows = self.memory.rows(agents, self._new_agent)
         if not _jit.ENABLED:
+            p = Perception.from_batch(observations, self.layout, compensate=True)
             return self._finish(p, rows, *self._plan(p, rows))
         m = self.memory.arrays
-        g = p.obstacles
-        done, out, *planned = compiled.act(
-            p.heading, p.gamma, p.velocity, p.speed, p.position, p.goal, p.goal_distance, p.nb_position,
-            p.nb_velocity, p.nb_valid, p.nb_message, p.nb_age, g.kernel_tables(), g.kind, g.has_box,
-            self._path_times, rows, m["token"], m["target"], m["active"], m["anchor"], m["anchored"], m["age"],
-            m["turn"], self._stall_window, self.kernel_params, self.low, self.high, float(self.gamma_bounds[0]),
-            float(self.gamma_bounds[1]), self.dt, self.action_size,
+        memory = (m["token"], m["target"], m["active"], m["anchor"], m["anchored"], m["age"])
+        lay = self.layout
+        obs = np.ascontiguousarray(observations, dtype=np.float64)
+        done, out = compiled.act(
+            obs, lay.neighbor_slice.start, lay.n_neighbors, lay.obstacle_slice.start, lay.n_obstacles,
+            lay.message_size, self._path_times, rows, *memory, m["turn"], self._stall_window, self.kernel_params,
+            self.low, self.high, float(self.gamma_bounds[0]), float(self.gamma_bounds[1]), self.dt,
+            self.action_size,
         )
         if done:
             return out
-        return self._finish(p, rows, Conflicts(*planned[:10]), *planned[10:])  # a trapped agent scans (numpy)
+        # an agent is trapped and scans for a virtual target (numpy): the plan again, then the rest
+        p = Perception.from_batch(obs, lay, compensate=True)
+        g = p.obstacles
+        *planned, anchor, age = compiled.plan(
+            p.heading, p.gamma, p.velocity, p.speed, p.position, p.goal_distance, p.nb_position, p.nb_velocity,
+            p.nb_valid, p.nb_message, p.nb_age, g.kernel_tables(), g.kind, g.has_box, self._path_times, rows,
+            *memory, self._stall_window, self.kernel_params, self.dt,
+        )
+        m["anchor"][rows], m["age"][rows], m["anchored"][rows] = anchor, age, True
+        return self._finish(p, rows, Conflicts(*planned[:10]), *planned[10:])
 
     def _plan(self, p: Perception, rows: np.ndarray) -> tuple:
         """Steps 1–4, the release of reached virtual targets and the trap test (numpy; the kernel

@@ -72,36 +72,56 @@ def _pow_kernel(x, y):
     return out
 
 
-def _flat(*arrays: np.ndarray) -> tuple[tuple[int, ...], list[np.ndarray]]:
-    given = [np.asarray(a, dtype=np.float64) for a in arrays]
-    shape = np.broadcast_shapes(*(a.shape for a in given))
-    return shape, [np.ascontiguousarray(a if a.shape == shape else np.broadcast_to(a, shape)).ravel() for a in given]
+@_jit.njit
+def _pow_scalar_kernel(x, y):
+    out = np.empty(x.size)
+    for i in range(x.size):
+        out[i] = x[i] ** y
+    return out
 
 
-def _apply(kernel, scalar, *arrays: np.ndarray) -> np.ndarray:
-    shape, flat = _flat(*arrays)
+def _float_array(a: np.ndarray | float) -> np.ndarray:
+    return a if type(a) is np.ndarray and a.dtype == np.float64 else np.asarray(a, dtype=np.float64)
+
+
+def _unary(kernel, scalar, x: np.ndarray) -> np.ndarray:
+    x = _float_array(x)
+    flat = x.ravel()  # a view when contiguous, else a copy
     if _jit.ENABLED:
-        out = kernel(*flat)
-    else:
-        out = np.fromiter(map(scalar, *(f.tolist() for f in flat)), dtype=np.float64, count=flat[0].size)
-    return out.reshape(shape)
+        return kernel(flat).reshape(x.shape)
+    return np.fromiter(map(scalar, flat.tolist()), dtype=np.float64, count=flat.size).reshape(x.shape)
+
+
+def _binary(kernel, scalar, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    a, b = _float_array(a), _float_array(b)
+    shape = a.shape
+    if b.shape != shape:
+        shape = np.broadcast_shapes(a.shape, b.shape)
+        a, b = np.broadcast_to(a, shape), np.broadcast_to(b, shape)
+    fa, fb = a.ravel(), b.ravel()
+    if _jit.ENABLED:
+        return kernel(fa, fb).reshape(shape)
+    return np.fromiter(map(scalar, fa.tolist(), fb.tolist()), dtype=np.float64, count=fa.size).reshape(shape)
 
 
 def exp(x: np.ndarray) -> np.ndarray:
     """e**x, element by element, as the C library's ``exp``."""
-    return _apply(_exp_kernel, _exp, x)
+    return _unary(_exp_kernel, _exp, x)
 
 
 def tanh(x: np.ndarray) -> np.ndarray:
     """tanh x, element by element, as the C library's ``tanh``."""
-    return _apply(_tanh_kernel, math.tanh, x)
+    return _unary(_tanh_kernel, math.tanh, x)
 
 
 def arctan2(y: np.ndarray, x: np.ndarray) -> np.ndarray:
     """The angle of (x, y) in [−π, π], element by element, as the C library's ``atan2``."""
-    return _apply(_atan2_kernel, math.atan2, y, x)
+    return _binary(_atan2_kernel, math.atan2, y, x)
 
 
 def power(x: np.ndarray, y: np.ndarray | float) -> np.ndarray:
     """x**y, element by element, as the C library's ``pow``."""
-    return _apply(_pow_kernel, _pow, x, y)
+    if _jit.ENABLED and isinstance(y, (float, int)):  # a scalar exponent (the controllers' n)
+        x = _float_array(x)
+        return _pow_scalar_kernel(x.ravel(), float(y)).reshape(x.shape)
+    return _binary(_pow_kernel, _pow, x, y)

@@ -238,6 +238,7 @@ class NegotiatedApf(Controller):
         )
 
     def _new_agent(self, row: int) -> None:
+        """A new agent's priority token, drawn from the controller's seeded generator."""
         self.memory.arrays["token"][row] = self.rng.uniform(-1.0, 1.0)
 
     def _stalled(self, rows: np.ndarray, position: np.ndarray) -> np.ndarray:
@@ -259,6 +260,10 @@ class NegotiatedApf(Controller):
 
     # -- the flow -------------------------------------------------------------------------------
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
+        """The seven steps for all agents: :meth:`_plan` (steps 1–4 and the trap test), then
+        :meth:`_finish` (the virtual-target scan, steps 5–6, the messages).  With the kernels,
+        one call of ``compiled_negotiated.act`` does all of it from the observations, except in a
+        step where some agent is trapped: then the sector scan runs here, in numpy."""
         rows = self.memory.rows(agents, self._new_agent)
         if not _jit.ENABLED:
             p = Perception.from_batch(observations, self.layout, compensate=True)

@@ -153,6 +153,17 @@ def _sum_slots(f, out):
 
 
 @njit
+def _gains(k_rep, gain, lam):
+    """η per slot ``(N, K)``: the adaptive gain k_rep·exp(``gain``) (§2.3.2) times λ1 ``lam``."""
+    out = np.empty(lam.shape)
+    for i in range(lam.shape[0]):
+        k = k_rep * math.exp(gain[i])
+        for j in range(lam.shape[1]):
+            out[i, j] = k * lam[i, j]
+    return out
+
+
+@njit
 def forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc, resolve,
            gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n, cos_limit, side):
     """Step 5 of :meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf._command`: the total
@@ -172,12 +183,7 @@ def forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_positi
             f_att[i, c] = k_att * target[i, c] / scale
     m = clearance.shape[1]
     away, _ = unit_rows((-closest).reshape(rows * m, 3))
-    lam = conflict_coefficient(obs_tc, tau, obs_conflict)
-    eta = np.empty((rows, m))
-    for i in range(rows):
-        k_obs = k_rep * math.exp(gain_obs[i])
-        for k in range(m):
-            eta[i, k] = k_obs * lam[i, k]
+    eta = _gains(k_rep, gain_obs, conflict_coefficient(obs_tc, tau, obs_conflict))
     f1, f2 = goal_weighted_repulsion(away.reshape(rows, m, 3), clearance, u_target, power_n, power_n1, eta,
                                      influence_obstacle, n, scale)
     f_rep1 = np.zeros((rows, 3))
@@ -187,12 +193,7 @@ def forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_positi
     slots = nb_valid.shape[1]
     if slots:
         away_nb, dist_nb = _neighbour_distances(nb_position, nb_valid)
-        lam_u = conflict_coefficient(uav_tc, tau, resolve)
-        eta_u = np.empty((rows, slots))
-        for i in range(rows):
-            k_uav = k_rep * math.exp(gain_uav[i])
-            for k in range(slots):
-                eta_u[i, k] = k_uav * lam_u[i, k]
+        eta_u = _gains(k_rep, gain_uav, conflict_coefficient(uav_tc, tau, resolve))
         g1, g2 = goal_weighted_repulsion(away_nb, dist_nb, u_target, power_n, power_n1, eta_u, influence_uav, n,
                                          scale)
         u1, u2 = np.zeros((rows, 3)), np.zeros((rows, 3))

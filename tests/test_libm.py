@@ -39,7 +39,8 @@ def test_results_are_the_c_library_s(monkeypatch, compiled, name, fn, scalar, ar
 def test_numpy_s_conventions_where_math_raises(monkeypatch, compiled):
     monkeypatch.setattr(_jit, "ENABLED", compiled)
     assert _libm.exp(np.array([1000.0, -1000.0])).tolist() == [math.inf, 0.0]
-    assert _libm.power(np.array([1e300, -2.0, 0.0, -1e300]), np.array([2.0, 0.5, -1.0, 3.0])).tolist()[::2] == [math.inf, math.inf]
+    out = _libm.power(np.array([1e300, -2.0, 0.0, -1e300]), np.array([2.0, 0.5, -1.0, 3.0]))
+    assert out[0] == math.inf and math.isnan(out[1]) and out[2] == math.inf and out[3] == -math.inf
     assert math.isnan(_libm.power(np.array(-2.0), 0.5))
     assert _libm.power(np.array(-1e300), 3.0) == -math.inf
     # broadcasting, 0-d and non-contiguous input
@@ -53,9 +54,9 @@ import hashlib, numpy as np, apf_marl
 from apf_marl import controllers
 from apf_marl.rollout import run_episode
 h = hashlib.sha256()
-for scenario, controller, link in [("u_trap", "negotiated_apf", {}), ("ring_swap_6uav", "negotiated_apf", {"delay": 0.25, "drop": 0.1})]:
+for scenario, link in [("u_trap", {}), ("ring_swap_6uav", {"delay": 0.25, "drop": 0.1})]:
     env = apf_marl.parallel_env(scenario, link=link)
-    episode = run_episode(env, controllers.make(controller, env), seed=0, max_steps=1000)
+    episode = run_episode(env, controllers.make("negotiated_apf", env), seed=0, max_steps=1000)
     h.update(np.ascontiguousarray(episode.positions).tobytes())
 print(h.hexdigest())
 """

@@ -79,8 +79,8 @@ def goal_weighted_repulsion(
     rho_g = goal_distance / scale
     if _jit.ENABLED:
         eta = eta if np.shape(eta) == distance.shape else np.broadcast_to(eta, distance.shape)
-        return compiled.goal_weighted_repulsion(away, distance, to_goal, _libm.power(rho_g, n), _libm.power(rho_g, n - 1.0), eta,
-                                                influence, n, scale)
+        powers = _libm.power(rho_g, n), _libm.power(rho_g, n - 1.0)
+        return compiled.goal_weighted_repulsion(away, distance, to_goal, *powers, eta, influence, n, scale)
     rho = np.maximum(distance, 1e-3) / scale
     rho0 = influence / scale
     inside = distance <= influence

@@ -11,7 +11,9 @@ depend on whether numba is installed — only the speed does.
 
 from __future__ import annotations
 
+import hashlib
 import os
+from pathlib import Path
 from typing import Any, Callable
 
 __all__ = ["AVAILABLE", "ENABLED", "njit"]
@@ -27,6 +29,43 @@ except ImportError:  # the fast extra is not installed: the numpy reference runs
 
 AVAILABLE: bool = numba is not None
 ENABLED: bool = AVAILABLE and os.environ.get("APF_MARL_JIT", "1") != "0"
+
+# The kernels' sources and what they read at compile time (constants, numba options).
+KERNEL_SOURCES = (
+    "_jit.py", "_libm.py", "controllers/compiled.py", "controllers/compiled_forces.py",
+    "controllers/compiled_negotiated.py", "environment/compiled.py", "world/compiled.py", "world/obstacles.py",
+)
+
+
+def drop_stale_cache(root: Path = Path(__file__).parent) -> bool:
+    """Delete the package's cached kernels when any kernel source changed since they were built.
+
+    numba keys a cached kernel on its own file's timestamp only, so a kernel whose callee (or an
+    imported constant) in another file changed would load stale machine code.  A digest of
+    :data:`KERNEL_SOURCES` is kept beside the cache (``__pycache__/kernels.sha256``); when it
+    differs, every ``.nbi``/``.nbc`` file under the package goes.  Returns whether it deleted.
+    A read-only install (numba then caches under ``NUMBA_CACHE_DIR`` or the user's cache) is
+    left alone.
+    """
+    digest = hashlib.sha256(b"".join((root / name).read_bytes() for name in KERNEL_SOURCES)).hexdigest()
+    stamp = root / "__pycache__" / "kernels.sha256"
+    try:
+        if stamp.read_text() == digest:
+            return False
+    except OSError:
+        pass
+    try:
+        for cached in [*root.rglob("__pycache__/*.nbi"), *root.rglob("__pycache__/*.nbc")]:
+            cached.unlink(missing_ok=True)
+        stamp.parent.mkdir(exist_ok=True)
+        stamp.write_text(digest)
+    except OSError:
+        return False
+    return True
+
+
+if AVAILABLE:
+    drop_stale_cache()
 
 
 def njit(fn: Callable[..., Any]) -> Callable[..., Any]:

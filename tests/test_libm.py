@@ -79,3 +79,19 @@ def test_trajectories_do_not_depend_on_numpy_s_simd_code():
     assert _fingerprint(APF_MARL_JIT="0", NPY_DISABLE_CPU_FEATURES=" ".join(simd)) == here
     if _jit.AVAILABLE:
         assert _fingerprint(APF_MARL_JIT="1") == here
+
+
+def test_cached_kernels_are_dropped_when_a_kernel_source_changes(tmp_path):
+    """numba checks only a kernel's own file, so ``_jit`` drops the package's cached kernels
+    whenever any kernel source changed (a callee in another file included)."""
+    for name in _jit.KERNEL_SOURCES:
+        (tmp_path / name).parent.mkdir(parents=True, exist_ok=True)
+        (tmp_path / name).write_text(f"# {name}\n")
+    cached = tmp_path / "world" / "__pycache__" / "compiled.step-1.py311.nbi"
+    cached.parent.mkdir()
+    cached.write_bytes(b"index")
+    assert _jit.drop_stale_cache(tmp_path) and not cached.exists()  # no digest yet: dropped
+    cached.write_bytes(b"index")
+    assert not _jit.drop_stale_cache(tmp_path) and cached.exists()  # nothing changed: kept
+    (tmp_path / "world" / "obstacles.py").write_text("U_SHAPE = 3\n")
+    assert _jit.drop_stale_cache(tmp_path) and not cached.exists()

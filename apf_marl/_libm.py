@@ -40,43 +40,25 @@ def _pow(x: float, y: float) -> float:
         return math.inf if x == 0.0 else math.nan
 
 
-@_jit.njit
-def _exp_kernel(x):
-    out = np.empty(x.size)
-    for i in range(x.size):
-        out[i] = math.exp(x[i])
-    return out
+_EXP, _TANH, _ATAN2, _POW = 0, 1, 2, 3
 
 
 @_jit.njit
-def _tanh_kernel(x):
-    out = np.empty(x.size)
-    for i in range(x.size):
-        out[i] = math.tanh(x[i])
-    return out
-
-
-@_jit.njit
-def _atan2_kernel(y, x):
-    out = np.empty(x.size)
-    for i in range(x.size):
-        out[i] = math.atan2(y[i], x[i])
-    return out
-
-
-@_jit.njit
-def _pow_kernel(x, y):
-    out = np.empty(x.size)
-    for i in range(x.size):
-        out[i] = x[i] ** y[i]
-    return out
-
-
-@_jit.njit
-def _pow_scalar_kernel(x, y):
-    out = np.empty(x.size)
-    for i in range(x.size):
-        out[i] = x[i] ** y
+def _kernel(op, a, b):
+    """``op`` (one of the constants above) of ``a`` and ``b`` element by element, flat; ``b`` of
+    size 1 pairs its one value with every element of ``a`` (unary ``op``s ignore ``b``)."""
+    out = np.empty(a.size)
+    single = b.size == 1
+    for i in range(a.size):
+        v, w = a[i], b[0] if single else b[i]
+        if op == _EXP:
+            out[i] = math.exp(v)
+        elif op == _TANH:
+            out[i] = math.tanh(v)
+        elif op == _ATAN2:
+            out[i] = math.atan2(v, w)
+        else:
+            out[i] = v**w
     return out
 
 
@@ -84,15 +66,15 @@ def _float_array(a: np.ndarray | float) -> np.ndarray:
     return a if type(a) is np.ndarray and a.dtype == np.float64 else np.asarray(a, dtype=np.float64)
 
 
-def _unary(kernel, scalar, x: np.ndarray) -> np.ndarray:
+def _unary(op: int, scalar, x: np.ndarray) -> np.ndarray:
     x = _float_array(x)
     flat = x.ravel()  # a view when contiguous, else a copy
     if _jit.ENABLED:
-        return kernel(flat).reshape(x.shape)
+        return _kernel(op, flat, flat).reshape(x.shape)
     return np.fromiter(map(scalar, flat.tolist()), dtype=np.float64, count=flat.size).reshape(x.shape)
 
 
-def _binary(kernel, scalar, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+def _binary(op: int, scalar, a: np.ndarray, b: np.ndarray) -> np.ndarray:
     a, b = _float_array(a), _float_array(b)
     shape = a.shape
     if b.shape != shape:
@@ -100,28 +82,28 @@ def _binary(kernel, scalar, a: np.ndarray, b: np.ndarray) -> np.ndarray:
         a, b = np.broadcast_to(a, shape), np.broadcast_to(b, shape)
     fa, fb = a.ravel(), b.ravel()
     if _jit.ENABLED:
-        return kernel(fa, fb).reshape(shape)
+        return _kernel(op, fa, fb).reshape(shape)
     return np.fromiter(map(scalar, fa.tolist(), fb.tolist()), dtype=np.float64, count=fa.size).reshape(shape)
 
 
 def exp(x: np.ndarray) -> np.ndarray:
     """e**x, element by element, as the C library's ``exp``."""
-    return _unary(_exp_kernel, _exp, x)
+    return _unary(_EXP, _exp, x)
 
 
 def tanh(x: np.ndarray) -> np.ndarray:
     """tanh x, element by element, as the C library's ``tanh``."""
-    return _unary(_tanh_kernel, math.tanh, x)
+    return _unary(_TANH, math.tanh, x)
 
 
 def arctan2(y: np.ndarray, x: np.ndarray) -> np.ndarray:
     """The angle of (x, y) in [−π, π], element by element, as the C library's ``atan2``."""
-    return _binary(_atan2_kernel, math.atan2, y, x)
+    return _binary(_ATAN2, math.atan2, y, x)
 
 
 def power(x: np.ndarray, y: np.ndarray | float) -> np.ndarray:
     """x**y, element by element, as the C library's ``pow``."""
     if _jit.ENABLED and isinstance(y, (float, int)):  # a scalar exponent (the controllers' n)
         x = _float_array(x)
-        return _pow_scalar_kernel(x.ravel(), float(y)).reshape(x.shape)
-    return _binary(_pow_kernel, _pow, x, y)
+        return _kernel(_POW, x.ravel(), np.array([float(y)])).reshape(x.shape)
+    return _binary(_POW, _pow, x, y)

@@ -1,7 +1,9 @@
 """``apf-marl``: evaluate controllers, list scenarios, render a replay.
 
     apf-marl eval --controllers t_apf,negotiated_apf,a_apf,b_apf --scenario monte_carlo_5km \\
-                  --episodes 300 --seed 0 --workers 2 --out results/ [--resume]
+                  --episodes 300 --split test --workers 2 --out results/ [--resume]
+    apf-marl eval --controllers t_apf,negotiated_apf --scenario monte_carlo_5km_swarm \\
+                  --set generator.n_uavs=16 --set link.drop=0.2 --episodes 100 --out results/swarm16
     apf-marl train --scenario monte_carlo_5km --residual negotiated_apf --timesteps 200000 --out runs/res
     apf-marl eval --controllers negotiated_apf,residual:runs/res/model.zip --scenario monte_carlo_5km ...
     apf-marl scenarios
@@ -22,7 +24,8 @@ from typing import Any
 
 __all__ = ["main"]
 
-from apf_marl.controllers import RE_IMPLEMENTED, display_name as _label
+from apf_marl.controllers import display_name as _label
+from apf_marl.metrics import FAILURE_MODES
 
 
 def _positive_int(text: str) -> int:
@@ -52,7 +55,12 @@ def _parser() -> argparse.ArgumentParser:
     ev.add_argument("--controllers", required=True, help="comma-separated controller names")
     ev.add_argument("--scenario", required=True, help="a bundled scenario name or a scenario file")
     ev.add_argument("--episodes", type=_positive_int, default=20)
-    ev.add_argument("--seed", type=_non_negative_int, default=0)
+    seed = ev.add_mutually_exclusive_group()
+    seed.add_argument("--seed", type=_non_negative_int, default=None, help="master seed of the fields (default 0)")
+    seed.add_argument("--split", choices=["development", "test"], default=None,
+                      help="the development fields (--seed 0, for tuning) or the frozen test fields (--seed 1000)")
+    ev.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a scenario value: dotted key, YAML value (e.g. generator.n_uavs=16); repeatable")
     ev.add_argument("--workers", type=_positive_int, default=1)
     ev.add_argument("--out", required=True, help="output folder (episodes.csv, summary.*, plots)")
     ev.add_argument("--resume", action="store_true", help="complete an interrupted run in --out")
@@ -79,6 +87,8 @@ def _parser() -> argparse.ArgumentParser:
     rd.add_argument("--controller", required=True)
     rd.add_argument("--out", required=True)
     rd.add_argument("--seed", type=_non_negative_int, default=0)
+    rd.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                    help="override a scenario value: dotted key, YAML value; repeatable")
     rd.add_argument("--every", type=_positive_int, default=20, help="render every k-th step")
     rd.add_argument("--max-steps", type=_positive_int, default=3000)
     return p
@@ -97,42 +107,62 @@ def _check_out(parser: argparse.ArgumentParser, out: str, is_dir: bool = True) -
     return path
 
 
-def _load_scenario(parser: argparse.ArgumentParser, name: str) -> Any:
+def parse_overrides(items: list[str]) -> dict[str, Any]:
+    """``["generator.n_uavs=16", "link.drop=0.2"]`` → ``{"generator": {"n_uavs": 16}, "link": {"drop": 0.2}}``.
+
+    Each value is read as YAML (``16`` an int, ``0.2`` a float, ``[1, 2]`` a list, ``null``);
+    raises ValueError naming the item that is not ``KEY=VALUE``.
+    """
+    import yaml
+
+    out: dict[str, Any] = {}
+    for item in items:
+        key, sep, text = item.partition("=")
+        parts = key.strip().split(".")
+        if not sep or not all(parts):
+            raise ValueError(f"--set {item!r}: expected KEY=VALUE with a dotted KEY, e.g. generator.n_uavs=16")
+        try:
+            value = yaml.safe_load(text)
+        except yaml.YAMLError:
+            raise ValueError(f"--set {key}: the value {text!r} is not valid YAML") from None
+        node = out
+        for part in parts[:-1]:
+            child = node.setdefault(part, {})
+            if not isinstance(child, dict):
+                raise ValueError(f"--set {key}: {part} is set to a value and used as a section")
+            node = child
+        node[parts[-1]] = value
+    return out
+
+
+def _load_scenario(parser: argparse.ArgumentParser, name: str, overrides: list[str] | None = None) -> Any:
     from apf_marl import scenarios
 
     try:
-        return scenarios.load(name)
+        return scenarios.load(name, **parse_overrides(overrides or []))
     except ValueError as e:
         parser.error(" ".join(str(e).split()))
 
 
 def _table(summary: list[dict[str, Any]]) -> str:
-    head = f"{'controller':<26}{'episodes':>9}{'success %':>11}{'95 % CI':>16}{'path length [m]':>17}{'mission wall [s]':>18}"
+    head = (f"{'controller':<26}{'episodes':>9}{'safe success %':>15}{'95 % CI':>15}{'success %':>11}"
+            f"{'95 % CI':>15}{'path length [m]':>17}{'mission wall [s]':>18}")
     lines = [head]
     for s in summary:
+        safe_ci = f"[{100 * s['safe_success_ci_low']:.1f}, {100 * s['safe_success_ci_high']:.1f}]"
         ci = f"[{100 * s['success_ci_low']:.1f}, {100 * s['success_ci_high']:.1f}]"
-        lines.append(f"{_label(s['controller']):<26}{s['episodes']:>9}{100 * s['success_rate']:>11.1f}{ci:>16}"
-                     f"{s['path_length_mean']:>17.1f}{s['wall_time_mean']:>18.2f}")
+        lines.append(f"{_label(s['controller']):<26}{s['episodes']:>9}{100 * s['safe_success_rate']:>15.1f}{safe_ci:>15}"
+                     f"{100 * s['success_rate']:>11.1f}{ci:>15}{s['path_length_mean']:>17.1f}{s['wall_time_mean']:>18.2f}")
+    modes = [m for m in FAILURE_MODES[1:] if any(s[f"failures_{m}"] for s in summary)]
+    if modes:
+        lines.append("failure modes: " + "; ".join(
+            f"{_label(s['controller'])}: " + ", ".join(f"{m} {s[f'failures_{m}']}" for m in modes if s[f"failures_{m}"])
+            for s in summary if any(s[f"failures_{m}"] for m in modes)))
     return "\n".join(lines)
 
 
-def _markdown(summary: list[dict[str, Any]], scenario: str, episodes: int, seed: int) -> str:
-    rows = ["| controller | episodes | success rate (95 % Wilson CI) | mean path length, successes (95 % bootstrap CI) [m] | mean mission wall time [s] | median [s] | collisions |",
-            "|---|---|---|---|---|---|---|"]
-    for s in summary:
-        rows.append(
-            f"| {_label(s['controller'])} | {s['episodes']} | {100 * s['success_rate']:.1f} % "
-            f"[{100 * s['success_ci_low']:.1f}, {100 * s['success_ci_high']:.1f}] | {s['path_length_mean']:.1f} "
-            f"[{s['path_length_ci_low']:.1f}, {s['path_length_ci_high']:.1f}] | {s['wall_time_mean']:.2f} | "
-            f"{s['wall_time_median']:.2f} | {s['collisions']} |"
-        )
-    note = ("\n\\* our re-implementations (seed 000 does not describe A-APF and B-APF; docs/controllers/escape_apf.md)\n"
-            if any(s["controller"] in RE_IMPLEMENTED for s in summary) else "\n")
-    return f"# {scenario}: {episodes} episodes, seed {seed}\n\n" + "\n".join(rows) + "\n" + note
-
-
 def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    from apf_marl import controllers, evaluation
+    from apf_marl import controllers, evaluation, report
 
     names = [c.strip() for c in args.controllers.split(",") if c.strip()]
     if not names:
@@ -142,8 +172,15 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             controllers.validate(name)
         except controllers.ControllerError as e:
             parser.error(f"--controllers: {e}")
-    scenario = _load_scenario(parser, args.scenario)
-    source: Any = args.scenario if Path(args.scenario).is_file() else scenario.name
+    scenario = _load_scenario(parser, args.scenario, args.overrides)
+    from apf_marl import scenarios as _scenarios
+
+    if args.overrides:  # the workers get the validated scenario itself
+        source: Any = _scenarios.dump(scenario)
+    else:
+        source = args.scenario if Path(args.scenario).is_file() else scenario.name
+    seed = evaluation.SPLITS[args.split] if args.split else (args.seed if args.seed is not None else 0)
+    args.seed = seed
     out = _check_out(parser, args.out)
     try:
         from tqdm import tqdm
@@ -176,7 +213,7 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         bar.close()
     summary = evaluation.summarize(rows)
     _write_summary(out, summary)
-    (out / "summary.md").write_text(_markdown(summary, scenario.name, args.episodes, args.seed))
+    (out / "summary.md").write_text(report.summary_markdown(summary, scenario.name, args.episodes, args.seed))
     print(_table(summary))
     print(f"wall time {time.perf_counter() - t0:.1f} s on {args.workers} worker(s); results in {out}/")
     if not args.no_plots:
@@ -205,7 +242,7 @@ def _render(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     import apf_marl
     from apf_marl import controllers
 
-    scenario = _load_scenario(parser, args.scenario)
+    scenario = _load_scenario(parser, args.scenario, args.overrides)
     try:
         controllers.validate(args.controller)
     except controllers.ControllerError as e:

@@ -11,6 +11,7 @@ flight; ``resume=True`` completes it without duplicates); at the end the file is
 from __future__ import annotations
 
 import csv
+import functools
 import math
 import os
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -22,6 +23,7 @@ import numpy as np
 
 __all__ = [
     "COLUMNS",
+    "SPLITS",
     "TIMING_COLUMNS",
     "episode_seed",
     "evaluate",
@@ -34,12 +36,18 @@ __all__ = [
 ]
 
 COLUMNS = [
-    "controller", "scenario", "episode", "seed", "success", "collisions", "collisions_obstacle",
+    "controller", "scenario", "episode", "seed", "category", "success", "safe_success", "agents",
+    "agents_succeeded", "lsafe_violation_time", "failure_mode", "collisions", "collisions_obstacle",
     "collisions_uav", "out_of_bounds", "path_length", "steps", "time_to_goal", "min_separation",
     "min_clearance", "energy", "heading_change", "heading_change_max", "heading_changes",
     "climb_change", "rmse", "maneuvering_agents", "act_time", "wall_time",
 ]
 TIMING_COLUMNS = ("act_time", "wall_time")
+
+SPLITS = {"development": 0, "test": 1000}
+"""Master seeds of the two field sets of a generated scenario (docs/scenarios.md): the
+development fields (episode k resets with ``episode_seed(0, k)``) are the only ones any
+controller or policy is tuned on; the test fields (``episode_seed(1000, k)``) are scored only."""
 
 
 def episode_seed(seed: int, episode: int) -> int:
@@ -65,7 +73,8 @@ def run_job(job: Job) -> dict[str, Any]:
     env = apf_marl.parallel_env(job.scenario) if job.max_steps is None else apf_marl.parallel_env(job.scenario, max_steps=job.max_steps)
     ctrl = controllers.make(job.controller, env)
     ep = run_episode(env, ctrl, seed=episode_seed(job.seed, job.episode))
-    row = {"controller": job.controller, "scenario": env.scenario.name, "episode": job.episode, "seed": job.seed}
+    row = {"controller": job.controller, "scenario": env.scenario.name, "episode": job.episode, "seed": job.seed,
+           "category": env.field_category}
     row.update(metrics.episode_metrics(ep).row())
     return row
 
@@ -280,26 +289,27 @@ EXECUTORS: dict[str, Callable[[list[Job], int, Callable[[dict[str, Any]], None]]
     "ray": run_ray,
 }
 
-_INT = {"episode", "seed", "collisions", "collisions_obstacle", "collisions_uav", "out_of_bounds",
-        "steps", "heading_changes", "maneuvering_agents"}
+@functools.lru_cache(maxsize=None)
+def _column_types() -> dict[str, str]:
+    """Each column's type name, from ``EpisodeMetrics``'s annotations and the job columns."""
+    from dataclasses import fields
+
+    from apf_marl.metrics import EpisodeMetrics
+
+    types = {"controller": "str", "scenario": "str", "episode": "int", "seed": "int", "category": "str"}
+    types.update({f.name: str(f.type) for f in fields(EpisodeMetrics)})
+    missing = set(types) ^ set(COLUMNS)
+    if missing:  # a metric added to EpisodeMetrics but not to COLUMNS (or the reverse) is a bug
+        raise RuntimeError(f"episodes.csv COLUMNS and EpisodeMetrics disagree on {sorted(missing)}")
+    return types
+
+
+_PARSE: dict[str, Callable[[str], Any]] = {"str": str, "int": int, "float": float, "bool": lambda v: v == "True"}
 
 
 def _typed(row: dict[str, Any]) -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for k in COLUMNS:
-        v = row[k]
-        if isinstance(v, str):
-            if k in ("controller", "scenario"):
-                out[k] = v
-            elif k == "success":
-                out[k] = v == "True"
-            elif k in _INT:
-                out[k] = int(v)
-            else:
-                out[k] = float(v)
-        else:
-            out[k] = v
-    return out
+    types = _column_types()
+    return {k: _PARSE[types[k]](row[k]) if isinstance(row[k], str) else row[k] for k in COLUMNS}
 
 
 def wilson_interval(successes: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
@@ -324,26 +334,48 @@ def bootstrap_interval(values: np.ndarray, n_boot: int = 2000, seed: int = 0) ->
     return (float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5)))
 
 
-def summarize(rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Per controller: success rate with its Wilson CI; mean, std and bootstrap CI of path
-    length (successful episodes, as seed 000's table), mission wall time and other metrics."""
+def summarize(rows: list[dict[str, Any]], by: str = "controller") -> list[dict[str, Any]]:
+    """Per controller (or per ``by`` value: ``("controller", "category")`` groups by both):
+    success and safe success with their Wilson CIs, agent-level success, collisions by kind,
+    the failure-mode counts (``failures_<mode>``); mean, std and bootstrap CI of path length,
+    energy, time to goal, heading change and RMSE over the successful episodes (as seed 000's
+    table), of the minimum clearance and separation, L_safe violation time, maneuvering agents,
+    mission wall time and act time over all episodes; the median mission wall time."""
+    from apf_marl.metrics import FAILURE_MODES
+
+    keys = (by,) if isinstance(by, str) else tuple(by)
     out = []
-    for name in dict.fromkeys(r["controller"] for r in rows):
-        rs = [r for r in rows if r["controller"] == name]
+    for group in dict.fromkeys(tuple(r[k] for k in keys) for r in rows):
+        rs = [r for r in rows if tuple(r[k] for k in keys) == group]
         n = len(rs)
         ok = [r for r in rs if r["success"]]
+        safe = sum(bool(r["safe_success"]) for r in rs)
         lo, hi = wilson_interval(len(ok), n)
-        entry: dict[str, Any] = {"controller": name, "episodes": n, "success_rate": len(ok) / n,
-                                 "success_ci_low": lo, "success_ci_high": hi,
-                                 "collisions": sum(r["collisions"] for r in rs)}
+        safe_lo, safe_hi = wilson_interval(safe, n)
+        agents = sum(r["agents"] for r in rs)
+        entry: dict[str, Any] = dict(zip(keys, group))
+        entry.update({
+            "episodes": n, "success_rate": len(ok) / n, "success_ci_low": lo, "success_ci_high": hi,
+            "safe_success_rate": safe / n, "safe_success_ci_low": safe_lo, "safe_success_ci_high": safe_hi,
+            "agent_success_rate": sum(r["agents_succeeded"] for r in rs) / max(agents, 1),
+            "collisions": sum(r["collisions"] for r in rs),
+            "collisions_obstacle": sum(r["collisions_obstacle"] for r in rs),
+            "collisions_uav": sum(r["collisions_uav"] for r in rs),
+            "out_of_bounds": sum(r["out_of_bounds"] for r in rs),
+        })
+        for mode in FAILURE_MODES:
+            entry[f"failures_{mode}"] = sum(r["failure_mode"] == mode for r in rs)
         for key, subset in (("path_length", ok), ("wall_time", rs), ("energy", ok), ("time_to_goal", ok),
-                            ("heading_change", ok), ("rmse", ok), ("min_clearance", rs), ("act_time", rs)):
+                            ("heading_change", ok), ("rmse", ok), ("min_clearance", rs), ("min_separation", rs),
+                            ("lsafe_violation_time", rs), ("maneuvering_agents", rs), ("act_time", rs)):
             vals = np.array([r[key] for r in subset], dtype=float)
             vals = vals[np.isfinite(vals)]
             entry[f"{key}_mean"] = float(vals.mean()) if vals.size else float("nan")
             entry[f"{key}_std"] = float(vals.std(ddof=1)) if vals.size > 1 else float("nan")
             ci = bootstrap_interval(vals)
             entry[f"{key}_ci_low"], entry[f"{key}_ci_high"] = ci
+        entry["min_separation_min"] = float(min((r["min_separation"] for r in rs), default=float("nan")))
+        entry["min_clearance_min"] = float(min((r["min_clearance"] for r in rs), default=float("nan")))
         entry["wall_time_median"] = float(np.median([r["wall_time"] for r in rs]))
         out.append(entry)
     return out

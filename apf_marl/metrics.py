@@ -4,7 +4,9 @@ Per agent: success, collision kind, path length (seed 003 eq. 19), steps and tim
 (iterations N), minimum separation and clearance, energy E = ∫P dt (seed 003 eq. 20 with the
 rotary-wing model of Zeng, Xu & Zhang 2019 or the fixed-wing model of Zeng & Zhang 2017),
 heading and climb-angle changes (seed 003), RMSE against the straight start–goal line (seed 002
-eq. 11) and maneuvering (seed 000 §3.1).  Per episode: the aggregate over agents.
+eq. 11), maneuvering (seed 000 §3.1), safe success and the time spent inside L_safe (seed 000 §1:
+the safety distance is a constraint) and the failure mode.  Per episode: the aggregate over
+agents.
 """
 
 from __future__ import annotations
@@ -19,11 +21,15 @@ from apf_marl.rollout import Episode
 __all__ = [
     "AgentMetrics",
     "EpisodeMetrics",
+    "FAILURE_MODES",
+    "FailureCriteria",
     "RotaryWing",
     "FixedWing",
     "agent_metrics",
     "angle_changes",
     "episode_metrics",
+    "failure_mode",
+    "lsafe_violation_time",
     "path_length",
     "rmse_to_line",
 ]
@@ -148,10 +154,76 @@ def energy(velocities: np.ndarray, dt: float, kind: str = "rotary", rotary: Rota
     return float(p.sum() * dt)
 
 
+FAILURE_MODES = (
+    "none", "collision_obstacle", "collision_uav", "out_of_bounds", "stall_near_goal", "stall_in_u", "stall",
+    "oscillation", "timeout_moving",
+)
+"""Failure modes in order of precedence: an episode reports the first one any agent has."""
+
+
+@dataclass(frozen=True)
+class FailureCriteria:
+    """Thresholds of the time-out failure modes (docs/metrics.md), ours.
+
+    Over the last ``window`` seconds of an agent that ran out of time: it made no progress if its
+    net displacement stayed below ``progress_fraction`` · v_max · window, and it kept moving if
+    its path over the window exceeds ``motion_fraction`` · v_max · window.
+    """
+
+    window: float = 60.0
+    progress_fraction: float = 0.1
+    motion_fraction: float = 0.25
+    near_goal: float = 100.0
+    """A stall this close to the goal (m) is ``stall_near_goal`` (seed 000's d¹ = 100 m)."""
+
+
+def lsafe_violation_time(clearances: np.ndarray, separations: np.ndarray, safe_distance: float, dt: float) -> float:
+    """Seconds spent closer than L_safe to an obstacle surface or another UAV: samples ``(T + 1,)``
+    of one agent (NaN after it ended) where either distance is below ``safe_distance``, times dt."""
+    with np.errstate(invalid="ignore"):
+        close = (clearances < safe_distance) | (separations < safe_distance)
+    return float(np.count_nonzero(close) * dt)
+
+
+def failure_mode(event: str | None, positions: np.ndarray, goal: np.ndarray, dt: float, max_speed: float,
+                 in_u_cavity: bool, criteria: FailureCriteria = FailureCriteria()) -> str:
+    """One agent's failure mode (``FAILURE_MODES``) from its event and recorded positions.
+
+    ``goal`` → ``none``; a collision or bounds exit → its kind; a time-out (or an agent still
+    flying when the recording stopped) that made no net progress over the last window →
+    ``stall_near_goal`` within ``near_goal`` of the goal, else ``stall_in_u`` inside a U's
+    cavity, else ``oscillation`` if it kept moving, else ``stall``; one that still made
+    progress → ``timeout_moving``.
+    """
+    if event == "goal":
+        return "none"
+    if event in ("obstacle", "uav"):
+        return f"collision_{event}"
+    if event == "out_of_bounds":
+        return "out_of_bounds"
+    p = positions[~np.isnan(positions).any(axis=1)]
+    if len(p) < 2:
+        return "stall"
+    w = p[-(int(round(criteria.window / dt)) + 1):]
+    span = (len(w) - 1) * dt
+    net = float(np.linalg.norm(w[-1] - w[0]))
+    moved = float(np.linalg.norm(np.diff(w, axis=0), axis=1).sum())
+    if net >= criteria.progress_fraction * max_speed * span:
+        return "timeout_moving"
+    if np.linalg.norm(goal - p[-1]) <= criteria.near_goal:
+        return "stall_near_goal"
+    if in_u_cavity:
+        return "stall_in_u"
+    return "oscillation" if moved > criteria.motion_fraction * max_speed * span else "stall"
+
+
 @dataclass(frozen=True)
 class AgentMetrics:
     agent: str
     success: bool
+    safe: bool
+    lsafe_violation_time: float
+    failure_mode: str
     event: str | None
     path_length: float
     steps: int
@@ -175,6 +247,11 @@ class EpisodeMetrics:
     """One row of episodes.csv (timings: ``act_time`` per step and ``wall_time``, s)."""
 
     success: bool
+    safe_success: bool
+    agents: int
+    agents_succeeded: int
+    lsafe_violation_time: float
+    failure_mode: str
     collisions: int
     collisions_obstacle: int
     collisions_uav: int
@@ -204,18 +281,27 @@ def agent_metrics(ep: Episode, i: int, angle_threshold: float = np.deg2rad(1.0))
     event = ep.events[name]
     steps = ep.end_step.get(name, ep.steps)
     success = event == "goal"
+    min_sep, min_clear = float(ep.min_separation_agent[i]), float(ep.min_clearance_agent[i])
+    if ep.clearances is not None:
+        violation = lsafe_violation_time(ep.clearances[:, i], ep.separations[:, i], ep.safe_distance, ep.dt)
+    else:  # an Episode built without per-step distances
+        violation = float("nan")
+    in_u = bool(ep.final_in_u[i]) if ep.final_in_u is not None else False
     h = angle_changes(ep.headings[:, i], angle_threshold)
     g = angle_changes(ep.gammas[:, i], angle_threshold, wrap=False)
     dev = max_lateral_deviation(pos, ep.starts[i], ep.goals[i])
     return AgentMetrics(
         agent=name,
         success=success,
+        safe=min_sep >= ep.safe_distance and min_clear >= ep.safe_distance,
+        lsafe_violation_time=violation,
+        failure_mode=failure_mode(event, pos, ep.goals[i], ep.dt, ep.max_speed, in_u),
         event=event,
         path_length=path_length(pos),
         steps=steps,
         time_to_goal=steps * ep.dt if success else float("nan"),
-        min_separation=float(ep.min_separation_agent[i]),
-        min_clearance=float(ep.min_clearance_agent[i]),
+        min_separation=min_sep,
+        min_clearance=min_clear,
         energy=energy(ep.velocities[:, i], ep.dt, ep.uav_kind),
         heading_change=h[0],
         heading_change_max=h[1],
@@ -230,13 +316,22 @@ def agent_metrics(ep: Episode, i: int, angle_threshold: float = np.deg2rad(1.0))
 
 
 def episode_metrics(ep: Episode, angle_threshold: float = np.deg2rad(1.0)) -> EpisodeMetrics:
-    """Aggregate over agents: success = all agents; lengths, energies and angle changes are
-    per-agent means; separations and clearances are minima; steps the longest."""
+    """Aggregate over agents: success = all agents; safe success = success with every agent
+    keeping L_safe throughout; lengths, energies and angle changes are per-agent means;
+    separations and clearances are minima; steps the longest; L_safe violation time the sum;
+    the failure mode the first in ``FAILURE_MODES`` order that any agent has."""
     per = [agent_metrics(ep, i, angle_threshold) for i in range(len(ep.agents))]
     events = [m.event for m in per]
     times = [m.time_to_goal for m in per]
+    success = all(m.success for m in per)
     return EpisodeMetrics(
-        success=all(m.success for m in per),
+        success=success,
+        safe_success=success and all(m.safe for m in per),
+        agents=len(per),
+        agents_succeeded=sum(m.success for m in per),
+        lsafe_violation_time=float(sum(m.lsafe_violation_time for m in per)),
+        failure_mode=min((m.failure_mode for m in per if m.failure_mode != "none"), key=FAILURE_MODES.index,
+                         default="none"),
         collisions=sum(e in ("obstacle", "uav", "out_of_bounds") for e in events),
         collisions_obstacle=events.count("obstacle"),
         collisions_uav=events.count("uav"),

@@ -39,6 +39,14 @@ class Episode:
     act_time: float
     wall_time: float
     steps: int
+    clearances: np.ndarray | None = None
+    """``(T + 1, N)`` each agent's smallest obstacle clearance at each sample (inf: no obstacle)."""
+    separations: np.ndarray | None = None
+    """``(T + 1, N)`` each agent's smallest distance to another live UAV (inf: none)."""
+    final_in_u: np.ndarray | None = None
+    """``(N,)`` whether each agent's last position lies inside a U-shape's cavity."""
+    max_speed: float = 20.0
+    """v_max of the scenario's UAV type, m/s (the failure modes' motion thresholds)."""
 
     @property
     def success(self) -> bool:
@@ -80,10 +88,12 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
         rec[k][0] = get()
     events: dict[str, str | None] = {a: None for a in names}
     end_step: dict[str, int] = {}
-    min_sep = np.full(n, np.inf)
-    min_clear = np.full(n, np.inf)
+    clear = np.full((limit + 1, n), np.inf)
+    sep = np.full((limit + 1, n), np.inf)
     if world.obstacles.n:
-        min_clear = np.minimum(min_clear, world.clearance.min(axis=1))
+        clear[0] = world.clearance.min(axis=1)
+    if n > 1:
+        sep[0] = _separations(world.position)
     steps, act_time = 0, 0.0
     while env.agents and steps < limit:
         t0 = time.perf_counter()
@@ -97,16 +107,21 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
         live[[index[a] for a in infos]] = True
         for a, info in infos.items():
             i = index[a]
-            min_sep[i] = min(min_sep[i], info["min_separation"])
+            sep[steps, i] = info["min_separation"]
             if term[a] or trunc[a]:
                 events[a] = info["event"] if term[a] else "truncated"
                 end_step[a] = steps
         if world.obstacles.n:
-            min_clear[live] = np.minimum(min_clear[live], world.clearance[live].min(axis=1))
+            clear[steps, live] = world.clearance[live].min(axis=1)
     for k in rec:
         rec[k] = rec[k][: steps + 1]
         for a, e in end_step.items():
             rec[k][e + 1 :, index[a]] = np.nan
+    clear, sep = clear[: steps + 1], sep[: steps + 1]
+    for a, e in end_step.items():
+        clear[e + 1 :, index[a]] = np.nan
+        sep[e + 1 :, index[a]] = np.nan
+    last = np.array([rec["p"][end_step.get(a, steps), index[a]] for a in names])
     return Episode(
         scenario=env.scenario.name,
         agents=names,
@@ -117,8 +132,8 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
         gammas=np.array(rec["g"]),
         events=events,
         end_step=end_step,
-        min_separation_agent=min_sep,
-        min_clearance_agent=min_clear,
+        min_separation_agent=np.nanmin(sep, axis=0, initial=np.inf),
+        min_clearance_agent=np.nanmin(clear, axis=0, initial=np.inf),
         starts=np.array([a.start for a in env.field_agents], dtype=float),
         goals=np.array([a.goal for a in env.field_agents], dtype=float),
         dt=env.scenario.dt,
@@ -127,4 +142,16 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
         act_time=act_time / max(steps, 1),
         wall_time=time.perf_counter() - t_start,
         steps=steps,
+        clearances=clear,
+        separations=sep,
+        final_in_u=world.obstacles.in_u_cavity(last),
+        max_speed=float(env.scenario.uav.speed[1]),
     )
+
+
+def _separations(position: np.ndarray) -> np.ndarray:
+    """Each UAV's distance to its nearest other UAV ``(N,)`` (the reset state, all live)."""
+    diff = position[:, None, :] - position[None, :, :]
+    d = np.sqrt((diff * diff).sum(axis=-1))
+    np.fill_diagonal(d, np.inf)
+    return d.min(axis=1)

@@ -203,3 +203,63 @@ def test_run_jobs_spans_scenarios_in_one_pool_and_keeps_job_order(tmp_path, scen
         assert strip(r for r in rows if r["scenario"] == name) == strip(alone)
     with pytest.raises(ValueError, match="share controller"):
         evaluation.run_jobs(jobs + jobs[:1])
+
+
+def test_cli_set_overrides_the_scenario(tmp_path):
+    out = tmp_path / "swarm"
+    assert main(["eval", "--controllers", "t_apf", "--scenario", "monte_carlo_5km_swarm", "--set", "generator.n_uavs=3",
+                 "--set", "max_steps=30", "--set", "link.drop=0.5", "--episodes", "1", "--out", str(out),
+                 "--no-plots"]) == 0
+    rows = evaluation._read_rows(out / "episodes.csv")
+    assert len(rows) == 1 and rows[0]["agents"] == "3" and rows[0]["steps"] == "30"
+
+
+def test_parse_overrides_reads_yaml_values():
+    from apf_marl.cli import parse_overrides
+
+    assert parse_overrides(["generator.n_uavs=16", "link.drop=0.2", "wind.velocity=[1, 0, 0]", "link.range=null"]) == {
+        "generator": {"n_uavs": 16}, "link": {"drop": 0.2, "range": None}, "wind": {"velocity": [1, 0, 0]}}
+
+
+@pytest.mark.parametrize("item, message", [
+    ("generator.n_uav=16", "generator.n_uav: unknown key; allowed keys:"),
+    ("link.drop=2", "link.drop: Input should be less than or equal to 1 (got 2)"),
+    ("link.drop=lots", "link.drop: Input should be a valid number"),
+    ("n_uavs", "--set 'n_uavs': expected KEY=VALUE"),
+    ("link.drop=[1", "--set link.drop: the value '[1' is not valid YAML"),
+])
+def test_cli_bad_set_is_one_line_naming_the_key_and_exit_code_2(item, message, tmp_path):
+    argv = [sys.executable, "-m", "apf_marl.cli", "eval", "--no-plots", "--controllers", "t_apf", "--scenario",
+            "monte_carlo_5km_swarm", "--episodes", "1", "--out", str(tmp_path / "o"), "--set", item]
+    res = subprocess.run(argv, capture_output=True, text=True, timeout=120)
+    assert res.returncode == 2 and message in res.stderr and "Traceback" not in res.stderr
+    err = res.stderr.strip().splitlines()
+    assert len([line for line in err if not line.startswith("usage:") and not line.startswith("  ")]) == 1
+
+
+def test_development_and_test_fields_are_disjoint():
+    dev = {evaluation.episode_seed(evaluation.SPLITS["development"], k) for k in range(1000)}
+    test = {evaluation.episode_seed(evaluation.SPLITS["test"], k) for k in range(1000)}
+    assert not dev & test and len(dev) == len(test) == 1000
+
+
+def test_cli_split_selects_the_master_seed(tmp_path, scenario_file):
+    assert main(["eval", "--controllers", "t_apf", "--scenario", scenario_file, "--episodes", "1", "--split", "test",
+                 "--out", str(tmp_path / "t"), "--no-plots"]) == 0
+    assert evaluation._read_rows(tmp_path / "t" / "episodes.csv")[0]["seed"] == "1000"
+
+
+def test_paired_statistics_on_known_rows():
+    from apf_marl import statistics
+
+    def row(ctrl, k, success, safe, path):
+        return {"controller": ctrl, "scenario": "s", "seed": 0, "episode": k, "success": success,
+                "safe_success": safe, "path_length": path}
+
+    rows = [row("a", k, True, k < 5, 100.0) for k in range(20)] + [row("b", k, k != 0, True, 90.0) for k in range(20)]
+    m = statistics.mcnemar(rows, "a", "b", "success")
+    assert (m.fields, m.only_a, m.only_b, m.p_value) == (20, 1, 0, 1.0)
+    m = statistics.mcnemar(rows, "a", "b", "safe_success")
+    assert (m.only_a, m.only_b) == (0, 15) and m.p_value == pytest.approx(2 * 0.5**15)
+    d = statistics.paired_difference(rows, "a", "b", "path_length")
+    assert d.fields == 19 and d.difference == pytest.approx(-10.0) and d.significant and d.ratio == pytest.approx(0.9)

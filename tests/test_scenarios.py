@@ -177,3 +177,78 @@ def test_monte_carlo_generator_is_frozen(seed):
     env.reset(seed=seed)
     blob = json.dumps([env.field_agents[0].model_dump(), [o.model_dump() for o in env.field_obstacles]], sort_keys=True)
     assert (len(env.field_obstacles), hashlib.sha256(blob.encode()).hexdigest()[:16]) == FROZEN[seed]
+
+
+FROZEN_V2 = {0: (14, "bb9c65307a15d0ad"), 1: (45, "d3e6dcce3bfec129"), 2: (13, "475d7fb68b4677ab")}
+FROZEN_SWARM = {0: (27, "8cd1edbdac949a2b"), 1: (34, "7a0f5cfd6604fa40"), 2: (25, "f0bc1dd780f1e605")}
+
+
+@pytest.mark.parametrize("name, frozen", [("monte_carlo_5km_v2", FROZEN_V2), ("monte_carlo_5km_swarm", FROZEN_SWARM)])
+def test_newer_generators_are_frozen_too(name, frozen):
+    import hashlib
+    import json
+
+    env = apf_marl.parallel_env(name)
+    for seed, expected in frozen.items():
+        env.reset(seed=seed)
+        blob = json.dumps([[a.model_dump() for a in env.field_agents], [o.model_dump() for o in env.field_obstacles],
+                           env.field_category], sort_keys=True)
+        assert (len(env.field_obstacles), hashlib.sha256(blob.encode()).hexdigest()[:16]) == expected
+
+
+def test_v2_categories_describe_the_field():
+    from apf_marl.evaluation import episode_seed
+
+    env = apf_marl.parallel_env("monte_carlo_5km_v2")
+    seen = set()
+    for k in range(40):
+        env.reset(seed=episode_seed(0, k))
+        goal_axis, u_axis, density = (part.split("=")[1] for part in env.field_category.split(","))
+        seen.add((goal_axis, u_axis, density))
+        obstacles = scenarios.build_obstacles(env.field_obstacles)
+        start, goal = np.array(env.field_agents[0].start), np.array(env.field_agents[0].goal)
+        clearance, _ = obstacles.signed_distance(goal[None])
+        if goal_axis == "near":
+            assert 20.0 <= clearance.min() <= 60.0 + 1e-9
+        else:
+            assert clearance.min() >= 150.0
+        kinds = [o.type for o in env.field_obstacles]
+        assert kinds.count("u_shape") == (0 if u_axis == "absent" else 1)
+        if u_axis == "facing":  # the straight line from the start runs into the mouth
+            line = start + np.linspace(0, 1, 400)[:, None] * (goal - start)
+            assert obstacles.in_u_cavity(line).any()
+        n_cyl = kinds.count("cylinder") - (goal_axis == "near")
+        assert (10 <= n_cyl <= 20) if density == "sparse" else (n_cyl <= 60)
+    assert len(seen) >= 10  # nearly all 12 categories appear in 40 fields
+
+
+@pytest.mark.parametrize("n", [1, 4, 16])
+def test_swarm_generator_places_n_uavs_whose_paths_cross(n):
+    env = apf_marl.parallel_env("monte_carlo_5km_swarm", generator={"n_uavs": n})
+    obs, _ = env.reset(seed=5)
+    assert env.possible_agents == [f"uav_{i}" for i in range(n)] and len(obs) == n
+    starts = np.array([a.start for a in env.field_agents])
+    goals = np.array([a.goal for a in env.field_agents])
+    ends = np.concatenate([starts, goals])
+    d = np.linalg.norm(ends[:, None] - ends[None], axis=-1) + np.eye(2 * n) * 1e9
+    assert d.min() >= 100.0
+    mid = 0.5 * (starts + goals)[:, :2]
+    assert np.linalg.norm(mid - mid.mean(axis=0), axis=1).max() <= 2 * 200.0 * np.sqrt(2)
+    clearance, _ = scenarios.build_obstacles(env.field_obstacles).signed_distance(ends)
+    assert clearance.min() >= 150.0
+
+
+def test_swarm_generator_refuses_more_uavs_than_fit():
+    env = apf_marl.parallel_env("monte_carlo_5km_swarm", generator={"n_uavs": 200})
+    with pytest.raises(ScenarioError, match="n_uavs=200"):
+        env.reset(seed=0)
+
+
+@pytest.mark.parametrize("override, message", [
+    ({"generator": {"n_uav": 3}}, "generator.n_uav: unknown key; allowed keys: "),
+    ({"generator": {"n_uavs": 0}}, "generator.n_uavs: Input should be greater than or equal to 1"),
+    ({"generator": {"type": "nope"}}, "unknown generator type; allowed: 'monte_carlo_5km_v1'"),
+])
+def test_generator_errors_name_the_key(override, message):
+    with pytest.raises(ScenarioError, match=message.replace("(", r"\(")):
+        scenarios.load("monte_carlo_5km_swarm", **override)

@@ -136,9 +136,11 @@ class UavSwarmEnv(ParallelEnv):
         field_rng, link_rng = self._np_random.spawn(2)
         s = self.scenario
         if s.generator is not None:
-            agents, obstacle_specs = scenarios.generate_field(s, field_rng)
+            agents, obstacle_specs, category = scenarios.generate_field(s, field_rng)
         else:
-            agents, obstacle_specs = s.agents, s.obstacles
+            agents, obstacle_specs, category = s.agents, s.obstacles, "fixed"
+        self.field_category: str = category
+        """The field's category: a generator's (``monte_carlo_5km_v2``), ``all`` or ``fixed``."""
         self.field_agents: list[AgentSpec] = agents
         self.field_obstacles = obstacle_specs
         self.world = self._build_world(agents, scenarios.build_obstacles(obstacle_specs), link_rng)

@@ -13,12 +13,32 @@ class ScenarioError(ValueError):
     """A scenario file, dict or override is invalid.  The message names the field."""
 
 
+def _tagged() -> dict[str, dict[str, type[BaseModel]]]:
+    """The discriminated unions: their field name → tag → model (pydantic puts the tag in ``loc``)."""
+    from apf_marl.scenarios import spec
+
+    return {
+        "obstacles": {"cylinder": spec.CylinderSpec, "box": spec.BoxSpec, "u_shape": spec.UShapeSpec},
+        "generator": {
+            "monte_carlo_5km_v1": spec.MonteCarlo5kmV1,
+            "monte_carlo_5km_v2": spec.MonteCarlo5kmV2,
+            "monte_carlo_5km_swarm_v1": spec.MonteCarlo5kmSwarmV1,
+        },
+    }
+
+
+def _is_tag(loc: tuple[Any, ...], k: int) -> bool:
+    """Whether ``loc[k]`` is a union tag pydantic inserted (after ``obstacles[i]`` or ``generator``)."""
+    owner = loc[k - 2] if k >= 2 and isinstance(loc[k - 1], int) else (loc[k - 1] if k >= 1 else None)
+    return isinstance(owner, str) and loc[k] in _tagged().get(owner, {})
+
+
 def _loc_to_path(loc: tuple[Any, ...]) -> str:
     parts: list[str] = []
-    for item in loc:
+    for k, item in enumerate(loc):
         if isinstance(item, int):
             parts.append(f"[{item}]")
-        elif item in ("cylinder", "box", "u_shape") and parts and parts[-1].endswith("]"):
+        elif _is_tag(loc, k):
             continue  # discriminated-union tag pydantic inserts into the location
         else:
             parts.append(("." if parts else "") + str(item))
@@ -28,15 +48,12 @@ def _loc_to_path(loc: tuple[Any, ...]) -> str:
 def _allowed_keys(model: type[BaseModel], loc: tuple[Any, ...]) -> list[str] | None:
     """Field names of the model that owns ``loc[:-1]`` (to list them for an unknown key)."""
     current: Any = model
-    for item in loc[:-1]:
+    for k, item in enumerate(loc[:-1]):
         if isinstance(item, int):
             continue
-        if item in ("cylinder", "box", "u_shape"):
-            from apf_marl.scenarios import spec
-
-            current = {"cylinder": spec.CylinderSpec, "box": spec.BoxSpec, "u_shape": spec.UShapeSpec}[
-                item
-            ]
+        if _is_tag(loc, k):
+            owner = loc[k - 2] if isinstance(loc[k - 1], int) else loc[k - 1]
+            current = _tagged()[owner][item]
             continue
         if not (isinstance(current, type) and issubclass(current, BaseModel)):
             return None
@@ -72,8 +89,10 @@ def format_validation_error(err: ValidationError, model: type[BaseModel], source
             msg = "unknown key" + (f"; allowed keys: {', '.join(allowed)}" if allowed else "")
         elif e["type"] == "missing":
             msg = "required key is missing"
-        elif e["type"] == "union_tag_invalid":
-            msg = "unknown obstacle type; allowed: 'cylinder', 'box', 'u_shape'"
+        elif e["type"] in ("union_tag_invalid", "union_tag_not_found"):
+            union = next((str(x) for x in reversed(e["loc"]) if str(x) in _tagged()), "obstacles")
+            kind = "generator" if union == "generator" else "obstacle"
+            msg = f"unknown {kind} type; allowed: " + ", ".join(repr(t) for t in _tagged()[union])
         got = e.get("input")
         shown = "" if e["type"] in ("missing",) or isinstance(got, dict) else f" (got {got!r})"
         lines.append(f"{path}: {msg}{shown}")

@@ -18,6 +18,9 @@ __all__ = [
     "BoxSpec",
     "CylinderSpec",
     "GeneratorSpec",
+    "MonteCarlo5kmSwarmV1",
+    "MonteCarlo5kmV1",
+    "MonteCarlo5kmV2",
     "LinkSpec",
     "ObservationSpec",
     "ObstacleSpec",
@@ -228,10 +231,9 @@ class RewardSpec(_Spec):
     """Times the mean square of the normalised turn and climb commands."""
 
 
-class GeneratorSpec(_Spec):
-    """A random-field generator drawing agents and obstacles at every reset."""
+class _FieldGeneratorBase(_Spec):
+    """The random 5 km field of seed 000 §3.5: cylinders and one large U-shape."""
 
-    type: Literal["monte_carlo_5km_v1"]
     n_cylinders: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [
         20,
         40,
@@ -248,6 +250,42 @@ class GeneratorSpec(_Spec):
     altitude: Interval = [80.0, 120.0]
     clearance: Positive = 150.0
     """Minimum clearance of start and goal from every obstacle, and between obstacles, m."""
+
+
+class MonteCarlo5kmV1(_FieldGeneratorBase):
+    """Frozen: one UAV corner to corner (docs/scenarios.md)."""
+
+    type: Literal["monte_carlo_5km_v1"]
+
+
+class MonteCarlo5kmV2(_FieldGeneratorBase):
+    """Frozen: v1's field with three category axes drawn per field (docs/scenarios.md)."""
+
+    type: Literal["monte_carlo_5km_v2"]
+    n_cylinders_sparse: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [10, 20]
+    n_cylinders_dense: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [40, 60]
+    goal_near_clearance: Interval = [20.0, 60.0]
+    """Surface distance of the cylinder placed behind a ``near`` goal, m."""
+
+
+class MonteCarlo5kmSwarmV1(_FieldGeneratorBase):
+    """Frozen: ``n_uavs`` UAVs whose straight paths cross near the field's centre."""
+
+    type: Literal["monte_carlo_5km_swarm_v1"]
+    n_uavs: Annotated[int, Field(ge=1, le=256)] = 8
+    """Number of UAVs."""
+    crossing_region: Interval = [2200.0, 2800.0]
+    """x and y of the common crossing point, m."""
+    crossing_spread: NonNegative = 200.0
+    """Each UAV's line passes within this distance of the crossing point, m."""
+    leg_length: Interval = [1700.0, 2100.0]
+    """Distance from start (and goal) to the UAV's crossing point, m."""
+    min_start_separation: Positive = 100.0
+    """Starts (and goals) at least this far apart, m."""
+
+
+GeneratorSpec = Annotated[Union[MonteCarlo5kmV1, MonteCarlo5kmV2, MonteCarlo5kmSwarmV1], Field(discriminator="type")]
+"""A random-field generator drawing agents and obstacles at every reset (its ``type`` names it)."""
 
 
 class Scenario(_Spec):
@@ -277,10 +315,10 @@ class Scenario(_Spec):
 
     @property
     def n_agents(self) -> int:
-        return len(self.agents) if self.agents is not None else 1
+        return len(self.agents) if self.agents is not None else getattr(self.generator, "n_uavs", 1)
 
     @property
     def agent_names(self) -> list[str]:
         if self.agents is None:
-            return ["uav_0"]
+            return [f"uav_{i}" for i in range(self.n_agents)]
         return [a.name or f"uav_{i}" for i, a in enumerate(self.agents)]

@@ -180,6 +180,25 @@ class ObstacleField:
         self.descriptor[:, 3:6] = self.center
         self.descriptor[:, 11:14] = self.velocity
 
+    def in_u_cavity(self, points: np.ndarray) -> np.ndarray:
+        """Whether each point ``(P, 3)`` lies inside the cavity of a U-shape: ``(P,)``.
+
+        The cavity is the region the three walls enclose: between the arms, in front of the
+        base, behind the mouth, within the U's height.
+        """
+        points = np.asarray(points, dtype=float).reshape(-1, 3)
+        inside = np.zeros(points.shape[0], dtype=bool)
+        for i in np.flatnonzero(self.kind == U_SHAPE):
+            rel = points - self.center[i]
+            c, s = np.cos(self.yaw[i]), np.sin(self.yaw[i])
+            lx = c * rel[:, 0] + s * rel[:, 1]
+            ly = c * rel[:, 1] - s * rel[:, 0]
+            depth, width, height = self.size[i]
+            t = self.thickness[i]
+            inside |= ((lx > -depth / 2 + t) & (lx < depth / 2) & (np.abs(ly) < width / 2 - t)
+                       & (np.abs(rel[:, 2]) <= height / 2))
+        return inside
+
     def signed_distance(
         self, points: np.ndarray, with_closest: bool = False
     ) -> tuple[np.ndarray, np.ndarray | None]:

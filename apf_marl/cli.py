@@ -52,7 +52,8 @@ def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="apf-marl", description="3D UAV collision-avoidance benchmark")
     sub = p.add_subparsers(dest="command", required=True)
     ev = sub.add_parser("eval", help="score controllers on a scenario's fields")
-    ev.add_argument("--controllers", required=True, help="comma-separated controller names")
+    ev.add_argument("--controllers", required=True,
+                    help="comma-separated controller names; NAME[key=value,...] overrides parameters (ablations)")
     ev.add_argument("--scenario", required=True, help="a bundled scenario name or a scenario file")
     ev.add_argument("--episodes", type=_positive_int, default=20)
     seed = ev.add_mutually_exclusive_group()
@@ -164,7 +165,7 @@ def _table(summary: list[dict[str, Any]]) -> str:
 def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     from apf_marl import controllers, evaluation, report
 
-    names = [c.strip() for c in args.controllers.split(",") if c.strip()]
+    names = controllers.split_list(args.controllers)
     if not names:
         parser.error(f"--controllers: give at least one; allowed: {', '.join(controllers.names())}")
     for name in names:

@@ -173,8 +173,9 @@ class FailureCriteria:
     window: float = 60.0
     progress_fraction: float = 0.1
     motion_fraction: float = 0.25
-    near_goal: float = 100.0
-    """A stall this close to the goal (m) is ``stall_near_goal`` (seed 000's d¹ = 100 m)."""
+    near_goal: float = 400.0
+    """A stall this close to its goal (m) is ``stall_near_goal``: the goal lies within the obstacle
+    influence range ρ0 = 400 m of seed 000 (the goal-unreachable-near-obstacles case)."""
 
 
 def lsafe_violation_time(clearances: np.ndarray, separations: np.ndarray, safe_distance: float, dt: float) -> float:
@@ -191,9 +192,9 @@ def failure_mode(event: str | None, positions: np.ndarray, goal: np.ndarray, dt:
 
     ``goal`` → ``none``; a collision or bounds exit → its kind; a time-out (or an agent still
     flying when the recording stopped) that made no net progress over the last window →
-    ``stall_near_goal`` within ``near_goal`` of the goal, else ``stall_in_u`` inside a U's
-    cavity, else ``oscillation`` if it kept moving, else ``stall``; one that still made
-    progress → ``timeout_moving``.
+    ``stall_in_u`` inside a U's cavity, else ``stall_near_goal`` within ``near_goal`` of the
+    goal, else ``oscillation`` if it kept moving, else ``stall``; one that still made progress →
+    ``timeout_moving``.
     """
     if event == "goal":
         return "none"
@@ -210,10 +211,10 @@ def failure_mode(event: str | None, positions: np.ndarray, goal: np.ndarray, dt:
     moved = float(np.linalg.norm(np.diff(w, axis=0), axis=1).sum())
     if net >= criteria.progress_fraction * max_speed * span:
         return "timeout_moving"
-    if np.linalg.norm(goal - p[-1]) <= criteria.near_goal:
-        return "stall_near_goal"
     if in_u_cavity:
         return "stall_in_u"
+    if np.linalg.norm(goal - p[-1]) <= criteria.near_goal:
+        return "stall_near_goal"
     return "oscillation" if moved > criteria.motion_fraction * max_speed * span else "stall"
 
 

@@ -108,6 +108,6 @@ def paired_table(rows: list[dict[str, Any]], reference: str, others: list[str]) 
 def summary_markdown(summary: list[dict[str, Any]], scenario: str, episodes: int, seed: int) -> str:
     """The ``summary.md`` of one evaluation: the results table and the failure modes."""
     note = ("\n\\* our re-implementations (seed 000 does not describe A-APF and B-APF; docs/controllers/escape_apf.md)\n"
-            if any(s["controller"] in RE_IMPLEMENTED for s in summary) else "\n")
+            if any(s["controller"].partition("[")[0] in RE_IMPLEMENTED for s in summary) else "\n")
     return (f"# {scenario}: {episodes} episodes, seed {seed}\n\n" + results_table(summary) + "\n" + note
             + "\n## Failure modes (docs/metrics.md)\n\n" + failure_table(summary) + "\n")

@@ -9,6 +9,9 @@ common:
   safe_distance: 10.0        # L_safe = L_safe^obs, m
   force_saturation: 0.5      # ours: |F| at which the UAV flies at v_max (normalised units)
   length_scale: 100.0        # ours: distances in the force formulas are in units of d1 = 100 m
+  heading_time_constant: 5.0 # ours, generic (every controller): omega = heading error / max(this, dt), s (0: dead-beat)
+  speed_time_constant: 2.0   # ours, generic (every controller): the speed command approaches v_des with this time constant, s (0: at once)
+  turn_memory: 1             # ours, generic (every controller): a turn on the spot keeps its side (0: off)
 t_apf: {}
 negotiated_apf:
   tau: 20.0                  # look-ahead time, s
@@ -24,8 +27,10 @@ negotiated_apf:
   virtual_target_release: 30.0  # ours: a virtual target counts as reached within this, m
   stall_window: 10.0         # ours: a UAV that moved less than stall_distance over this (s) ...
   stall_distance: 10.0       # ours: ... is in a potential well: a new virtual-target scan, m
-  prediction_speed: 20.0     # ours: obstacle conflicts are predicted at >= this airspeed along the heading, m/s
-a_apf: &escape                # our re-implementation (APF_NOTES.md); no readable original
+  prediction_speed: 20.0     # ours: obstacle conflicts are predicted at >= this airspeed along the heading, m/s (0: off)
+  safety_margin: 5.0         # ours: conflicts are predicted and virtual targets checked at L_safe + this, m (0: off)
+  scan_retries: 1            # ours: a sector scan with every candidate blocked is repeated at 1/2, 1/4, 1/8 radius (0: off)
+a_apf: &escape                # our re-implementation (docs/controllers/escape_apf.md); no readable original
   stall_force: 0.02          # ours: |F_total| below this is a local minimum (normalised units)
   stall_window: 10.0         # ours: N steps of the motion test, as seconds
   stall_distance: 10.0       # ours: delta, m moved over the window
@@ -33,4 +38,5 @@ a_apf: &escape                # our re-implementation (APF_NOTES.md); no readabl
   waypoint_reach: 30.0       # ours: a virtual target or vertex counts as reached within this, m
   release_clearance: 50.0    # ours: leave the escape when the segment to the goal keeps this clearance, m
   goal_exponent: 1.0         # B-APF's n of rho_g^n (ours, n >= 1)
+  waypoint_bounds_check: 1   # ours, generic (every escape waypoint; the negotiated APF's scan has it): keep waypoints L_safe inside the field (0: off)
 b_apf: *escape

@@ -12,6 +12,8 @@ from apf_marl.rollout import Episode, run_episode
 from conftest import scenario
 
 L_SAFE = 10.0
+T_APF_PAPER = "t_apf[heading_time_constant=0,speed_time_constant=0]"
+"""T-APF with the dead-beat command law (no heading or speed loop): the form seed 000 compares."""
 
 
 def fly(name: str, scen: str, max_steps: int | None = None, seed: int = 0, **overrides) -> Episode:
@@ -79,9 +81,25 @@ def test_crossing_negotiated_reaches_goals_with_fewer_maneuvers_than_t_apf():
     ("u_trap", 1500),                # flies into the U and is held inside its pocket
 ])
 def test_t_apf_stalls_where_seed_000_says_it_fails(scen, steps):
-    ep = fly("t_apf", scen, max_steps=steps)
+    ep = fly(T_APF_PAPER, scen, max_steps=steps)
     assert stalled(ep), (ep.events, ep.speeds[-5:])
     assert ep.collisions == 0
+
+
+@pytest.mark.parametrize("scen, mode", [
+    ("target_near_obstacle", "stall_near_goal"),
+    ("local_min_single", "stall_near_goal"),
+    ("u_trap", "stall_in_u"),
+    ("complex_u_clutter", "stall_in_u"),
+    ("local_min_multi", "none"),  # finding: with the smoothed command law T-APF threads the gap
+])
+def test_t_apf_with_the_project_command_law(scen, mode):
+    """The heading and speed loops (heading_time_constant, speed_time_constant: every controller)
+    leave T-APF's traps in place, except the gap of local_min_multi, which it now flies through."""
+    from apf_marl import metrics
+
+    ep = fly("t_apf", scen, max_steps=3000)
+    assert metrics.episode_metrics(ep).failure_mode == mode and ep.collisions == 0
 
 
 def test_t_apf_in_the_collinear_case_halts_in_the_force_equilibrium_then_breaks_out():
@@ -95,7 +113,7 @@ def test_t_apf_in_the_collinear_case_halts_in_the_force_equilibrium_then_breaks_
         on_line = np.abs(p[k:, 1]) < 1e-3
         return bool(np.any((moved < 0.5) & on_line))
 
-    ep = fly("t_apf", "collinear")
+    ep = fly(T_APF_PAPER, "collinear")
     neg = fly("negotiated_apf", "collinear")
     assert halted_on_line(ep)  # stood still on the start–obstacle–goal line for 8 s
     assert not halted_on_line(neg)  # the regulating force takes negotiated APF off the line
@@ -178,7 +196,7 @@ def test_negotiation_travels_over_the_link():
 
 
 def test_complex_u_clutter_t_apf_fails_and_the_improved_methods_succeed():
-    tap = fly("t_apf", "complex_u_clutter", max_steps=2500)
+    tap = fly(T_APF_PAPER, "complex_u_clutter", max_steps=2500)
     assert stalled(tap) and tap.collisions == 0  # trapped at the U
     for name in ("negotiated_apf", "a_apf", "b_apf"):
         ep = fly(name, "complex_u_clutter")

@@ -146,7 +146,8 @@ FAR_GOAL = [5000.0, 0.0, 100.0]
     ("out_of_bounds", straight(80), FAR_GOAL, False, "out_of_bounds"),
     ("truncated", straight(80), FAR_GOAL, False, "timeout_moving"),
     ("truncated", [[0.0, 0.0, 100.0]] * 80, FAR_GOAL, False, "stall"),
-    ("truncated", [[0.0, 0.0, 100.0]] * 80, [60.0, 0.0, 100.0], False, "stall_near_goal"),
+    ("truncated", [[0.0, 0.0, 100.0]] * 80, [360.0, 0.0, 100.0], False, "stall_near_goal"),
+    ("truncated", [[0.0, 0.0, 100.0]] * 80, [360.0, 0.0, 100.0], True, "stall_in_u"),  # the U is the cause
     ("truncated", [[0.0, 0.0, 100.0]] * 80, FAR_GOAL, True, "stall_in_u"),
     ("truncated", [[20.0 * (k % 2), 0.0, 100.0] for k in range(80)], FAR_GOAL, False, "oscillation"),
     (None, [[1.0 * k, 0.0, 100.0] for k in range(80)], FAR_GOAL, False, "stall"),  # 1 m/s: no progress

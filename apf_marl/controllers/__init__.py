@@ -5,6 +5,7 @@
     >>> actions = ctrl.act(observations)
     >>> ppo = controllers.make("ppo:runs/ppo_open/model.zip", env)          # a trained policy
     >>> res = controllers.make("residual:runs/res/model.zip", env)          # base APF + residual
+    >>> off = controllers.make("negotiated_apf[safety_margin=0,turn_memory=0]", env)  # an ablation
 """
 
 from __future__ import annotations
@@ -18,10 +19,10 @@ from apf_marl.controllers.negotiated_apf import NegotiatedApf
 from apf_marl.controllers.params import ControllerError
 from apf_marl.controllers.t_apf import TraditionalApf
 
-__all__ = ["Controller", "ControllerError", "display_name", "make", "names", "validate"]
+__all__ = ["Controller", "ControllerError", "display_name", "make", "names", "parse_spec", "split_list", "validate"]
 
 RE_IMPLEMENTED = ("a_apf", "b_apf")
-"""Comparators re-implemented from APF_NOTES.md (seed 000 does not describe them): starred in tables."""
+"""Comparators re-implemented to docs/controllers/escape_apf.md (seed 000 does not describe them): starred in tables."""
 
 _REGISTRY: dict[str, type[Controller]] = {
     "t_apf": TraditionalApf,
@@ -44,7 +45,42 @@ def display_name(name: str) -> str:
         model = Path(path)
         run = model.parent.parent.name if model.parent.name == "checkpoints" else model.parent.name
         return f"{kind}:{run or model.stem}"
-    return f"{name}*" if name in RE_IMPLEMENTED else name
+    base, bracket, rest = name.partition("[")
+    return f"{base}*{bracket}{rest}" if base in RE_IMPLEMENTED else name
+
+
+def parse_spec(name: str) -> tuple[str, dict[str, float]]:
+    """``"negotiated_apf[safety_margin=0,tau=15]"`` → ``("negotiated_apf", {"safety_margin": 0.0, "tau": 15.0})``:
+    a registered controller with parameter overrides (an ablation or sensitivity variant)."""
+    base, bracket, rest = name.partition("[")
+    if not bracket:
+        return name, {}
+    if not rest.endswith("]"):
+        raise ControllerError(f"controller {name!r}: expected NAME[key=value,...] with a closing ']'")
+    params: dict[str, float] = {}
+    for item in filter(None, (x.strip() for x in rest[:-1].split(","))):
+        key, eq, value = item.partition("=")
+        try:
+            params[key.strip()] = float(value)
+        except ValueError:
+            raise ControllerError(f"controller {name!r}: {item!r} is not key=number") from None
+        if not eq:
+            raise ControllerError(f"controller {name!r}: {item!r} is not key=number")
+    return base, params
+
+
+def split_list(text: str) -> list[str]:
+    """A comma-separated list of controller specs; commas inside ``[...]`` belong to the spec."""
+    out, depth, current = [], 0, ""
+    for ch in text:
+        depth += (ch == "[") - (ch == "]")
+        if ch == "," and depth == 0:
+            out.append(current.strip())
+            current = ""
+        else:
+            current += ch
+    out.append(current.strip())
+    return [c for c in out if c]
 
 
 def _allowed() -> str:
@@ -62,8 +98,15 @@ def validate(name: str) -> None:
             raise ControllerError(f"unknown controller {name!r}; allowed: {_allowed()}")
         if not Path(path).is_file():
             raise ControllerError(f"controller {name!r}: no model file {path!r}")
-    elif name not in _REGISTRY:
-        raise ControllerError(f"unknown controller {name!r}; allowed: {_allowed()}")
+    else:
+        base, params = parse_spec(name)
+        if base not in _REGISTRY:
+            raise ControllerError(f"unknown controller {name!r}; allowed: {_allowed()}")
+        if params:
+            from apf_marl.controllers.params import load_params
+
+            cls = _REGISTRY[base]
+            load_params(cls.Params, cls.name, params)  # unknown or out-of-range parameters raise here
 
 
 def make(name: str, env: Any = None, **params: Any) -> Controller:
@@ -76,4 +119,5 @@ def make(name: str, env: Any = None, **params: Any) -> Controller:
         from apf_marl.controllers.learned import LearnedPolicy
 
         return LearnedPolicy(env, path=path, kind=kind, **params)
-    return _REGISTRY[name](env, **params)
+    base, overrides = parse_spec(name)
+    return _REGISTRY[base](env, **{**overrides, **params})

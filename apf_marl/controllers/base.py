@@ -49,6 +49,12 @@ class Controller:
         self.high = np.array([u.speed[1], u.turn_rate[1], u.climb_rate[1]])
         self.gamma_bounds = tuple(u.flight_path_angle)
         self.dt = scenario.dt
+        constant = getattr(getattr(self, "params", None), "heading_time_constant", 0.0)
+        self.response_time = max(float(constant), self.dt)
+        """The time in which the command turns the UAV onto the force (``forces.force_to_action``)."""
+        speed_constant = float(getattr(getattr(self, "params", None), "speed_time_constant", 0.0))
+        self.speed_gain = min(1.0, self.dt / speed_constant) if speed_constant > 0 else 1.0
+        """The fraction of the way to the desired speed the command goes each step."""
         self.action_size = 3 + layout.message_size
         self.reset()
 

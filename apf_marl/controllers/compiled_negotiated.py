@@ -205,12 +205,13 @@ def forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_positi
 
 
 @njit
-def action(total, heading, gamma, turn_side, low, high, g_lo, g_hi, dt, force_saturation, e_msg, intent, token,
-           size):
+def action(total, heading, gamma, turn_side, low, high, g_lo, g_hi, response_time, force_saturation, speed,
+           speed_gain, e_msg, intent, token, size):
     """The negotiated APF's float32 actions ``(N, size)``: the bounded command of step 6 toward
     the force ``total`` (``turn_side`` updated in place), then the message slots — tanh(E_i /
     scale), the intent and the priority token — and zeros."""
-    cmd = force_to_action(total, heading, gamma, turn_side, True, low, high, g_lo, g_hi, dt, force_saturation)
+    cmd = force_to_action(total, heading, gamma, turn_side, True, low, high, g_lo, g_hi, response_time,
+                          force_saturation, speed, speed_gain)
     n = total.shape[0]
     out = np.zeros((n, size), dtype=np.float32)
     for i in range(n):
@@ -289,7 +290,8 @@ def plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, 
 
 @njit
 def act(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, times, rows, token_mem, target_mem, active_mem,
-        anchor_mem, anchored_mem, age_mem, turn_mem, window, prm, low, high, g_lo, g_hi, dt, size):
+        anchor_mem, anchored_mem, age_mem, turn_mem, window, prm, low, high, g_lo, g_hi, dt, response_time, speed_gain,
+        size):
     """:meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf.act_batch` from the observations
     ``(N, size)``: the perception (``compiled.perception``), :func:`plan`, then, unless an agent
     is trapped and must scan for a virtual target (in Python), the memory and steps 5–6.  Returns
@@ -324,8 +326,8 @@ def act(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, times, rows, token
     total = forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc,
                    resolve, gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n_exp,
                    cos_limit, side)
-    out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, dt, force_saturation, e_msg, intent,
-                 token, size)
+    out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, response_time, force_saturation, speed,
+                 speed_gain, e_msg, intent, token, size)
     for i in range(n):
         turn_mem[rows[i]] = turn[i]
     return True, out

@@ -2,8 +2,8 @@
 
 Seed 000 compares against "A-APF (using symmetric virtual targets)" and "B-APF (using hexagonal
 guidance)" without describing them further, and their originals could not be read.  Both are
-implemented here as specified in the project's design notes (APF_NOTES.md, "Comparators with no
-readable original"), and every table that shows them marks them as re-implementations.
+implemented here to the specification in docs/controllers/escape_apf.md, and every table that
+shows them marks them as re-implementations.
 
 Shared machinery (``TrapEscapeApf``): a base potential field, the local-minimum test — goal not
 reached and either ‖F_total‖ < ε_F or the UAV moved less than δ over the last N steps — and
@@ -38,6 +38,7 @@ class EscapeParams(ApfParams):
     waypoint_reach: float
     release_clearance: float
     goal_exponent: float
+    waypoint_bounds_check: float = 1.0
 
 
 class TrapEscapeApf(Controller):
@@ -99,11 +100,27 @@ class TrapEscapeApf(Controller):
             if wps:
                 target[i] = wps[0] - p.position[i]
         f_att, f_rep = self.base_forces(p, target)
+        turn = np.array([self.memory[a].get("turn", 0.0) if c.turn_memory else 0.0 for a in agents])
         out = np.zeros((n, self.action_size), dtype=np.float32)
         out[:, :3] = forces.force_to_action(
-            f_att + f_rep, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt, c.force_saturation
+            f_att + f_rep, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.response_time,
+            c.force_saturation, turn, p.speed, self.speed_gain,
         )
+        for a, side in zip(agents, turn.tolist()):
+            self.memory[a]["turn"] = side
         return out
+
+    def _inside_field(self, points: np.ndarray) -> np.ndarray:
+        """Whether absolute points ``(P, 3)`` lie at least L_safe inside the field's bounds."""
+        lo = np.asarray(self.scenario.bounds.min, float) + self.params.safe_distance
+        hi = np.asarray(self.scenario.bounds.max, float) - self.params.safe_distance
+        return ((points >= lo) & (points <= hi)).all(axis=-1)
+
+    def _into_field(self, points: np.ndarray) -> np.ndarray:
+        """Absolute points moved L_safe inside the field's bounds (``waypoint_bounds_check``)."""
+        lo = np.asarray(self.scenario.bounds.min, float) + self.params.safe_distance
+        hi = np.asarray(self.scenario.bounds.max, float) - self.params.safe_distance
+        return np.clip(points, lo, hi)
 
     # -- shared helpers -------------------------------------------------------------------------
     def _reachable(self, p: Perception, i: int, rel_points: np.ndarray) -> np.ndarray:
@@ -155,6 +172,9 @@ class AApf(TrapEscapeApf):
             order += [pair[k] for k in rank]
         order = np.array(order)
         ok = self._reachable(p, i, order)
+        if c.waypoint_bounds_check:  # generic (ours): no escape target outside the field
+            inside = self._inside_field(p.position[i] + order)
+            order, ok = (order[inside], ok[inside]) if inside.any() else (order, ok)
         chosen = order[ok] if ok.any() else order
         mem["side"] = 1.0 if float(chosen[0] @ e2) >= 0.0 else -1.0
         return [p.position[i] + v for v in chosen[:1]]
@@ -221,5 +241,8 @@ class BApf(TrapEscapeApf):
         ang = theta_u + step * np.arange(1, n_steps + 1)
         verts = centre + radius * (np.cos(ang)[:, None] * e1 + np.sin(ang)[:, None] * e2)
         verts[:, 2] = 0.0
-        return [p.position[i] + v for v in verts]
+        waypoints = p.position[i] + verts
+        if c.waypoint_bounds_check:  # generic (ours): vertices beyond the field are moved inside it
+            waypoints = self._into_field(waypoints)
+        return list(waypoints)
 

@@ -221,33 +221,44 @@ def force_to_action(
     low: np.ndarray,
     high: np.ndarray,
     gamma_bounds: tuple[float, float],
-    dt: float,
+    response_time: float,
     force_saturation: float,
     turn_side: np.ndarray | None = None,
+    speed: np.ndarray | None = None,
+    speed_gain: float = 1.0,
 ) -> np.ndarray:
     """Turn a force into a bounded command ζ = [v, ω, μ], normalised to [-1, 1] (seed 000 step 6).
 
-    The UAV steers its heading and flight-path angle toward the force direction as fast as the
-    rate bounds allow (without overshooting within a step) and flies at
+    The UAV steers its heading and flight-path angle toward the force direction at the rates
+    ω = Δφ / ``response_time``, μ = Δγ / ``response_time`` within the rate bounds (a first-order
+    heading loop, ours: ``response_time`` = max(heading_time_constant, dt); dt turns onto the
+    force within one step) and flies at
     v = v_max · min(1, ‖F‖ / force_saturation) · max(0, cos Δφ), floored at v_min, Δφ the heading
     error: it slows to turn toward a force behind it, and a vanishing force stalls it.
     ``turn_side`` (optional, ``(N,)`` floats, read and updated in place — the caller keeps it
     between steps, zeros at the start): a turn on the spot keeps its side until the force is
-    within 90° of the heading (see ``_keep_turn_side``).
+    within 90° of the heading (see ``_keep_turn_side``).  With ``speed`` (the airspeed now, ``(N,)``)
+    and ``speed_gain`` < 1 the speed command goes that fraction of the way from the present
+    speed to v (a first-order speed loop, ours).
     """
     if _jit.ENABLED:
         keep = turn_side is not None
+        smooth = speed is not None and speed_gain < 1.0
         return compiled.force_to_action(force, heading, gamma, turn_side if keep else _NO_TURN, keep, low, high,
-                                        float(gamma_bounds[0]), float(gamma_bounds[1]), dt, force_saturation)
+                                        float(gamma_bounds[0]), float(gamma_bounds[1]), response_time,
+                                        force_saturation, speed if smooth else _NO_TURN,
+                                        speed_gain if smooth else 1.0)
     u, mag, err = _heading_error(force, heading)
     if turn_side is not None:
         err = _keep_turn_side(err, turn_side)
     horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
     gamma_d = clip(_libm.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
     gamma_d = np.where(mag > _TINY, gamma_d, 0.0)
-    omega = clip(err / dt, low[1], high[1])
-    mu = clip((gamma_d - gamma) / dt, low[2], high[2])
+    omega = clip(err / response_time, low[1], high[1])
+    mu = clip((gamma_d - gamma) / response_time, low[2], high[2])
     v = clip(high[0] * np.minimum(1.0, mag / force_saturation) * np.maximum(np.cos(err), 0.0), low[0], high[0])
+    if speed is not None and speed_gain < 1.0:
+        v = clip(speed + (v - speed) * speed_gain, low[0], high[0])
     zeta = stack_last(v, omega, mu)
     span = np.where(high > low, high - low, 1.0)
     return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)

@@ -33,7 +33,7 @@ All force distances are in units of ``length_scale`` = d¹ = 100 m (see ``forces
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -68,6 +68,8 @@ class NegotiatedApfParams(ApfParams):
     stall_window: float
     stall_distance: float
     prediction_speed: float = 0.0
+    safety_margin: float = 0.0
+    scan_retries: float = 1.0
 
     def check(self, section: str) -> None:
         if self.goal_exponent < 1.0:
@@ -215,7 +217,9 @@ class NegotiatedApf(Controller):
                 f"negotiated_apf needs link.message_size >= 3 (criticality, intent, priority), "
                 f"got {self.layout.message_size}"
             )
-        c = self.params
+        # the controller plans with L_safe + safety_margin (ours): conflicts, the scan's checks
+        self.planning = replace(self.params, safe_distance=self.params.safe_distance + self.params.safety_margin)
+        c = self.planning
         self._path_times = np.linspace(0.0, c.tau, int(c.path_samples))
         self._regulating_cos = float(np.cos(np.pi - c.regulating_epsilon))  # as forces.regulating_force forms it
         self._stall_window = max(1, int(round(c.stall_window / self.dt)))
@@ -265,6 +269,8 @@ class NegotiatedApf(Controller):
         one call of ``compiled_negotiated.act`` does all of it from the observations, except in a
         step where some agent is trapped: then the sector scan runs here, in numpy."""
         rows = self.memory.rows(agents, self._new_agent)
+        if not self.params.turn_memory:
+            self.memory.arrays["turn"][rows] = 0.0
         if not _jit.ENABLED:
             p = Perception.from_batch(observations, self.layout, compensate=True)
             return self._finish(p, rows, *self._plan(p, rows))
@@ -276,7 +282,7 @@ class NegotiatedApf(Controller):
             obs, lay.neighbor_slice.start, lay.n_neighbors, lay.obstacle_slice.start, lay.n_obstacles,
             lay.message_size, self._path_times, rows, *memory, m["turn"], self._stall_window, self.kernel_params,
             self.low, self.high, float(self.gamma_bounds[0]), float(self.gamma_bounds[1]), self.dt,
-            self.action_size,
+            self.response_time, self.speed_gain, self.action_size,
         )
         if done:
             return out
@@ -295,7 +301,7 @@ class NegotiatedApf(Controller):
         """Steps 1–4, the release of reached virtual targets and the trap test (numpy; the kernel
         is ``compiled_negotiated.plan``): ``(found, e_msg, token, resolve, intent, vt_active,
         vt_rel, trap)``, virtual targets relative."""
-        c = self.params
+        c = self.planning
         m = self.memory.arrays
         token = m["token"][rows]
 
@@ -329,7 +335,7 @@ class NegotiatedApf(Controller):
         m["target"][rows] = np.where(vt_active[:, None], p.position + vt_rel, 0.0)
         target = np.where(vt_active[:, None], vt_rel, p.goal)
         turn = m["turn"][rows]  # the side of a turn on the spot, updated for the next step
-        c = self.params
+        c = self.planning
         if _jit.ENABLED:
             total = compiled.forces(
                 target, found.clearance, found.closest, found.obstacle, found.obstacle_time, found.gain_obstacle,
@@ -338,8 +344,8 @@ class NegotiatedApf(Controller):
                 self._regulating_cos, c.regulating_side,
             )
             out = compiled.action(total, p.heading, p.gamma, turn, self.low, self.high, float(self.gamma_bounds[0]),
-                                  float(self.gamma_bounds[1]), self.dt, c.force_saturation, e_msg, intent, token,
-                                  self.action_size)
+                                  float(self.gamma_bounds[1]), self.response_time, c.force_saturation, p.speed,
+                                  self.speed_gain, e_msg, intent, token, self.action_size)
         else:
             out = np.zeros((target.shape[0], self.action_size), dtype=np.float32)
             out[:, :3] = self._command(p, target, found, resolve, turn)
@@ -354,7 +360,7 @@ class NegotiatedApf(Controller):
     ) -> np.ndarray:
         """Step 5's total force toward the relative ``target``, turned into the bounded command of
         step 6 (``turn``, the side of each turn on the spot, is updated in place); numpy."""
-        c = self.params
+        c = self.planning
         scale = c.length_scale
         n = target.shape[0]
         # adaptive gains k_rep·exp(min(ρ_min, d¹)/d¹) (§2.3.2, normalisation in the module doc)
@@ -382,12 +388,13 @@ class NegotiatedApf(Controller):
         f_ct = forces.regulating_force(f_rep1, f_att, c.regulating_epsilon, np.full(n, c.regulating_side))
         total = f_att + f_rep1 + f_rep2 + f_ct
         return forces.force_to_action(
-            total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt, c.force_saturation, turn
+            total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.response_time, c.force_saturation,
+            turn, p.speed, self.speed_gain,
         )
 
     def _scan_virtual_target(self, p: Perception, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """§2.3.4 sector scan: radius = the largest distance to the sensed obstacles' far sides."""
-        c = self.params
+        c = self.planning
         g = p.obstacles
         if g.any:
             far = np.where(g.valid, np.sqrt((g.center * g.center).sum(axis=-1)) + g.bounding_radius(), 0.0)
@@ -415,7 +422,7 @@ class NegotiatedApf(Controller):
         # §2.3.4 at the full radius first; where every candidate there is blocked, the scan is
         # repeated at shorter radii (ours), so a UAV deep in a cavity still finds the way out
         targets = found = usable = None
-        for shrink in (1.0, 0.5, 0.25, 0.125):
+        for shrink in (1.0, 0.5, 0.25, 0.125) if c.scan_retries else (1.0,):
             t, f = forces.virtual_target_scan(
                 p.heading, radius * shrink, clearance_of, c.influence_obstacle, c.virtual_target_step_deg
             )

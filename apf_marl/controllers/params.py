@@ -9,7 +9,7 @@ from typing import Any
 
 import yaml
 
-__all__ = ["ApfParams", "ControllerError", "load_params"]
+__all__ = ["ApfParams", "ControllerError", "SWITCHES", "load_params"]
 
 
 class ControllerError(ValueError):
@@ -27,6 +27,17 @@ class ApfParams:
     safe_distance: float
     force_saturation: float
     length_scale: float
+    heading_time_constant: float
+    """Time constant of the heading and climb loop, s (ours): ω = Δφ / max(this, dt); 0 reaches the
+    force direction within one step (rate limits permitting)."""
+    speed_time_constant: float
+    """Time constant of the speed command, s (ours): v ← v + (v_des − v)·min(1, dt / this); 0: v_des."""
+    turn_memory: float
+    """1: a turn on the spot keeps its side (``forces.force_to_action``'s ``turn_side``); 0: off (ours)."""
+
+
+SWITCHES = ("turn_memory", "waypoint_bounds_check", "scan_retries")
+"""Parameters that switch one of the project's additions on (1) or off (0)."""
 
 
 def _config(name: str = "apf_seed000") -> dict[str, Any]:
@@ -55,6 +66,8 @@ def load_params(cls: type, section: str, overrides: dict[str, Any], config: str 
             raise ControllerError(f"{section}.{key}: must be finite, got {value!r}")
         if value < 0 and key not in ("regulating_side",):
             raise ControllerError(f"{section}.{key}: must be >= 0, got {value!r}")
+        if key in SWITCHES and value not in (0, 1):
+            raise ControllerError(f"{section}.{key}: a switch, must be 0 (off) or 1 (on), got {value!r}")
     params = cls(**merged)
     check = getattr(params, "check", None)
     if check is not None:

@@ -15,6 +15,7 @@ import numpy as np
 
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
+from apf_marl.controllers.memory import RowMemory
 from apf_marl.controllers.params import ApfParams
 from apf_marl.controllers.perception import Perception
 
@@ -51,12 +52,19 @@ class TraditionalApf(Controller):
         c = self.params
         return forces.attraction(p.goal, c.k_att, c.length_scale) + khatib_field(p, c)
 
+    def reset(self, seed: int | None = None) -> None:
+        super().reset(seed)
+        self.memory = RowMemory(turn=((), np.float64))  # the side of a turn on the spot (turn_memory)
+
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
         p = Perception.from_batch(observations, self.layout, compensate=False)
+        rows = self.memory.rows(agents)
+        turn = self.memory.arrays["turn"][rows] if self.params.turn_memory else np.zeros(len(agents))
         cmd = forces.force_to_action(
-            self.forces(p), p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.dt,
-            self.params.force_saturation,
+            self.forces(p), p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.response_time,
+            self.params.force_saturation, turn, p.speed, self.speed_gain,
         )
+        self.memory.arrays["turn"][rows] = turn
         out = np.zeros((observations.shape[0], self.action_size), dtype=np.float32)
         out[:, :3] = cmd
         return out

@@ -306,15 +306,15 @@ def test_negotiation_kernels_are_bit_identical(monkeypatch):
     with ties of criticality and neighbours that have not answered."""
     from types import SimpleNamespace
 
-    from apf_marl.controllers.negotiated_apf import criticality, negotiation
+    from apf_marl.controllers.negotiated_apf import announced_plans, criticality, negotiation
 
     rng = np.random.default_rng(1)
     n, k = 50, 10
-    message = rng.uniform(-1, 1, (n, k, 3))
+    message = rng.uniform(-1, 1, (n, k, 4))
     message[:, :3, 0] = 0.0  # not engaged yet
     p = SimpleNamespace(nb_position=spread(rng, (n, k, 3), -1, 3), velocity=spread(rng, (n, 3), -1, 1.5),
                         nb_velocity=spread(rng, (n, k, 3), -1, 1.5), nb_message=message,
-                        nb_age=rng.uniform(0, 1, (n, k)))
+                        nb_age=rng.uniform(0, 1, (n, k)), nb_valid=rng.random((n, k)) < 0.9)
     conflict = rng.random((n, k)) < 0.6
     for cols in (k, 3):  # the pairwise sum of numpy over 10 and over 3 neighbours
         q = SimpleNamespace(**{a: (b[:, :cols] if b.ndim > 1 and b.shape[1] == k else b) for a, b in vars(p).items()})
@@ -324,7 +324,11 @@ def test_negotiation_kernels_are_bit_identical(monkeypatch):
     p.nb_message[:, 3:5, 0] = e_msg[:, None]  # ties
     t_c = rng.uniform(0, 10, (n, k))
     token = rng.uniform(-1, 1, n)
-    fast, ref = both(monkeypatch, lambda: negotiation(conflict, t_c, e_msg, p, token, 3.0, 0.1))
+    plans, plans_ref = both(monkeypatch, lambda: announced_plans(p, 20.0, 10.0, 20.0))
+    assert_same_bits(plans, plans_ref)
+    has_plan, plan_clear = plans
+    assert has_plan.any() and (~has_plan).any() and plan_clear.any() and (has_plan & ~plan_clear).any()
+    fast, ref = both(monkeypatch, lambda: negotiation(conflict, t_c, e_msg, p, token, 3.0, 0.1, has_plan, plan_clear))
     assert_same_bits(fast, ref)
     assert fast[0].any() and (conflict & ~fast[0]).any()  # some conflicts resolved, some yielded
 

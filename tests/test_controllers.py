@@ -54,8 +54,8 @@ def test_registry_and_bad_names():
         controllers.make("negotiated_apf", env, k_rep=-1.0)
     with pytest.raises(ControllerError, match="must be finite"):
         controllers.make("t_apf", env, k_att=float("nan"))
-    with pytest.raises(ControllerError, match="message_size >= 3"):
-        controllers.make("negotiated_apf", apf_marl.parallel_env(link={"message_size": 2}))
+    with pytest.raises(ControllerError, match="message_size >= 4"):
+        controllers.make("negotiated_apf", apf_marl.parallel_env(link={"message_size": 3}))
 
 
 def test_parameters_come_from_the_seed_config_and_can_be_overridden():
@@ -252,3 +252,49 @@ def test_row_memory_reuses_forgotten_rows_and_grows():
     assert rows.tolist() == [5, 2] and new[-1] == 2  # b takes a2's row, zeroed
     assert mem["b"]["token"] == 0.0 and mem["b"]["target"].tolist() == [0.0, 0.0, 0.0]
     assert mem["a4"]["token"] == 4.0 and sorted(mem) == ["a0", "a1", "a3", "a4", "a5", "b"]
+
+
+def test_an_announced_plan_that_resolves_the_conflict_keeps_the_receiver_on_course():
+    """Seed 000 §2.3.5/§3.1: the most critical UAV broadcasts its plan; a receiver that predicts no
+    conflict against it keeps its course, even on a HIGH warning; without the plan (or with a plan
+    that does not resolve it) the HIGH warning makes it resolve."""
+    from types import SimpleNamespace
+
+    from apf_marl.controllers.negotiated_apf import announced_plans, negotiation
+
+    # UAV i flies east at 20 m/s; neighbour j, 60 m ahead-left (t_c 3 s: HIGH), flies south across its path
+    def perception(plan_heading, plan_speed):
+        message = np.array([[[0.9, plan_heading, 0.5, plan_speed]]])  # E_j > E_i: j outranks i
+        return SimpleNamespace(nb_position=np.array([[[60.0, 60.0, 0.0]]]), velocity=np.array([[20.0, 0.0, 0.0]]),
+                               nb_velocity=np.array([[[0.0, -20.0, 0.0]]]), nb_valid=np.array([[True]]),
+                               nb_message=message, nb_age=np.array([[0.1]]))
+
+    conflict, t_c = np.array([[True]]), np.array([[3.0]])
+    e_i, token = np.array([0.5]), np.array([0.0])
+
+    def resolves(p):
+        has_plan, clear = announced_plans(p, 20.0, 10.0, 20.0)
+        return bool(negotiation(conflict, t_c, e_i, p, token, 5.0, 0.1, has_plan, clear)[0][0, 0])
+
+    assert not resolves(perception(0.5, 1.0))  # j announces a turn to the north, away: i keeps course
+    assert resolves(perception(0.0, -1.0))  # no plan announced: HIGH, i resolves
+    assert resolves(perception(-0.5, 1.0))  # j's plan keeps heading south across i's path: i resolves
+
+
+def test_the_negotiated_apf_broadcasts_its_plan_only_while_it_resolves():
+    env = apf_marl.parallel_env("crossing_3uav")
+    obs, _ = env.reset(seed=0)
+    ctrl = controllers.make("negotiated_apf", env)
+    ctrl.reset(seed=0)
+    seen_plan = False
+    for _ in range(400):
+        actions = ctrl.act(obs)
+        for a in actions.values():
+            heading_slot, speed_slot = a[4], a[6]
+            assert speed_slot == -1.0 and heading_slot == 0.0 or 0.0 <= speed_slot <= 1.0
+            seen_plan |= bool(speed_slot >= 0.0)
+        obs, *_ = env.step(actions)
+    assert seen_plan
+    silent = controllers.make("negotiated_apf[announce_plans=0]", env)
+    obs, _ = env.reset(seed=0)
+    assert all(a[6] == -1.0 for a in silent.act(obs).values())

@@ -192,7 +192,8 @@ def regulating_force(f_rep1, f_att, cos_limit, side):
 def force_to_action(force, heading, gamma, turn_side, keep_side, low, high, g_lo, g_hi, response_time,
                     force_saturation, speed, speed_gain):
     """:func:`forces.force_to_action`: the bounded command ``(N, 3)`` in [-1, 1] toward ``force``
-    ``(N, 3)``; ``turn_side`` is read and updated in place when ``keep_side``."""
+    ``(N, 3)``; ``turn_side`` is read and updated in place when ``keep_side``; ``response_time`` and
+    ``speed_gain`` are per agent ``(N,)``."""
     u, mag = unit_rows(force)
     n = force.shape[0]
     out = np.empty((n, 3))
@@ -209,12 +210,12 @@ def force_to_action(force, heading, gamma, turn_side, keep_side, low, high, g_lo
             turn_side[i] = _sign(err) if behind else 0.0
         climb_to = math.atan2(u[i, 2], maximum(horiz, _TINY))
         gamma_d = minimum(maximum(climb_to, g_lo), g_hi) if mag[i] > _TINY else 0.0
-        omega = minimum(maximum(err / response_time, low[1]), high[1])
-        mu = minimum(maximum((gamma_d - gamma[i]) / response_time, low[2]), high[2])
+        omega = minimum(maximum(err / response_time[i], low[1]), high[1])
+        mu = minimum(maximum((gamma_d - gamma[i]) / response_time[i], low[2]), high[2])
         v = minimum(maximum(high[0] * minimum(1.0, mag[i] / force_saturation) * maximum(math.cos(err), 0.0),
                             low[0]), high[0])
-        if speed_gain < 1.0:
-            v = minimum(maximum(speed[i] + (v - speed[i]) * speed_gain, low[0]), high[0])
+        if speed_gain[i] < 1.0:
+            v = minimum(maximum(speed[i] + (v - speed[i]) * speed_gain[i], low[0]), high[0])
         for c in range(3):
             z = v if c == 0 else (omega if c == 1 else mu)
             span = high[c] - low[c] if high[c] > low[c] else 1.0

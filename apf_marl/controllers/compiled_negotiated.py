@@ -54,12 +54,36 @@ def criticality(nb_position, velocity, nb_velocity, uav_conflict):
 
 
 @njit
-def negotiation(uav_conflict, uav_tc, e_msg, nb_message, nb_age, token, high_warning_time, dt):
+def announced_plans(nb_position, velocity, nb_velocity, nb_valid, nb_message, v_max, safe_distance, tau):
+    """:func:`apf_marl.controllers.negotiated_apf.announced_plans`: ``(has_plan, plan_clear)``, each
+    ``(N, K)``."""
+    rows, slots = nb_valid.shape
+    has_plan = np.empty((rows, slots), dtype=np.bool_)
+    plan_velocity = np.empty((rows, slots, 3))
+    for i in range(rows):
+        for k in range(slots):
+            has_plan[i, k] = nb_valid[i, k] and nb_message[i, k, 3] >= 0.0
+            speed = nb_message[i, k, 3] * v_max
+            angle = nb_message[i, k, 1] * np.pi
+            plan_velocity[i, k, 0] = speed * math.cos(angle)
+            plan_velocity[i, k, 1] = speed * math.sin(angle)
+            plan_velocity[i, k, 2] = nb_velocity[i, k, 2]
+    conflict, _, _ = uav_conflicts(nb_position, velocity, plan_velocity, has_plan, safe_distance, tau)
+    plan_clear = np.empty((rows, slots), dtype=np.bool_)
+    for i in range(rows):
+        for k in range(slots):
+            plan_clear[i, k] = has_plan[i, k] and not conflict[i, k]
+    return has_plan, plan_clear
+
+
+@njit
+def negotiation(uav_conflict, uav_tc, e_msg, nb_message, nb_age, token, high_warning_time, dt, has_plan,
+                plan_clear):
     """Steps 2–4's decision, as :func:`apf_marl.controllers.negotiated_apf.negotiation` takes it:
-    ``(resolve (N, K), intent (N,))``."""
+    ``(resolve (N, K), resolving (N,))``."""
     rows, slots = uav_conflict.shape
     resolve = np.empty((rows, slots), dtype=np.bool_)
-    intent = np.empty(rows)
+    intent = np.empty(rows, dtype=np.bool_)
     for i in range(rows):
         any_resolve = False
         for k in range(slots):
@@ -72,10 +96,11 @@ def negotiation(uav_conflict, uav_tc, e_msg, nb_message, nb_age, token, high_war
             outranked = engaged and ((nb_e > e_msg[i] + 1e-3) or (tie and nb_token > token[i]))
             round_trip = 2.0 * (nb_age[i, k] + dt)
             can_wait = (uav_tc[i, k] - high_warning_time) > round_trip
-            yield_to = low and (outranked or (not engaged and can_wait))
+            planned = outranked and plan_clear[i, k] and uav_tc[i, k] > 0.0
+            yield_to = planned or (low and (outranked or (not engaged and can_wait)))
             resolve[i, k] = conflict and not yield_to
             any_resolve = any_resolve or resolve[i, k]
-        intent[i] = 1.0 if any_resolve else -1.0
+        intent[i] = any_resolve
     return resolve, intent
 
 
@@ -106,7 +131,7 @@ def _neighbour_distances(nb_position, nb_valid):
 
 @njit
 def detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_velocity, nb_valid, times,
-           prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, tables):
+           prediction_speed, safe_distance, safe_uav, tau, d1_obstacle, d1_uav, tables):
     """:func:`apf_marl.controllers.negotiated_apf.detect`: ``(path, obstacle conflict, its t_c,
     UAV conflict, its t_c, criticality, clearance, closest points, gain exponent for obstacles,
     for UAVs)``; ``tables`` are :meth:`SlotGeometry.kernel_tables`."""
@@ -130,7 +155,7 @@ def detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_veloc
             if beyond[i, s]:
                 clear_path[i, s, :] = np.inf
     obs_conflict, obs_tc = obstacle_conflicts(clear_path, times, safe_distance)
-    uav_conflict, uav_tc, _ = uav_conflicts(nb_position, velocity, nb_velocity, nb_valid, safe_distance, tau)
+    uav_conflict, uav_tc, _ = uav_conflicts(nb_position, velocity, nb_velocity, nb_valid, safe_uav, tau)
     crit = criticality(nb_position, velocity, nb_velocity, uav_conflict)
     clearance, closest = slot_closest(*tables)
     _, nb_distance = _neighbour_distances(nb_position, nb_valid)
@@ -205,18 +230,39 @@ def forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_positi
 
 
 @njit
+def command_loops(uav_conflict, response_time, speed_gain, dt, direct_in_conflict):
+    """Per agent: the heading loop's response time and the speed loop's gain, both direct (dt, 1)
+    for an agent with a UAV conflict when ``direct_in_conflict`` (see ``NegotiatedApf``)."""
+    n = uav_conflict.shape[0]
+    response, gain = np.empty(n), np.empty(n)
+    for i in range(n):
+        engaged = False
+        for k in range(uav_conflict.shape[1]):
+            engaged = engaged or uav_conflict[i, k]
+        direct = engaged and direct_in_conflict > 0.0
+        response[i] = dt if direct else response_time
+        gain[i] = 1.0 if direct else speed_gain
+    return response, gain
+
+
+@njit
 def action(total, heading, gamma, turn_side, low, high, g_lo, g_hi, response_time, force_saturation, speed,
            speed_gain, e_msg, intent, token, size):
     """The negotiated APF's float32 actions ``(N, size)``: the bounded command of step 6 toward
     the force ``total`` (``turn_side`` updated in place), then the message slots — tanh(E_i /
-    scale), the intent and the priority token — and zeros."""
+    scale), the planned heading / π, the priority token, the planned speed / v_max (−1: no plan,
+    ``intent`` false) — and zeros."""
     cmd = force_to_action(total, heading, gamma, turn_side, True, low, high, g_lo, g_hi, response_time,
                           force_saturation, speed, speed_gain)
     n = total.shape[0]
     out = np.zeros((n, size), dtype=np.float32)
     for i in range(n):
         out[i, 0], out[i, 1], out[i, 2] = cmd[i, 0], cmd[i, 1], cmd[i, 2]
-        out[i, 3], out[i, 4], out[i, 5] = e_msg[i], intent[i], token[i]
+        horiz = math.sqrt(total[i, 0] * total[i, 0] + total[i, 1] * total[i, 1])
+        course = math.atan2(total[i, 1], total[i, 0]) if horiz > 1e-12 else heading[i]
+        out[i, 3], out[i, 5] = e_msg[i], token[i]
+        out[i, 4] = course / np.pi if intent[i] else 0.0
+        out[i, 6] = (cmd[i, 0] + 1.0) * 0.5 if intent[i] else -1.0
     return out
 
 
@@ -256,13 +302,16 @@ def plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, 
     (prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, criticality_scale, high_warning_time, release,
      stall_distance) = prm[:9]
     found = detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_velocity, nb_valid, times,
-                   prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, tables)
+                   prediction_speed, safe_distance, prm[19], tau, d1_obstacle, d1_uav, tables)
     n = speed.shape[0]
     e_msg, token = np.empty(n), np.empty(n)
     for i in range(n):
         e_msg[i] = math.tanh(found[5][i] / criticality_scale)
         token[i] = token_mem[rows[i]]
-    resolve, intent = negotiation(found[3], found[4], e_msg, nb_message, nb_age, token, high_warning_time, dt)
+    has_plan, plan_clear = announced_plans(nb_position, velocity, nb_velocity, nb_valid, nb_message, prm[18],
+                                           prm[19], tau)
+    resolve, intent = negotiation(found[3], found[4], e_msg, nb_message, nb_age, token, high_warning_time, dt,
+                                  has_plan, plan_clear)
     vt_active = np.empty(n, dtype=np.bool_)
     vt_rel = np.empty((n, 3))
     trap = np.zeros(n, dtype=np.bool_)
@@ -306,7 +355,7 @@ def act(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, times, rows, token
     (_, _, _, _, uav_tc, _, clearance, closest, gain_obs, gain_uav, e_msg, token, resolve, intent, vt_active,
      vt_rel, trap, anchor, age) = planned
     obs_conflict, obs_tc = planned[1], planned[2]
-    (k_rep, k_att, scale, influence_obstacle, influence_uav, n_exp, cos_limit, side, force_saturation) = prm[9:]
+    (k_rep, k_att, scale, influence_obstacle, influence_uav, n_exp, cos_limit, side, force_saturation) = prm[9:18]
     tau = prm[2]
     n = speed.shape[0]
     if trap.any():
@@ -326,8 +375,9 @@ def act(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, times, rows, token
     total = forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc,
                    resolve, gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n_exp,
                    cos_limit, side)
-    out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, response_time, force_saturation, speed,
-                 speed_gain, e_msg, intent, token, size)
+    response, gain = command_loops(planned[3], response_time, speed_gain, dt, prm[20])
+    out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, response, force_saturation, speed,
+                 gain, e_msg, intent, token, size)
     for i in range(n):
         turn_mem[rows[i]] = turn[i]
     return True, out

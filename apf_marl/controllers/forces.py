@@ -221,11 +221,11 @@ def force_to_action(
     low: np.ndarray,
     high: np.ndarray,
     gamma_bounds: tuple[float, float],
-    response_time: float,
+    response_time: float | np.ndarray,
     force_saturation: float,
     turn_side: np.ndarray | None = None,
     speed: np.ndarray | None = None,
-    speed_gain: float = 1.0,
+    speed_gain: float | np.ndarray = 1.0,
 ) -> np.ndarray:
     """Turn a force into a bounded command ζ = [v, ω, μ], normalised to [-1, 1] (seed 000 step 6).
 
@@ -239,26 +239,31 @@ def force_to_action(
     between steps, zeros at the start): a turn on the spot keeps its side until the force is
     within 90° of the heading (see ``_keep_turn_side``).  With ``speed`` (the airspeed now, ``(N,)``)
     and ``speed_gain`` < 1 the speed command goes that fraction of the way from the present
-    speed to v (a first-order speed loop, ours).
+    speed to v (a first-order speed loop, ours).  ``response_time`` and ``speed_gain`` are a
+    number or one per agent ``(N,)``.
     """
+    n = force.shape[0]
+    response = np.ascontiguousarray(np.broadcast_to(np.asarray(response_time, dtype=float), (n,)))
+    if speed is None:
+        now, gain = np.zeros(n), np.ones(n)
+    else:
+        now = speed
+        gain = np.ascontiguousarray(np.broadcast_to(np.asarray(speed_gain, dtype=float), (n,)))
     if _jit.ENABLED:
         keep = turn_side is not None
-        smooth = speed is not None and speed_gain < 1.0
         return compiled.force_to_action(force, heading, gamma, turn_side if keep else _NO_TURN, keep, low, high,
-                                        float(gamma_bounds[0]), float(gamma_bounds[1]), response_time,
-                                        force_saturation, speed if smooth else _NO_TURN,
-                                        speed_gain if smooth else 1.0)
+                                        float(gamma_bounds[0]), float(gamma_bounds[1]), response,
+                                        force_saturation, now, gain)
     u, mag, err = _heading_error(force, heading)
     if turn_side is not None:
         err = _keep_turn_side(err, turn_side)
     horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
     gamma_d = clip(_libm.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
     gamma_d = np.where(mag > _TINY, gamma_d, 0.0)
-    omega = clip(err / response_time, low[1], high[1])
-    mu = clip((gamma_d - gamma) / response_time, low[2], high[2])
+    omega = clip(err / response, low[1], high[1])
+    mu = clip((gamma_d - gamma) / response, low[2], high[2])
     v = clip(high[0] * np.minimum(1.0, mag / force_saturation) * np.maximum(np.cos(err), 0.0), low[0], high[0])
-    if speed is not None and speed_gain < 1.0:
-        v = clip(speed + (v - speed) * speed_gain, low[0], high[0])
+    v = np.where(gain < 1.0, clip(now + (v - now) * gain, low[0], high[0]), v)
     zeta = stack_last(v, omega, mu)
     span = np.where(high > low, high - low, 1.0)
     return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)

@@ -4,13 +4,16 @@ Step 1  conflict detection and warning from latency-compensated data (§2.1 dead
         §2.2.1 UAV–UAV: distance, velocity-obstacle cone, t_c < τ; §2.2.2 UAV–obstacle: the
         predicted path sampled over τ).
 Step 2–3 a LOW warning with other UAVs starts criticality negotiation (§2.3.5): threat R_ij,
-        criticality E_i = Σ R_ij, broadcast every step.  A UAV yields (keeps its course, no
-        repulsion from that neighbour) to a neighbour that reports a higher E_j; it resolves
-        the conflict itself when it is the most critical.  Until the neighbour has answered
-        (its reported E_j is still 0) it waits, but only while the time left before the HIGH
-        threshold exceeds a round trip (twice the packet age plus one step): the negotiation
-        rounds are bounded by the predicted collision time with the cumulative latency
-        compensated.
+        criticality E_i = Σ R_ij, broadcast every step.  The most critical UAV of a conflict
+        resolves it and broadcasts its plan (the heading and speed it commands, held over the
+        look-ahead).  A UAV outranked by a neighbour (higher E_j) predicts its conflict against
+        that announced plan and keeps its course (no repulsion from that neighbour) when the
+        plan resolves it (§3.1: "receiving this plan, determines that conflict is resolved and
+        maintains its course"); when it does not, it resolves the conflict itself.  Until the
+        neighbour has answered (its E_j is still 0, or it has announced no plan yet) it waits,
+        but only while the time left before the HIGH threshold exceeds a round trip (twice the
+        packet age plus one step): the rounds are bounded by the predicted collision time with
+        the cumulative latency compensated.
 Step 4  a HIGH warning, or a conflict with an obstacle, is resolved at once.
 Step 5  total force: attraction, the goal-distance-weighted repulsion with λ1 and the adaptive
         gains (§2.3.2), the regulating force (§2.3.3) and, for U-shaped traps, attraction to a
@@ -20,10 +23,10 @@ Step 6  force → bounded [v, ω, μ] (shared ``forces.force_to_action``); a tur
 Step 7  repeat every step (the env loop).
 
 The negotiation travels in the action's message slots over the env's link (same latency, loss
-and range as the state broadcasts): slot 0 = tanh(E_i / criticality_scale), slot 1 = intent
-(+1 resolving a UAV conflict, −1 not), slot 2 = a priority token drawn per agent at reset that
-breaks ties of E (ours: seed 000 gives no tie rule, and a two-UAV conflict always ties because
-R_ij = R_ji).
+and range as the state broadcasts): slot 0 = tanh(E_i / criticality_scale), slot 1 = the
+planned heading / π, slot 2 = a priority token drawn per agent at reset that breaks ties of E
+(ours: seed 000 gives no tie rule, and a two-UAV conflict always ties because R_ij = R_ji),
+slot 3 = the planned airspeed / v_max, or −1 when the UAV resolves no UAV conflict (no plan).
 
 Normalisation of the exponential gains (seed 000 gives k_rep·exp(ρ_min) with ρ_min in metres,
 which overflows): k_rep^obs = k_rep · exp(min(ρ_min, d¹)/d¹), i.e. ρ_min in units of the
@@ -47,7 +50,8 @@ from apf_marl.controllers.params import ApfParams, ControllerError
 from apf_marl.controllers.perception import Perception
 from apf_marl.world.obstacles import U_SHAPE
 
-__all__ = ["Conflicts", "NegotiatedApf", "NegotiatedApfParams", "criticality", "detect", "negotiation", "u_cavity_mask"]
+__all__ = ["Conflicts", "NegotiatedApf", "NegotiatedApfParams", "announced_plans", "criticality", "detect", "negotiation",
+           "u_cavity_mask"]
 
 
 @dataclass(frozen=True)
@@ -70,6 +74,8 @@ class NegotiatedApfParams(ApfParams):
     prediction_speed: float = 0.0
     safety_margin: float = 0.0
     scan_retries: float = 1.0
+    direct_in_uav_conflict: float = 1.0
+    announce_plans: float = 1.0
 
     def check(self, section: str) -> None:
         if self.goal_exponent < 1.0:
@@ -104,18 +110,23 @@ class Conflicts:
     gain_uav: np.ndarray  # (N,) the same over neighbours
 
 
-def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray) -> Conflicts:
+def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray, uav_safe_distance: float | None = None) -> Conflicts:
     """Step 1, from latency-compensated data (seed 000 §2.1–§2.2), and E_i of step 2.
 
     Obstacles: the predicted path, sampled at ``times`` over τ but not past the goal; it is
     predicted at no less than ``prediction_speed`` along the heading (ours): a UAV that has just
     slowed down still means to fly on, and predicting from its momentary speed switches the
-    obstacle conflict off and on between steps (chattering).  UAVs: ``forces.uav_conflicts``.
+    obstacle conflict off and on between steps (chattering).  UAVs: ``forces.uav_conflicts`` with
+    ``uav_safe_distance`` (default ``c.safe_distance``; the controller passes L_safe itself, its
+    safety margin applies to obstacles only).
     """
+    if uav_safe_distance is None:
+        uav_safe_distance = c.safe_distance
     if _jit.ENABLED:
         return Conflicts(*compiled.detect(
             p.heading, p.gamma, p.velocity, p.speed, p.goal_distance, p.nb_position, p.nb_velocity, p.nb_valid,
-            times, c.prediction_speed, c.safe_distance, c.tau, c.d1_obstacle, c.d1_uav, p.obstacles.kernel_tables(),
+            times, c.prediction_speed, c.safe_distance, uav_safe_distance, c.tau, c.d1_obstacle, c.d1_uav,
+            p.obstacles.kernel_tables(),
         ))
     speed_now = np.maximum(p.speed, 1e-6)
     v_pred = predicted_velocity(p, c.prediction_speed)
@@ -126,7 +137,7 @@ def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray) -> Conflict
     clear_path = np.where(beyond_goal[..., None], np.inf, clear_path)
     obs_conflict, obs_tc = forces.obstacle_conflicts(clear_path, times, c.safe_distance)
     uav_conflict, uav_tc, _ = forces.uav_conflicts(
-        p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, c.safe_distance, c.tau
+        p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, uav_safe_distance, c.tau
     )
     clearance, closest = p.obstacles.closest()
     _, dist_nb = forces.unit(-p.nb_position)
@@ -150,21 +161,45 @@ def criticality(p: Perception, uav_conflict: np.ndarray) -> np.ndarray:
     return (threat * uav_conflict).sum(axis=1)
 
 
+def announced_plans(p: Perception, v_max: float, safe_distance: float, tau: float) -> tuple[np.ndarray, np.ndarray]:
+    """Each neighbour's announced plan and whether it resolves the conflict: ``(has_plan,
+    plan_clear)``, each ``(N, K)``.
+
+    A neighbour that resolves a UAV conflict broadcasts its planned heading and airspeed
+    (message slots 1 and 3); the receiver predicts the conflict (``forces.uav_conflicts``)
+    with the neighbour flying that plan (its climb rate unchanged) instead of its present
+    velocity: ``plan_clear`` where the planned paths keep 2 L_safe apart within τ.
+    """
+    if _jit.ENABLED:
+        return compiled.announced_plans(p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, p.nb_message, v_max,
+                                        safe_distance, tau)
+    has_plan = p.nb_valid & (p.nb_message[..., 3] >= 0.0)
+    speed = p.nb_message[..., 3] * v_max
+    angle = p.nb_message[..., 1] * np.pi
+    plan_velocity = stack_last(speed * np.cos(angle), speed * np.sin(angle), p.nb_velocity[..., 2])
+    conflict, _, _ = forces.uav_conflicts(p.nb_position, p.velocity, plan_velocity, has_plan, safe_distance, tau)
+    return has_plan, has_plan & ~conflict
+
+
 def negotiation(
     uav_conflict: np.ndarray, uav_tc: np.ndarray, e_msg: np.ndarray, p: Perception, token: np.ndarray,
-    high_warning_time: float, dt: float,
+    high_warning_time: float, dt: float, has_plan: np.ndarray, plan_clear: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Steps 2–4: which UAV conflicts each agent resolves itself ``(N, K)``, and its intent ``(N,)``.
+    """Steps 2–4: which UAV conflicts each agent resolves itself ``(N, K)``, and whether it
+    resolves any (then it broadcasts its plan) ``(N,)``.
 
-    A conflict is HIGH when t_c ≤ ``high_warning_time``, else LOW.  On a LOW warning the agent
-    yields to a neighbour that reports a higher criticality (ties broken by the priority token),
-    and waits for one that has not answered yet while the time left before the HIGH threshold
-    exceeds a round trip; otherwise, and always on a HIGH warning, it resolves.  ``e_msg`` is
-    the agent's own broadcast criticality, tanh(E_i / criticality_scale).
+    A conflict is HIGH when t_c ≤ ``high_warning_time``, else LOW.  The agent keeps its course
+    for a neighbour that reports a higher criticality (ties broken by the priority token) on a
+    LOW warning, and on a HIGH one too when that neighbour's announced plan resolves the
+    conflict (``announced_plans``; not within 2 L_safe, t_c = 0); it waits for a neighbour that
+    has not answered yet while the time left before the HIGH threshold exceeds a round trip;
+    otherwise it resolves.  ``e_msg`` is the agent's own broadcast criticality,
+    tanh(E_i / criticality_scale).
     """
     nb_age = p.nb_age
     if _jit.ENABLED:
-        return compiled.negotiation(uav_conflict, uav_tc, e_msg, p.nb_message, nb_age, token, high_warning_time, dt)
+        return compiled.negotiation(uav_conflict, uav_tc, e_msg, p.nb_message, nb_age, token, high_warning_time, dt,
+                                    has_plan, plan_clear)
     high = uav_conflict & (uav_tc <= high_warning_time)
     low = uav_conflict & ~high
     nb_e, nb_token = p.nb_message[..., 0], p.nb_message[..., 2]
@@ -173,9 +208,10 @@ def negotiation(
     outranked = engaged & ((nb_e > e_msg[:, None] + 1e-3) | (tie & (nb_token > token[:, None])))
     round_trip = 2.0 * (nb_age + dt)
     can_wait = (uav_tc - high_warning_time) > round_trip
-    yield_to = low & (outranked | (~engaged & can_wait))
+    planned = outranked & plan_clear & (uav_tc > 0.0)  # the announced plan resolves it: keep course
+    yield_to = planned | (low & (outranked | (~engaged & can_wait)))
     resolve = uav_conflict & ~yield_to
-    return resolve, np.where(resolve.any(axis=1), 1.0, -1.0)
+    return resolve, resolve.any(axis=1)
 
 
 def u_cavity_mask(points: np.ndarray, p: Perception) -> np.ndarray:
@@ -212,10 +248,10 @@ class NegotiatedApf(Controller):
 
     def __init__(self, env=None, **kwargs) -> None:
         super().__init__(env, **kwargs)
-        if self.layout.message_size < 3:
+        if self.layout.message_size < 4:
             raise ControllerError(
-                f"negotiated_apf needs link.message_size >= 3 (criticality, intent, priority), "
-                f"got {self.layout.message_size}"
+                f"negotiated_apf needs link.message_size >= 4 (criticality, planned heading, priority, "
+                f"planned speed), got {self.layout.message_size}"
             )
         # the controller plans with L_safe + safety_margin (ours): conflicts, the scan's checks
         self.planning = replace(self.params, safe_distance=self.params.safe_distance + self.params.safety_margin)
@@ -227,7 +263,7 @@ class NegotiatedApf(Controller):
             c.prediction_speed, c.safe_distance, c.tau, c.d1_obstacle, c.d1_uav, c.criticality_scale,
             c.high_warning_time, c.virtual_target_release, c.stall_distance, c.k_rep, c.k_att, c.length_scale,
             c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos, c.regulating_side,
-            c.force_saturation,
+            c.force_saturation, float(self.high[0]), self.params.safe_distance, c.direct_in_uav_conflict,
         ))
 
     # -- memory ---------------------------------------------------------------------------------
@@ -264,6 +300,14 @@ class NegotiatedApf(Controller):
 
     # -- the flow -------------------------------------------------------------------------------
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
+        """The seven steps (:meth:`_act_batch`); with ``announce_plans`` = 0 (an ablation) the plan
+        slots are sent empty (heading 0, speed −1: no plan)."""
+        out = self._act_batch(observations, agents)
+        if not self.params.announce_plans:
+            out[:, 4], out[:, 6] = 0.0, -1.0
+        return out
+
+    def _act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
         """The seven steps for all agents: :meth:`_plan` (steps 1–4 and the trap test), then
         :meth:`_finish` (the virtual-target scan, steps 5–6, the messages).  With the kernels,
         one call of ``compiled_negotiated.act`` does all of it from the observations, except in a
@@ -306,11 +350,13 @@ class NegotiatedApf(Controller):
         token = m["token"][rows]
 
         # Step 1: conflict detection.
-        found = detect(p, c, self._path_times)
+        found = detect(p, c, self._path_times, self.params.safe_distance)
 
         # Steps 2–4: warning levels and criticality negotiation.
         e_msg = _libm.tanh(found.criticality / c.criticality_scale)
-        resolve, intent = negotiation(found.uav, found.uav_time, e_msg, p, token, c.high_warning_time, self.dt)
+        has_plan, plan_clear = announced_plans(p, float(self.high[0]), self.params.safe_distance, c.tau)
+        resolve, intent = negotiation(found.uav, found.uav_time, e_msg, p, token, c.high_warning_time, self.dt,
+                                      has_plan, plan_clear)
 
         # Step 5's virtual target for U-shaped traps (§2.3.4): released when reached; a new one is
         # scanned for when the UAV stalls or its predicted path enters a U's cavity.
@@ -343,23 +389,38 @@ class NegotiatedApf(Controller):
                 c.length_scale, c.tau, c.influence_obstacle, c.influence_uav, c.goal_exponent,
                 self._regulating_cos, c.regulating_side,
             )
+            response, gain = self._command_loops(found)
             out = compiled.action(total, p.heading, p.gamma, turn, self.low, self.high, float(self.gamma_bounds[0]),
-                                  float(self.gamma_bounds[1]), self.response_time, c.force_saturation, p.speed,
-                                  self.speed_gain, e_msg, intent, token, self.action_size)
+                                  float(self.gamma_bounds[1]), response, c.force_saturation, p.speed, gain, e_msg,
+                                  intent, token, self.action_size)
         else:
             out = np.zeros((target.shape[0], self.action_size), dtype=np.float32)
-            out[:, :3] = self._command(p, target, found, resolve, turn)
+            command, course = self._command(p, target, found, resolve, turn)
+            out[:, :3] = command
             out[:, 3] = e_msg
-            out[:, 4] = intent
+            out[:, 4] = np.where(intent, course / np.pi, 0.0)
             out[:, 5] = token
+            out[:, 6] = np.where(intent, (command[:, 0] + 1.0) * 0.5, -1.0)
         m["turn"][rows] = turn
         return out
 
+    def _command_loops(self, found: Conflicts) -> tuple[np.ndarray, np.ndarray]:
+        """Per agent: the heading loop's response time and the speed loop's gain; direct (dt, 1)
+        for an agent in a UAV conflict (``direct_in_uav_conflict``, ours): the negotiation assumes
+        that the UAV resolving a conflict turns at once, and with the loops' lag the resolver of a
+        crossing swerved 120–240 m instead of 10–15 m (docs/controllers/negotiated_apf.md)."""
+        if _jit.ENABLED:
+            return compiled.command_loops(found.uav, self.response_time, self.speed_gain, self.dt,
+                                          self.params.direct_in_uav_conflict)
+        direct = found.uav.any(axis=1) & (self.params.direct_in_uav_conflict > 0.0)
+        return np.where(direct, self.dt, self.response_time), np.where(direct, 1.0, self.speed_gain)
+
     def _command(
         self, p: Perception, target: np.ndarray, found: Conflicts, resolve: np.ndarray, turn: np.ndarray
-    ) -> np.ndarray:
+    ) -> tuple[np.ndarray, np.ndarray]:
         """Step 5's total force toward the relative ``target``, turned into the bounded command of
-        step 6 (``turn``, the side of each turn on the spot, is updated in place); numpy."""
+        step 6 (``turn``, the side of each turn on the spot, is updated in place), and the force's
+        horizontal direction (the planned heading); numpy."""
         c = self.planning
         scale = c.length_scale
         n = target.shape[0]
@@ -387,10 +448,14 @@ class NegotiatedApf(Controller):
             f_rep1, f_rep2 = f_rep1 + f1u.sum(axis=1), f_rep2 + f2u.sum(axis=1)
         f_ct = forces.regulating_force(f_rep1, f_att, c.regulating_epsilon, np.full(n, c.regulating_side))
         total = f_att + f_rep1 + f_rep2 + f_ct
-        return forces.force_to_action(
-            total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.response_time, c.force_saturation,
-            turn, p.speed, self.speed_gain,
+        response, gain = self._command_loops(found)
+        command = forces.force_to_action(
+            total, p.heading, p.gamma, self.low, self.high, self.gamma_bounds, response, c.force_saturation, turn,
+            p.speed, gain,
         )
+        horiz = np.sqrt(total[:, 0] * total[:, 0] + total[:, 1] * total[:, 1])
+        course = np.where(horiz > 1e-12, _libm.arctan2(total[:, 1], total[:, 0]), p.heading)
+        return command, course
 
     def _scan_virtual_target(self, p: Perception, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """§2.3.4 sector scan: radius = the largest distance to the sensed obstacles' far sides."""

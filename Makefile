@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test bench baselines rl-baselines clean install
+.PHONY: demo test bench baselines baselines-report rl-baselines clean install
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -21,10 +21,28 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
-# The 300-field Monte Carlo of seed 000 §3.5 (about 17 minutes on 2 cores; resumable).
+# The benchmark tables of baselines/README.md (docs/scenarios.md: development and test fields).
+# Each run resumes where it stopped; `make baselines-report` rewrites the README from the CSVs.
+EVAL := $(BIN)/apf-marl eval --workers 2 --resume
+APFS := t_apf,negotiated_apf,a_apf,b_apf
+NEG  := negotiated_apf
+ABLATIONS := $(NEG),$(NEG)[safety_margin=0],$(NEG)[prediction_speed=0],$(NEG)[stall_distance=0],$(NEG)[scan_retries=0],$(NEG)[turn_memory=0],$(NEG)[heading_time_constant=0,speed_time_constant=0],t_apf[heading_time_constant=0,speed_time_constant=0]
+SWARM_ABLATIONS := $(NEG),$(NEG)[announce_plans=0],$(NEG)[direct_in_uav_conflict=0]
+SENSITIVITY := t_apf,t_apf[length_scale=50],t_apf[length_scale=200],t_apf[force_saturation=0.25],t_apf[force_saturation=1],$(NEG),$(NEG)[length_scale=50],$(NEG)[length_scale=200],$(NEG)[force_saturation=0.25],$(NEG)[force_saturation=1]
+B := baselines
 baselines: $(STAMP)
-	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,a_apf,b_apf --scenario monte_carlo_5km \
-		--episodes 300 --seed 0 --workers 2 --out baselines/monte_carlo_5km --resume
+	$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km --episodes 300 --split test --out $(B)/monte_carlo_5km_test
+	$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --episodes 100 --split test --out $(B)/swarm_8 --no-plots
+	$(EVAL) --controllers '$(ABLATIONS)' --scenario monte_carlo_5km --episodes 300 --split test --out $(B)/ablations --no-plots
+	$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_swarm --set generator.n_uavs=4 --episodes 100 --split test --out $(B)/swarm_4 --no-plots
+	$(EVAL) --controllers '$(SWARM_ABLATIONS)' --scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --episodes 100 --split test --out $(B)/swarm_ablations --no-plots
+	$(EVAL) --controllers '$(SENSITIVITY)' --scenario monte_carlo_5km --episodes 60 --split development --out $(B)/sensitivity --no-plots
+	$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_v2 --episodes 300 --split test --out $(B)/monte_carlo_5km_v2 --no-plots
+	$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_swarm --set generator.n_uavs=16 --episodes 100 --split test --out $(B)/swarm_16 --no-plots
+	$(MAKE) baselines-report
+
+baselines-report: $(STAMP)
+	$(BIN)/python -m apf_marl.baselines_report $(B)
 
 # PPO and residual PPO on the Monte Carlo fields (skipped where baselines/rl holds a model;
 # `rm -r baselines/rl/*_mc5km` retrains), then scored on 50 held-out fields beside the APFs

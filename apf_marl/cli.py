@@ -216,7 +216,9 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     _write_summary(out, summary)
     (out / "summary.md").write_text(report.summary_markdown(summary, scenario.name, args.episodes, args.seed))
     print(_table(summary))
-    print(f"wall time {time.perf_counter() - t0:.1f} s on {args.workers} worker(s); results in {out}/")
+    wall = time.perf_counter() - t0
+    print(f"wall time {wall:.1f} s on {args.workers} worker(s); results in {out}/")
+    _write_run(out, args, wall)
     if not args.no_plots:
         try:
             from apf_marl import plots
@@ -226,6 +228,17 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         except ImportError:
             print("plots skipped: matplotlib is not installed (pip install 'apf-marl[viz]')", file=sys.stderr)
     return 0
+
+
+def _write_run(out: Path, args: argparse.Namespace, wall: float) -> None:
+    """``run.json``: the command that wrote this folder and its wall time (for baselines/README.md)."""
+    import json
+    import shlex
+
+    command = "apf-marl " + " ".join(shlex.quote(a) for a in (args.argv or []))
+    (out / "run.json").write_text(json.dumps({"command": command, "wall_time_s": round(wall, 1),
+                                              "workers": args.workers, "episodes": args.episodes,
+                                              "seed": args.seed, "resumed": bool(args.resume)}, indent=1) + "\n")
 
 
 def _write_summary(out: Path, summary: list[dict[str, Any]]) -> None:
@@ -309,6 +322,7 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 def main(argv: list[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
+    args.argv = list(sys.argv[1:] if argv is None else argv)
     if args.command == "scenarios":
         from apf_marl import scenarios
 

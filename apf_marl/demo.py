@@ -16,8 +16,8 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from apf_marl import evaluation
-from apf_marl.cli import _markdown, _table
+from apf_marl import evaluation, report
+from apf_marl.cli import _table
 
 CONTROLLERS = ["t_apf", "negotiated_apf", "a_apf", "b_apf"]
 SCENARIOS = ["crossing_3uav", "target_near_obstacle", "collinear", "local_min_single",
@@ -49,18 +49,20 @@ def main(episodes: int = 20, workers: int = 2, out: str = "results/demo") -> Non
 
     mc = by_scenario[MONTE_CARLO]
     summary = evaluation.summarize(mc)
-    (root / MONTE_CARLO / "summary.md").write_text(_markdown(summary, MONTE_CARLO, episodes, 0))
-    print(f"{MONTE_CARLO}, {episodes} fields (seed 0):")
+    (root / MONTE_CARLO / "summary.md").write_text(report.summary_markdown(summary, MONTE_CARLO, episodes, 0))
+    print(f"{MONTE_CARLO}, the first {episodes} development fields (seed 0; baselines/README.md has the test fields):")
     print(_table(summary))
     print()
     print("seed 000 scenarios (one episode each, 100 ms latency):")
-    print(f"{'scenario':<22}" + "".join(f"{c + ('*' if c in ('a_apf', 'b_apf') else ''):>16}" for c in CONTROLLERS))
+    print(f"{'scenario':<22}" + "".join(f"{c + ('*' if c in ('a_apf', 'b_apf') else ''):>22}" for c in CONTROLLERS))
     for scen in SCENARIOS:
         cells = []
         for r in by_scenario[scen]:  # run_jobs keeps job order: CONTROLLERS within a scenario
-            outcome = "success" if r["success"] else ("collision" if r["collisions"] else "stuck")
+            outcome = ("safe" if r["safe_success"] else "success") if r["success"] else r["failure_mode"]
             cells.append(f"{outcome} {r['steps'] * 0.1:.0f}s")
-        print(f"{scen:<22}" + "".join(f"{c:>16}" for c in cells), flush=True)
+        print(f"{scen:<22}" + "".join(f"{c:>22}" for c in cells), flush=True)
+    print("safe: success keeping L_safe = 10 m throughout; success: reached the goal, came closer than L_safe;")
+    print("otherwise the failure mode (docs/metrics.md)")
     print("* our re-implementations (seed 000 does not describe A-APF and B-APF; see docs/controllers)")
     print(f"demo wall time {time.perf_counter() - t0:.0f} s; episodes.csv and summaries in {root}/")
 

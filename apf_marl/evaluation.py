@@ -28,6 +28,7 @@ __all__ = [
     "episode_seed",
     "evaluate",
     "Job",
+    "read_episodes",
     "run_jobs",
     "write_episodes",
     "summarize",
@@ -218,6 +219,11 @@ def run_jobs(
 def _check_executor(executor: str) -> None:
     if executor not in EXECUTORS:
         raise ValueError(f"unknown executor {executor!r}; allowed: {', '.join(EXECUTORS)}")
+
+
+def read_episodes(path: str | Path) -> list[dict[str, Any]]:
+    """The typed rows of an ``episodes.csv`` (a row cut short by a kill is dropped)."""
+    return [_typed(r) for r in _read_rows(Path(path))]
 
 
 def write_episodes(path: str | Path, rows: list[dict[str, Any]]) -> None:

@@ -263,3 +263,13 @@ def test_paired_statistics_on_known_rows():
     assert (m.only_a, m.only_b) == (0, 15) and m.p_value == pytest.approx(2 * 0.5**15)
     d = statistics.paired_difference(rows, "a", "b", "path_length")
     assert d.fields == 19 and d.difference == pytest.approx(-10.0) and d.significant and d.ratio == pytest.approx(0.9)
+
+
+def test_the_demo_and_the_baselines_report_import_and_render(tmp_path, scenario_file):
+    """``make demo``'s module imports; the baselines report renders from a small evaluation."""
+    import apf_marl.demo  # noqa: F401
+    from apf_marl import baselines_report
+
+    evaluation.evaluate(["t_apf", "negotiated_apf"], scenario_file, 2, seed=0, out=tmp_path / "monte_carlo_5km_test")
+    text = baselines_report.write_readme(tmp_path).read_text()
+    assert "safe success" in text and "Not run yet" in text and "McNemar" in text

@@ -298,3 +298,30 @@ def test_the_negotiated_apf_broadcasts_its_plan_only_while_it_resolves():
     silent = controllers.make("negotiated_apf[announce_plans=0]", env)
     obs, _ = env.reset(seed=0)
     assert all(a[6] == -1.0 for a in silent.act(obs).values())
+
+
+def test_controller_variants_name_their_parameters():
+    env = apf_marl.parallel_env("u_trap")
+    assert controllers.split_list("t_apf,negotiated_apf[safety_margin=0,tau=15],b_apf") == [
+        "t_apf", "negotiated_apf[safety_margin=0,tau=15]", "b_apf"]
+    variant = controllers.make("negotiated_apf[safety_margin=0,tau=15]", env)
+    assert (variant.params.safety_margin, variant.params.tau) == (0.0, 15.0)
+    assert variant.planning.safe_distance == variant.params.safe_distance  # no margin: plans at L_safe
+    assert controllers.make("negotiated_apf", env).planning.safe_distance == variant.params.safe_distance + 5.0
+    assert controllers.display_name("a_apf[waypoint_bounds_check=0]") == "a_apf*[waypoint_bounds_check=0]"
+    for bad, message in [("negotiated_apf[turn_memory=2]", "a switch, must be 0 \\(off\\) or 1 \\(on\\)"),
+                         ("negotiated_apf[taus=1]", "unknown parameter"), ("t_apf[k_att]", "is not key=number"),
+                         ("t_apf[k_att=1", "closing"), ("nope[k_att=1]", "unknown controller")]:
+        with pytest.raises(ControllerError, match=message):
+            controllers.validate(bad)
+
+
+def test_every_switch_off_runs():
+    """Each project addition can be switched off (the ablation rows of baselines/README.md)."""
+    from apf_marl import metrics
+
+    for spec in ("negotiated_apf[safety_margin=0,prediction_speed=0,stall_distance=0,scan_retries=0,turn_memory=0,"
+                 "heading_time_constant=0,speed_time_constant=0,direct_in_uav_conflict=0,announce_plans=0]",
+                 "a_apf[waypoint_bounds_check=0,turn_memory=0]", "b_apf[waypoint_bounds_check=0]"):
+        m = metrics.episode_metrics(fly(spec, "crossing_3uav", max_steps=300))
+        assert m.collisions == 0, spec

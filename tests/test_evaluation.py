@@ -212,6 +212,10 @@ def test_cli_set_overrides_the_scenario(tmp_path):
                  "--no-plots"]) == 0
     rows = evaluation._read_rows(out / "episodes.csv")
     assert len(rows) == 1 and rows[0]["agents"] == "3" and rows[0]["steps"] == "30"
+    import json
+
+    run = json.loads((out / "run.json").read_text())
+    assert "--set generator.n_uavs=3" in run["command"] and run["wall_time_s"] > 0
 
 
 def test_parse_overrides_reads_yaml_values():

@@ -252,3 +252,18 @@ def test_swarm_generator_refuses_more_uavs_than_fit():
 def test_generator_errors_name_the_key(override, message):
     with pytest.raises(ScenarioError, match=message.replace("(", r"\(")):
         scenarios.load("monte_carlo_5km_swarm", **override)
+
+
+def test_the_first_50_development_fields_of_v1_are_unchanged():
+    """v1 is frozen byte for byte: the first 50 development fields, as every earlier release drew them."""
+    import hashlib
+    import json
+
+    from apf_marl.evaluation import episode_seed
+
+    digest = hashlib.sha256()
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    for k in range(50):
+        env.reset(seed=episode_seed(0, k))
+        digest.update(json.dumps([a.model_dump() for a in env.field_agents] + [o.model_dump() for o in env.field_obstacles]).encode())
+    assert digest.hexdigest()[:24] == "37d4b462e143144b9db91dd7"

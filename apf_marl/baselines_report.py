@@ -174,6 +174,13 @@ def swarm_section(base: Path) -> str:
             summary.append({**s, "n_uavs": n})
     out += commands + [""]
     if summary:
+        try:
+            from apf_marl import plots
+
+            plots.swarm_plot(summary, base / "swarm_success.png")
+            out += ["![safe success and agent success against N](swarm_success.png)", ""]
+        except ImportError:  # pragma: no cover - matplotlib is the viz extra
+            pass
         out += [report.swarm_table(summary), ""]
         out += [report.failure_table([{**s, "controller": f"{s['controller']} (N = {s['n_uavs']})"} for s in summary]), ""]
         by_n: dict[int, dict[str, dict[str, Any]]] = {}

@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["learning_curves", "summary_plots", "trajectory_plots"]
+__all__ = ["learning_curves", "summary_plots", "swarm_plot", "trajectory_plots"]
 
 
 def _plt():
@@ -20,15 +20,32 @@ def _plt():
 
 
 def summary_plots(summary: list[dict[str, Any]], out: Path) -> None:
-    """``success_rate.png`` (with 95 % Wilson CIs) and ``path_length.png`` (95 % bootstrap CIs)."""
+    """``success_rate.png`` (safe success beside success, 95 % Wilson CIs) and ``path_length.png``
+    (95 % bootstrap CIs)."""
     plt = _plt()
     from apf_marl.controllers import display_name
 
     names = [display_name(s["controller"]) for s in summary]
     x = np.arange(len(summary))
-    for key, ylabel, fname, scale in (("success", "success rate [%]", "success_rate.png", 100.0),
-                                      ("path_length", "mean path length of successes [m]", "path_length.png", 1.0)):
-        mean = np.array([s["success_rate"] if key == "success" else s["path_length_mean"] for s in summary]) * scale
+    fig, ax = plt.subplots(figsize=(7, 4))
+    for offset, key, label, color in ((-0.2, "safe_success", "safe success (L_safe kept)", "tab:green"),
+                                      (0.2, "success", "success", "tab:blue")):
+        mean = np.array([s[f"{key}_rate"] for s in summary]) * 100
+        lo = np.array([s[f"{key}_ci_low"] for s in summary]) * 100
+        hi = np.array([s[f"{key}_ci_high"] for s in summary]) * 100
+        ax.bar(x + offset, mean, width=0.4, color=color, alpha=0.85, label=label)
+        ax.errorbar(x + offset, mean, yerr=[np.maximum(mean - lo, 0), np.maximum(hi - mean, 0)], fmt="none",
+                    ecolor="k", capsize=3)
+    ax.set_xticks(x, names)
+    ax.set_ylabel("episodes [%]")
+    ax.set_ylim(0, 105)
+    ax.set_title("safe success and success (95 % Wilson CI)")
+    ax.legend(loc="lower right", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out / "success_rate.png", dpi=100)
+    plt.close(fig)
+    for key, ylabel, fname, scale in (("path_length", "mean path length of successes [m]", "path_length.png", 1.0),):
+        mean = np.array([s[f"{key}_mean"] for s in summary]) * scale
         lo = np.array([s[f"{key}_ci_low"] for s in summary]) * scale
         hi = np.array([s[f"{key}_ci_high"] for s in summary]) * scale
         fig, ax = plt.subplots(figsize=(6, 4))
@@ -40,6 +57,38 @@ def summary_plots(summary: list[dict[str, Any]], out: Path) -> None:
         fig.tight_layout()
         fig.savefig(out / fname, dpi=100)
         plt.close(fig)
+
+
+def swarm_plot(summary: list[dict[str, Any]], out: Path) -> Path:
+    """``out`` (a PNG): safe success and agent-level success against the swarm size N, one line per
+    controller (rows of ``summarize`` with an ``n_uavs`` key), with 95 % Wilson CIs."""
+    plt = _plt()
+    from apf_marl.controllers import display_name
+
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for name in dict.fromkeys(s["controller"] for s in summary):
+        rows = sorted((s for s in summary if s["controller"] == name), key=lambda s: s["n_uavs"])
+        n = np.array([s["n_uavs"] for s in rows])
+        safe = np.array([s["safe_success_rate"] for s in rows]) * 100
+        lo = np.array([s["safe_success_ci_low"] for s in rows]) * 100
+        hi = np.array([s["safe_success_ci_high"] for s in rows]) * 100
+        axes[0].errorbar(n, safe, yerr=[safe - lo, hi - safe], marker="o", capsize=3, label=display_name(name))
+        axes[1].plot(n, [100 * s["agent_success_rate"] for s in rows], marker="o", label=display_name(name))
+    axes[0].set_ylabel("episodes with every UAV safe at its goal [%]")
+    axes[1].set_ylabel("UAVs that reached their goal [%]")
+    sizes = sorted({s["n_uavs"] for s in summary})
+    for ax in axes:
+        ax.set_xlabel("UAVs per field (N)")
+        ax.set_xscale("log", base=2)
+        ax.set_xticks(sizes, [str(n) for n in sizes])
+        ax.minorticks_off()
+        ax.set_ylim(0, 105)
+        ax.legend(fontsize=8)
+    fig.suptitle("monte_carlo_5km_swarm, test fields")
+    fig.tight_layout()
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return Path(out)
 
 
 def learning_curves(runs: dict[str, Path], out: Path, window: int = 5) -> Path:

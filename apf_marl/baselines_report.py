@@ -38,7 +38,7 @@ def _load(folder: Path) -> tuple[list[dict[str, Any]], dict[str, Any]]:
 
 
 def _command(run: dict[str, Any], fallback: str) -> str:
-    cmd = run.get("command", fallback)
+    cmd = run.get("command", fallback) or "(running, or run without run.json: see the Makefile's baselines target)"
     wall = run.get("wall_time_s")
     timing = f"  # {wall / 60:.1f} min on {run.get('workers', 2)} workers" if wall else ""
     return f"```bash\n{cmd}{timing}\n```"
@@ -92,7 +92,7 @@ def monte_carlo_section(folder: Path) -> str:
                    f"{s['wall_time_median']:.2f} | {paper[1] if paper else '–'} |")
     out += ["", "### Failure modes (docs/metrics.md)", "", report.failure_table(list(summary.values())), "",
             "### Paired comparisons against T-APF", "",
-            "Exact McNemar tests on all 300 fields; differences (method − T-APF) with 95 % bootstrap "
+            f"Exact McNemar tests on all {len({r['episode'] for r in rows})} fields; differences (method − T-APF) with 95 % bootstrap "
             "intervals over the fields both solve.", "",
             report.paired_table(rows, TAP, [n for n in names if n != TAP]), ""]
     out += claims(rows, summary)

@@ -72,7 +72,8 @@ def swarm_plot(summary: list[dict[str, Any]], out: Path) -> Path:
         safe = np.array([s["safe_success_rate"] for s in rows]) * 100
         lo = np.array([s["safe_success_ci_low"] for s in rows]) * 100
         hi = np.array([s["safe_success_ci_high"] for s in rows]) * 100
-        axes[0].errorbar(n, safe, yerr=[safe - lo, hi - safe], marker="o", capsize=3, label=display_name(name))
+        axes[0].errorbar(n, safe, yerr=[np.maximum(safe - lo, 0), np.maximum(hi - safe, 0)], marker="o", capsize=3,
+                         label=display_name(name))
         axes[1].plot(n, [100 * s["agent_success_rate"] for s in rows], marker="o", label=display_name(name))
     axes[0].set_ylabel("episodes with every UAV safe at its goal [%]")
     axes[1].set_ylabel("UAVs that reached their goal [%]")

@@ -231,12 +231,19 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 
 
 def _write_run(out: Path, args: argparse.Namespace, wall: float) -> None:
-    """``run.json``: the command that wrote this folder and its wall time (for baselines/README.md)."""
+    """``run.json``: the command that wrote this folder and its wall time (for baselines/README.md);
+    with ``--resume`` the wall time adds to the earlier invocations' (the folder's total)."""
     import json
     import shlex
 
     command = "apf-marl " + " ".join(shlex.quote(a) for a in (args.argv or []))
-    (out / "run.json").write_text(json.dumps({"command": command, "wall_time_s": round(wall, 1),
+    path = out / "run.json"
+    if args.resume and path.exists():
+        try:
+            wall += float(json.loads(path.read_text()).get("wall_time_s", 0.0))
+        except (ValueError, TypeError, AttributeError):
+            pass  # an unreadable run.json: this invocation's time only
+    path.write_text(json.dumps({"command": command, "wall_time_s": round(wall, 1),
                                               "workers": args.workers, "episodes": args.episodes,
                                               "seed": args.seed, "resumed": bool(args.resume)}, indent=1) + "\n")
 

@@ -21,7 +21,8 @@ demo: $(STAMP)
 test: $(STAMP)
 	$(BIN)/python -m pytest
 
-# The benchmark tables of baselines/README.md (docs/scenarios.md: development and test fields).
+# The benchmark tables of baselines/README.md (docs/scenarios.md: development and test fields):
+# about 65 minutes on 2 cores from nothing (the 300 test fields 10 min, the N = 8 swarm 7 min).
 # Each run resumes where it stopped; `make baselines-report` rewrites the README from the CSVs.
 EVAL := $(BIN)/apf-marl eval --workers 2 --resume
 APFS := t_apf,negotiated_apf,a_apf,b_apf

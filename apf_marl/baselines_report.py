@@ -80,6 +80,8 @@ def monte_carlo_section(folder: Path) -> str:
            "were never used to develop or tune any controller. **Safe success** = success with L_safe "
            "= 10 m kept from every obstacle surface throughout; success alone is seed 000's loose "
            "criterion.", "", report.results_table(list(summary.values())), "",
+           *([f"![safe success and success]({folder.name}/success_rate.png)", ""]
+             if (folder / "success_rate.png").exists() else []),
            "\\* our re-implementations (seed 000 does not describe A-APF and B-APF; docs/controllers/escape_apf.md).", "",
            "### Beside seed 000's table", ""]
     head = "| method | safe success | success | seed 000's success | path of its successes [m] | seed 000's path [m] | median mission wall [s] | seed 000's run time [s] |"
@@ -182,7 +184,11 @@ def swarm_section(base: Path) -> str:
         except ImportError:  # pragma: no cover - matplotlib is the viz extra
             pass
         out += [report.swarm_table(summary), ""]
-        out += [report.failure_table([{**s, "controller": f"{s['controller']} (N = {s['n_uavs']})"} for s in summary]), ""]
+        out += [report.failure_table([{**s, "controller": f"{s['controller']} (N = {s['n_uavs']})"} for s in summary]), "",
+                "T-APF, A-APF and B-APF leave the field mostly through the ground: their UAV–UAV repulsion "
+                "is Khatib's in 3D within ρ1 = 400 m, and where the paths converge it pushes UAVs below "
+                "z = 0 (traced on a development field; none of the methods models the ground as an "
+                "obstacle).", ""]
         by_n: dict[int, dict[str, dict[str, Any]]] = {}
         for s in summary:
             by_n.setdefault(s["n_uavs"], {})[s["controller"]] = s
@@ -243,6 +249,14 @@ def sensitivity_section(folder: Path) -> str:
                 continue
             out.append(f"| {display_name(base)} | {ls} | {fs} | {report._rate(s, 'safe_success')} | {report._rate(s, 'success')} | "
                        f"{s['path_length_mean']:.1f} | {s['heading_change_mean']:.2f} | {s['energy_mean'] / 1000:.1f} |")
+    out.append("")
+    for base in (TAP, NEG):
+        rates = {k: v["success_rate"] for k, v in summary.items() if k.partition("[")[0] == base}
+        if len(rates) > 1:
+            lo, hi = min(rates, key=rates.get), max(rates, key=rates.get)
+            out.append(f"- {display_name(base)}: success from {_pct(rates[lo])} (`{lo}`) to {_pct(rates[hi])} (`{hi}`)"
+                       + (" — its numbers depend on this project's choice of the parameter." if rates[hi] - rates[lo] > 0.1
+                          else "."))
     return "\n".join(out + [""])
 
 

@@ -49,7 +49,12 @@ def results_table(summary: list[dict[str, Any]]) -> str:
 def failure_table(summary: list[dict[str, Any]]) -> str:
     """Episodes per failure mode (docs/metrics.md), one row per controller."""
     head = ["method"] + [m.replace("_", " ") for m in FAILURE_MODES]
-    return _table(head, ([display_name(s["controller"])] + [str(s[f"failures_{m}"]) for m in FAILURE_MODES]
+
+    def label(name: str) -> str:
+        base, sep, rest = name.partition(" ")
+        return display_name(base) + sep + rest
+
+    return _table(head, ([label(s["controller"])] + [str(s[f"failures_{m}"]) for m in FAILURE_MODES]
                          for s in summary))
 
 

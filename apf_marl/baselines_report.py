@@ -158,6 +158,30 @@ def ablation_section(folder: Path, title: str, reference: str, note: str) -> str
                       report.paired_table(rows, reference, others), ""])
 
 
+def fairness_section(base: Path) -> str:
+    """Each comparator with the project's command loops against the dead-beat law, and with the
+    waypoint bounds check against without it (paired, exact McNemar on success)."""
+    rows = _load(base / "monte_carlo_5km_test")[0] + _load(base / "ablations")[0]
+    lines = []
+    for name in APFS:
+        for variant, what in ((f"{name}[heading_time_constant=0,speed_time_constant=0]", "without the command loops"),
+                              (f"{name}[waypoint_bounds_check=0]", "without the waypoint bounds check")):
+            if not any(r["controller"] == variant for r in rows) or not any(r["controller"] == name for r in rows):
+                continue
+            m = statistics.mcnemar(rows, name, variant, "success")
+            rate = {c: np.mean([r["success"] for r in rows if r["controller"] == c]) for c in (name, variant)}
+            exits = {c: sum(r["out_of_bounds"] for r in rows if r["controller"] == c) for c in (name, variant)}
+            verdict = "significant" if m.p_value < 0.05 else "not significant"
+            lines.append(f"- {display_name(name)} {what}: success {_pct(rate[variant])} vs {_pct(rate[name])} with it; "
+                         f"fields only it solves {m.only_b}, only the default {m.only_a}, p = {m.p_value:.2g} ({verdict}); "
+                         f"field exits {exits[variant]} vs {exits[name]}.")
+    if not lines:
+        return ""
+    return "\n".join(["### The same engineering for every controller: what it does to each", "",
+                      "The generic additions (docs/controllers/README.md) are given to every controller they apply "
+                      "to. Their effect on each comparator, on the 300 test fields:", ""] + lines + [""])
+
+
 def swarm_section(base: Path) -> str:
     out = ["## `monte_carlo_5km_swarm`: N UAVs whose paths cross (test fields)", "",
            "Each field: N UAVs whose straight paths cross near one point of a 5 km field of cylinders and "
@@ -274,7 +298,8 @@ def write_readme(base: str | Path) -> Path:
         monte_carlo_section(base / "monte_carlo_5km_test"),
         ablation_section(base / "ablations", "Ablations of the negotiated APF (test fields)", NEG,
                          "Each row switches one of the project's additions off (docs/controllers/negotiated_apf.md, "
-                         "docs/controllers/README.md); the last row is T-APF with the dead-beat command law."),
+                         "docs/controllers/README.md); the last rows are the comparators without the generic additions."),
+        fairness_section(base),
         swarm_section(base),
         ablation_section(base / "swarm_ablations", "Ablations of the negotiation (N = 8, test fields)", NEG,
                          "`announce_plans=0` sends the plan slots empty; `direct_in_uav_conflict=0` keeps the heading "

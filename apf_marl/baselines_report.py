@@ -17,7 +17,7 @@ from typing import Any
 import numpy as np
 
 from apf_marl import evaluation, report, statistics
-from apf_marl.controllers import display_name
+from apf_marl.controllers import BASELINES, display_name
 
 __all__ = ["main", "write_readme"]
 
@@ -28,7 +28,7 @@ SEED_000 = {  # seed 000 §3.5's Monte Carlo table: mean path [m], run time [s],
     "negotiated_apf": (6394.1, 1.79, 99.3),
 }
 NEG, TAP = "negotiated_apf", "t_apf"
-APFS = ("t_apf", "negotiated_apf", "a_apf", "b_apf")
+APFS = BASELINES
 
 
 def _load(folder: Path) -> tuple[list[dict[str, Any]], dict[str, Any]]:

@@ -18,8 +18,9 @@ from tqdm import tqdm
 
 from apf_marl import evaluation, report
 from apf_marl.cli import _table
+from apf_marl.controllers import BASELINES, RE_IMPLEMENTED
 
-CONTROLLERS = ["t_apf", "negotiated_apf", "a_apf", "b_apf"]
+CONTROLLERS = list(BASELINES)
 SCENARIOS = ["crossing_3uav", "target_near_obstacle", "collinear", "local_min_single",
              "local_min_multi", "u_trap", "complex_u_clutter"]
 MONTE_CARLO = "monte_carlo_5km"
@@ -54,7 +55,7 @@ def main(episodes: int = 20, workers: int = 2, out: str = "results/demo") -> Non
     print(_table(summary))
     print()
     print("seed 000 scenarios (one episode each, 100 ms latency):")
-    print(f"{'scenario':<22}" + "".join(f"{c + ('*' if c in ('a_apf', 'b_apf') else ''):>22}" for c in CONTROLLERS))
+    print(f"{'scenario':<22}" + "".join(f"{c + ('*' if c in RE_IMPLEMENTED else ''):>22}" for c in CONTROLLERS))
     for scen in SCENARIOS:
         cells = []
         for r in by_scenario[scen]:  # run_jobs keeps job order: CONTROLLERS within a scenario

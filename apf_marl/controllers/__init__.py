@@ -19,7 +19,7 @@ from apf_marl.controllers.negotiated_apf import NegotiatedApf
 from apf_marl.controllers.params import ControllerError
 from apf_marl.controllers.t_apf import TraditionalApf
 
-__all__ = ["Controller", "ControllerError", "display_name", "make", "names", "parse_spec", "split_list", "validate"]
+__all__ = ["BASELINES", "Controller", "ControllerError", "display_name", "make", "names", "parse_spec", "split_list", "validate"]
 
 RE_IMPLEMENTED = ("a_apf", "b_apf")
 """Comparators re-implemented to docs/controllers/escape_apf.md (seed 000 does not describe them): starred in tables."""
@@ -30,6 +30,9 @@ _REGISTRY: dict[str, type[Controller]] = {
     "a_apf": AApf,
     "b_apf": BApf,
 }
+
+BASELINES: tuple[str, ...] = tuple(_REGISTRY)
+"""The scripted baselines in table order (the demo and baselines/README.md show them in it)."""
 
 
 def names() -> list[str]:

@@ -107,7 +107,7 @@ def claims(rows: list[dict[str, Any]], summary: dict[str, dict[str, Any]]) -> li
     names = [n for n in APFS if n in summary]
     if NEG not in summary or TAP not in summary:
         return out
-    neg, tap = summary[NEG], summary[TAP]
+    neg = summary[NEG]
     ranked = sorted(names, key=lambda n: -summary[n]["success_rate"])
     order_paper = sorted(SEED_000, key=lambda n: -SEED_000[n][2])
     out.append(f"- **Success ordering** (paper: {' > '.join(display_name(n) for n in order_paper)}): here "

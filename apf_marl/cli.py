@@ -16,7 +16,6 @@ scenario file) prints one line and exits with status 2.
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 import time
 from pathlib import Path

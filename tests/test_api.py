@@ -168,8 +168,8 @@ def test_global_random_state_changes_nothing():
         out = []
         for _ in range(100):
             if disturb:
-                np.random.seed(123)
-                np.random.random(10)
+                np.random.seed(123)  # noqa: NPY002 - the legacy global state is what this test disturbs
+                np.random.random(10)  # noqa: NPY002
                 random.random()
             out.append(env.step(random_actions(env, rng)))
         return out

@@ -196,8 +196,9 @@ def test_run_jobs_spans_scenarios_in_one_pool_and_keeps_job_order(tmp_path, scen
     rows = evaluation.run_jobs(jobs, workers=2)
     assert [(r["controller"], r["scenario"], r["episode"]) for r in rows] == [
         (j.controller, "eval_test" if j.scenario == scenario_file else "eval_test_b", j.episode) for j in jobs]
-    strip = lambda rr: sorted(({k: repr(v) for k, v in r.items() if k not in evaluation.TIMING_COLUMNS} for r in rr),
-                              key=lambda r: (r["controller"], r["episode"]))
+    def strip(rr):
+        return sorted(({k: repr(v) for k, v in r.items() if k not in evaluation.TIMING_COLUMNS} for r in rr),
+                      key=lambda r: (r["controller"], r["episode"]))
     for s, name in ((scenario_file, "eval_test"), (other, "eval_test_b")):
         alone = evaluation.evaluate(["negotiated_apf", "t_apf"], s, 2, seed=3, workers=1)
         assert strip(r for r in rows if r["scenario"] == name) == strip(alone)

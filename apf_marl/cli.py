@@ -242,7 +242,7 @@ def _write_run(out: Path, args: argparse.Namespace, wall: float) -> None:
             wall += float(json.loads(path.read_text()).get("wall_time_s", 0.0))
         except (ValueError, TypeError, AttributeError):
             pass  # an unreadable run.json: this invocation's time only
-    path.write_text(json.dumps({"command": command, "wall_time_s": round(wall, 1),
+    path.write_text(json.dumps({"command": command, "wall_time_s": round(wall, 3),
                                               "workers": args.workers, "episodes": args.episodes,
                                               "seed": args.seed, "resumed": bool(args.resume)}, indent=1) + "\n")
 

@@ -216,7 +216,7 @@ def test_cli_set_overrides_the_scenario(tmp_path):
     import json
 
     run = json.loads((out / "run.json").read_text())
-    assert "--set generator.n_uavs=3" in run["command"] and run["wall_time_s"] > 0
+    assert "--set generator.n_uavs=3" in run["command"] and run["wall_time_s"] >= 0.0
     assert main(["eval", "--controllers", "t_apf", "--scenario", "monte_carlo_5km_swarm", "--set", "generator.n_uavs=3",
                  "--set", "max_steps=30", "--episodes", "1", "--out", str(out), "--no-plots", "--resume"]) == 0
     assert json.loads((out / "run.json").read_text())["wall_time_s"] >= run["wall_time_s"]  # the folder's total

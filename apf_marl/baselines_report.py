@@ -271,7 +271,7 @@ def sensitivity_section(folder: Path) -> str:
             s = summary.get(spec)
             if s is None:
                 continue
-            out.append(f"| {display_name(base)} | {ls} | {fs} | {report._rate(s, 'safe_success')} | {report._rate(s, 'success')} | "
+            out.append(f"| {display_name(base)} | {ls} | {fs} | {report.rate_cell(s, 'safe_success')} | {report.rate_cell(s, 'success')} | "
                        f"{s['path_length_mean']:.1f} | {s['heading_change_mean']:.2f} | {s['energy_mean'] / 1000:.1f} |")
     out.append("")
     for base in (TAP, NEG):

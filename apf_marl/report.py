@@ -13,10 +13,11 @@ from typing import Any, Iterable
 from apf_marl.controllers import RE_IMPLEMENTED, display_name
 from apf_marl.metrics import FAILURE_MODES
 
-__all__ = ["category_table", "failure_table", "paired_table", "results_table", "summary_markdown", "swarm_table"]
+__all__ = ["category_table", "rate_cell", "failure_table", "paired_table", "results_table", "summary_markdown", "swarm_table"]
 
 
-def _rate(s: dict[str, Any], key: str) -> str:
+def rate_cell(s: dict[str, Any], key: str) -> str:
+    """``k/n = p % [lo, hi]`` of a summary's ``<key>_rate`` with its Wilson interval."""
     n = s["episodes"]
     k = round(s[f"{key}_rate"] * n)
     return f"{k}/{n} = {100 * s[f'{key}_rate']:.1f} % [{100 * s[f'{key}_ci_low']:.1f}, {100 * s[f'{key}_ci_high']:.1f}]"
@@ -39,7 +40,7 @@ def results_table(summary: list[dict[str, Any]]) -> str:
             "inside L_safe, mean [s]", "path, successes [m] (95 % CI)", "energy, successes [kJ]",
             "heading change, successes [rad]", "mission wall, median [s]"]
     return _table(head, ([
-        display_name(s["controller"]), _rate(s, "safe_success"), _rate(s, "success"), str(s["collisions"]),
+        display_name(s["controller"]), rate_cell(s, "safe_success"), rate_cell(s, "success"), str(s["collisions"]),
         _num(s["min_clearance_min"]), _num(s["lsafe_violation_time_mean"]),
         f"{_num(s['path_length_mean'])} [{_num(s['path_length_ci_low'])}, {_num(s['path_length_ci_high'])}]",
         _num(s["energy_mean"] / 1000), _num(s["heading_change_mean"], 2), _num(s["wall_time_median"], 2),
@@ -65,7 +66,7 @@ def category_table(summary: list[dict[str, Any]]) -> str:
     for s in sorted(summary, key=lambda s: (s["category"], s["controller"])):
         fails = {m: s[f"failures_{m}"] for m in FAILURE_MODES[1:] if s[f"failures_{m}"]}
         main = max(fails, key=fails.get) if fails else "–"
-        lines.append([s["category"], display_name(s["controller"]), _rate(s, "safe_success"), _rate(s, "success"),
+        lines.append([s["category"], display_name(s["controller"]), rate_cell(s, "safe_success"), rate_cell(s, "success"),
                       f"{main} ({fails[main]})" if fails else "–"])
     return _table(head, lines)
 
@@ -77,8 +78,8 @@ def swarm_table(summary: list[dict[str, Any]]) -> str:
             "min separation [m]", "maneuvering agents, mean", "path [m]", "energy [kJ]"]
     lines = []
     for s in summary:
-        lines.append([str(s.get("n_uavs", "")), display_name(s["controller"]), _rate(s, "safe_success"),
-                      _rate(s, "success"), f"{100 * s['agent_success_rate']:.1f} %", str(s["collisions_uav"]),
+        lines.append([str(s.get("n_uavs", "")), display_name(s["controller"]), rate_cell(s, "safe_success"),
+                      rate_cell(s, "success"), f"{100 * s['agent_success_rate']:.1f} %", str(s["collisions_uav"]),
                       _num(s["min_separation_min"]), _num(s["maneuvering_agents_mean"]), _num(s["path_length_mean"]),
                       _num(s["energy_mean"] / 1000)])
     return _table(head, lines)

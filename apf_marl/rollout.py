@@ -92,8 +92,7 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
     sep = np.full((limit + 1, n), np.inf)
     if world.obstacles.n:
         clear[0] = world.clearance.min(axis=1)
-    if n > 1:
-        sep[0] = _separations(world.position)
+    sep[0] = world.distance.min(axis=1)  # inf on the diagonal: inf for a lone UAV
     steps, act_time = 0, 0.0
     while env.agents and steps < limit:
         t0 = time.perf_counter()
@@ -147,11 +146,3 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
         final_in_u=world.obstacles.in_u_cavity(last),
         max_speed=float(env.scenario.uav.speed[1]),
     )
-
-
-def _separations(position: np.ndarray) -> np.ndarray:
-    """Each UAV's distance to its nearest other UAV ``(N,)`` (the reset state, all live)."""
-    diff = position[:, None, :] - position[None, :, :]
-    d = np.sqrt((diff * diff).sum(axis=-1))
-    np.fill_diagonal(d, np.inf)
-    return d.min(axis=1)

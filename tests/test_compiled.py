@@ -328,7 +328,7 @@ def test_negotiation_kernels_are_bit_identical(monkeypatch):
     assert_same_bits(plans, plans_ref)
     has_plan, plan_clear = plans
     assert has_plan.any() and (~has_plan).any() and plan_clear.any() and (has_plan & ~plan_clear).any()
-    fast, ref = both(monkeypatch, lambda: negotiation(conflict, t_c, e_msg, p, token, 3.0, 0.1, has_plan, plan_clear))
+    fast, ref = both(monkeypatch, lambda: negotiation(conflict, t_c, e_msg, p, token, 3.0, 0.1, plan_clear))
     assert_same_bits(fast, ref)
     assert fast[0].any() and (conflict & ~fast[0]).any()  # some conflicts resolved, some yielded
 

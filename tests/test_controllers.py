@@ -274,7 +274,7 @@ def test_an_announced_plan_that_resolves_the_conflict_keeps_the_receiver_on_cour
 
     def resolves(p):
         has_plan, clear = announced_plans(p, 20.0, 10.0, 20.0)
-        return bool(negotiation(conflict, t_c, e_i, p, token, 5.0, 0.1, has_plan, clear)[0][0, 0])
+        return bool(negotiation(conflict, t_c, e_i, p, token, 5.0, 0.1, clear)[0][0, 0])
 
     assert not resolves(perception(0.5, 1.0))  # j announces a turn to the north, away: i keeps course
     assert resolves(perception(0.0, -1.0))  # no plan announced: HIGH, i resolves

@@ -64,11 +64,11 @@ def parse_spec(name: str) -> tuple[str, dict[str, float]]:
     for item in filter(None, (x.strip() for x in rest[:-1].split(","))):
         key, eq, value = item.partition("=")
         try:
+            if not eq:
+                raise ValueError
             params[key.strip()] = float(value)
         except ValueError:
             raise ControllerError(f"controller {name!r}: {item!r} is not key=number") from None
-        if not eq:
-            raise ControllerError(f"controller {name!r}: {item!r} is not key=number")
     return base, params
 
 

@@ -77,8 +77,7 @@ def announced_plans(nb_position, velocity, nb_velocity, nb_valid, nb_message, v_
 
 
 @njit
-def negotiation(uav_conflict, uav_tc, e_msg, nb_message, nb_age, token, high_warning_time, dt, has_plan,
-                plan_clear):
+def negotiation(uav_conflict, uav_tc, e_msg, nb_message, nb_age, token, high_warning_time, dt, plan_clear):
     """Steps 2–4's decision, as :func:`apf_marl.controllers.negotiated_apf.negotiation` takes it:
     ``(resolve (N, K), resolving (N,))``."""
     rows, slots = uav_conflict.shape
@@ -258,11 +257,13 @@ def action(total, heading, gamma, turn_side, low, high, g_lo, g_hi, response_tim
     out = np.zeros((n, size), dtype=np.float32)
     for i in range(n):
         out[i, 0], out[i, 1], out[i, 2] = cmd[i, 0], cmd[i, 1], cmd[i, 2]
-        horiz = math.sqrt(total[i, 0] * total[i, 0] + total[i, 1] * total[i, 1])
-        course = math.atan2(total[i, 1], total[i, 0]) if horiz > 1e-12 else heading[i]
         out[i, 3], out[i, 5] = e_msg[i], token[i]
-        out[i, 4] = course / np.pi if intent[i] else 0.0
-        out[i, 6] = (cmd[i, 0] + 1.0) * 0.5 if intent[i] else -1.0
+        if intent[i]:  # the plan: the force's course and the commanded speed
+            horiz = math.sqrt(total[i, 0] * total[i, 0] + total[i, 1] * total[i, 1])
+            course = math.atan2(total[i, 1], total[i, 0]) if horiz > 1e-12 else heading[i]
+            out[i, 4], out[i, 6] = course / np.pi, (cmd[i, 0] + 1.0) * 0.5
+        else:
+            out[i, 4], out[i, 6] = 0.0, -1.0
     return out
 
 
@@ -302,16 +303,16 @@ def plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, 
     (prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, criticality_scale, high_warning_time, release,
      stall_distance) = prm[:9]
     found = detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_velocity, nb_valid, times,
-                   prediction_speed, safe_distance, prm[19], tau, d1_obstacle, d1_uav, tables)
+                   prediction_speed, safe_distance, prm[19], tau, d1_obstacle, d1_uav, tables)  # prm[19]: L_safe
     n = speed.shape[0]
     e_msg, token = np.empty(n), np.empty(n)
     for i in range(n):
         e_msg[i] = math.tanh(found[5][i] / criticality_scale)
         token[i] = token_mem[rows[i]]
-    has_plan, plan_clear = announced_plans(nb_position, velocity, nb_velocity, nb_valid, nb_message, prm[18],
-                                           prm[19], tau)
+    v_max, safe_uav = prm[18], prm[19]  # NegotiatedApf.kernel_params, after the force parameters
+    _, plan_clear = announced_plans(nb_position, velocity, nb_velocity, nb_valid, nb_message, v_max, safe_uav, tau)
     resolve, intent = negotiation(found[3], found[4], e_msg, nb_message, nb_age, token, high_warning_time, dt,
-                                  has_plan, plan_clear)
+                                  plan_clear)
     vt_active = np.empty(n, dtype=np.bool_)
     vt_rel = np.empty((n, 3))
     trap = np.zeros(n, dtype=np.bool_)
@@ -375,7 +376,8 @@ def act(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, times, rows, token
     total = forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc,
                    resolve, gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n_exp,
                    cos_limit, side)
-    response, gain = command_loops(planned[3], response_time, speed_gain, dt, prm[20])
+    direct_in_conflict = prm[20]  # NegotiatedApf.kernel_params: the last entry
+    response, gain = command_loops(planned[3], response_time, speed_gain, dt, direct_in_conflict)
     out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, response, force_saturation, speed,
                  gain, e_msg, intent, token, size)
     for i in range(n):

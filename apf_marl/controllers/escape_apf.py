@@ -110,17 +110,20 @@ class TrapEscapeApf(Controller):
             self.memory[a]["turn"] = side
         return out
 
+    def _field_box(self) -> tuple[np.ndarray, np.ndarray]:
+        """The field's bounds shrunk by L_safe: where escape waypoints may lie."""
+        margin = self.params.safe_distance
+        return (np.asarray(self.scenario.bounds.min, float) + margin,
+                np.asarray(self.scenario.bounds.max, float) - margin)
+
     def _inside_field(self, points: np.ndarray) -> np.ndarray:
         """Whether absolute points ``(P, 3)`` lie at least L_safe inside the field's bounds."""
-        lo = np.asarray(self.scenario.bounds.min, float) + self.params.safe_distance
-        hi = np.asarray(self.scenario.bounds.max, float) - self.params.safe_distance
+        lo, hi = self._field_box()
         return ((points >= lo) & (points <= hi)).all(axis=-1)
 
     def _into_field(self, points: np.ndarray) -> np.ndarray:
         """Absolute points moved L_safe inside the field's bounds (``waypoint_bounds_check``)."""
-        lo = np.asarray(self.scenario.bounds.min, float) + self.params.safe_distance
-        hi = np.asarray(self.scenario.bounds.max, float) - self.params.safe_distance
-        return np.clip(points, lo, hi)
+        return np.clip(points, *self._field_box())
 
     # -- shared helpers -------------------------------------------------------------------------
     def _reachable(self, p: Perception, i: int, rel_points: np.ndarray) -> np.ndarray:

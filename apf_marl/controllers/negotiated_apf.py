@@ -6,11 +6,11 @@ Step 1  conflict detection and warning from latency-compensated data (§2.1 dead
 Step 2–3 a LOW warning with other UAVs starts criticality negotiation (§2.3.5): threat R_ij,
         criticality E_i = Σ R_ij, broadcast every step.  The most critical UAV of a conflict
         resolves it and broadcasts its plan (the heading and speed it commands, held over the
-        look-ahead).  A UAV outranked by a neighbour (higher E_j) predicts its conflict against
-        that announced plan and keeps its course (no repulsion from that neighbour) when the
-        plan resolves it (§3.1: "receiving this plan, determines that conflict is resolved and
-        maintains its course"); when it does not, it resolves the conflict itself.  Until the
-        neighbour has answered (its E_j is still 0, or it has announced no plan yet) it waits,
+        look-ahead).  A UAV outranked by a neighbour (higher E_j) keeps its course (no
+        repulsion from that neighbour) on a LOW warning; it predicts its conflict against the
+        neighbour's announced plan and keeps its course on a HIGH warning too when the plan
+        resolves it (§3.1: "receiving this plan, determines that conflict is resolved and
+        maintains its course").  Until the neighbour has answered (its E_j is still 0) it waits,
         but only while the time left before the HIGH threshold exceeds a round trip (twice the
         packet age plus one step): the rounds are bounded by the predicted collision time with
         the cumulative latency compensated.
@@ -183,7 +183,7 @@ def announced_plans(p: Perception, v_max: float, safe_distance: float, tau: floa
 
 def negotiation(
     uav_conflict: np.ndarray, uav_tc: np.ndarray, e_msg: np.ndarray, p: Perception, token: np.ndarray,
-    high_warning_time: float, dt: float, has_plan: np.ndarray, plan_clear: np.ndarray,
+    high_warning_time: float, dt: float, plan_clear: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray]:
     """Steps 2–4: which UAV conflicts each agent resolves itself ``(N, K)``, and whether it
     resolves any (then it broadcasts its plan) ``(N,)``.
@@ -199,7 +199,7 @@ def negotiation(
     nb_age = p.nb_age
     if _jit.ENABLED:
         return compiled.negotiation(uav_conflict, uav_tc, e_msg, p.nb_message, nb_age, token, high_warning_time, dt,
-                                    has_plan, plan_clear)
+                                    plan_clear)
     high = uav_conflict & (uav_tc <= high_warning_time)
     low = uav_conflict & ~high
     nb_e, nb_token = p.nb_message[..., 0], p.nb_message[..., 2]
@@ -259,7 +259,9 @@ class NegotiatedApf(Controller):
         self._path_times = np.linspace(0.0, c.tau, int(c.path_samples))
         self._regulating_cos = float(np.cos(np.pi - c.regulating_epsilon))  # as forces.regulating_force forms it
         self._stall_window = max(1, int(round(c.stall_window / self.dt)))
-        self.kernel_params = tuple(float(v) for v in (  # the order compiled_negotiated.plan and act unpack
+        # the order compiled_negotiated.plan and act unpack: [:9] steps 1-4, [9:18] the forces, then
+        # v_max (the plans' speed unit), L_safe itself (UAV conflicts and plans), direct_in_uav_conflict
+        self.kernel_params = tuple(float(v) for v in (
             c.prediction_speed, c.safe_distance, c.tau, c.d1_obstacle, c.d1_uav, c.criticality_scale,
             c.high_warning_time, c.virtual_target_release, c.stall_distance, c.k_rep, c.k_att, c.length_scale,
             c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos, c.regulating_side,
@@ -354,9 +356,9 @@ class NegotiatedApf(Controller):
 
         # Steps 2–4: warning levels and criticality negotiation.
         e_msg = _libm.tanh(found.criticality / c.criticality_scale)
-        has_plan, plan_clear = announced_plans(p, float(self.high[0]), self.params.safe_distance, c.tau)
+        _, plan_clear = announced_plans(p, float(self.high[0]), self.params.safe_distance, c.tau)
         resolve, intent = negotiation(found.uav, found.uav_time, e_msg, p, token, c.high_warning_time, self.dt,
-                                      has_plan, plan_clear)
+                                      plan_clear)
 
         # Step 5's virtual target for U-shaped traps (§2.3.4): released when reached; a new one is
         # scanned for when the UAV stalls or its predicted path enters a U's cavity.

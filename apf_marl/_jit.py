@@ -32,7 +32,7 @@ ENABLED: bool = AVAILABLE and os.environ.get("APF_MARL_JIT", "1") != "0"
 
 # The kernels' sources and what they read at compile time (constants, numba options).
 KERNEL_SOURCES = (
-    "_jit.py", "_libm.py", "controllers/compiled.py", "controllers/compiled_forces.py",
+    "_jit.py", "_libm.py", "slots.py", "controllers/compiled.py", "controllers/compiled_forces.py",
     "controllers/compiled_negotiated.py", "environment/compiled.py", "world/compiled.py", "world/obstacles.py",
 )
 

@@ -82,9 +82,11 @@ def monte_carlo_section(folder: Path) -> str:
            "criterion.", "", report.results_table(list(summary.values())), "",
            *([f"![safe success and success]({folder.name}/success_rate.png)", ""]
              if (folder / "success_rate.png").exists() else []),
-           "\\* our re-implementations (seed 000 does not describe A-APF and B-APF; docs/controllers/escape_apf.md).", "",
+           "\\* our re-implementations (seed 000 does not describe A-APF and B-APF; "
+           "docs/controllers/escape_apf.md).", "",
            "### Beside seed 000's table", ""]
-    head = "| method | safe success | success | seed 000's success | path of its successes [m] | seed 000's path [m] | median mission wall [s] | seed 000's run time [s] |"
+    head = ("| method | safe success | success | seed 000's success | path of its successes [m] | seed 000's path [m] "
+            "| median mission wall [s] | seed 000's run time [s] |")
     out += [head, "|---|---|---|---|---|---|---|---|"]
     for n in names:
         s = summary[n]
@@ -94,7 +96,8 @@ def monte_carlo_section(folder: Path) -> str:
                    f"{s['wall_time_median']:.2f} | {paper[1] if paper else '–'} |")
     out += ["", "### Failure modes (docs/metrics.md)", "", report.failure_table(list(summary.values())), "",
             "### Paired comparisons against T-APF", "",
-            f"Exact McNemar tests on all {len({r['episode'] for r in rows})} fields; differences (method − T-APF) with 95 % bootstrap "
+            f"Exact McNemar tests on all {len({r['episode'] for r in rows})} fields; differences (method − T-APF) "
+            "with 95 % bootstrap "
             "intervals over the fields both solve.", "",
             report.paired_table(rows, TAP, [n for n in names if n != TAP]), ""]
     out += claims(rows, summary)
@@ -117,13 +120,16 @@ def claims(rows: list[dict[str, Any]], summary: dict[str, dict[str, Any]]) -> li
     out.append(f"- **Negotiated APF success ≈ 99.3 %**: {_pct(neg['success_rate'])} "
                f"[{_pct(lo)}, {_pct(neg['success_ci_high'])}]; safe success {_pct(neg['safe_success_rate'])} "
                f"[{_pct(neg['safe_success_ci_low'])}, {_pct(neg['safe_success_ci_high'])}] — "
-               + ("reproduces (99.3 % lies in the interval)." if neg["success_ci_low"] <= 0.993 <= neg["success_ci_high"]
+               + ("reproduces (99.3 % lies in the interval)."
+                  if neg["success_ci_low"] <= 0.993 <= neg["success_ci_high"]
                   else "**does not reproduce** (99.3 % lies outside the interval)."))
     comparators = [n for n in ("t_apf", "a_apf", "b_apf") if n in summary]
-    gaps = ", ".join(f"{display_name(n)} {_pct(summary[n]['success_rate'])} (paper {SEED_000[n][2]} %)" for n in comparators)
+    gaps = ", ".join(f"{display_name(n)} {_pct(summary[n]['success_rate'])} (paper {SEED_000[n][2]} %)"
+                     for n in comparators)
     out.append(f"- **Comparators at 93–95 %**: {gaps} — **does not reproduce**: seed 000 does not describe its "
                "field generator, and in these fields most straight lines meet an obstacle (docs/scenarios.md)."
-               if any(summary[n]["success_rate"] < 0.9 for n in comparators) else f"- **Comparators at 93–95 %**: {gaps}.")
+               if any(summary[n]["success_rate"] < 0.9 for n in comparators)
+               else f"- **Comparators at 93–95 %**: {gaps}.")
     both = _both_solve(rows, names)
     if both:
         paths = {n: _mean(rows, n, "path_length", both) for n in names}
@@ -173,7 +179,8 @@ def fairness_section(base: Path) -> str:
             exits = {c: sum(r["out_of_bounds"] for r in rows if r["controller"] == c) for c in (name, variant)}
             verdict = "significant" if m.p_value < 0.05 else "not significant"
             lines.append(f"- {display_name(name)} {what}: success {_pct(rate[variant])} vs {_pct(rate[name])} with it; "
-                         f"fields only it solves {m.only_b}, only the default {m.only_a}, p = {m.p_value:.2g} ({verdict}); "
+                         f"fields only it solves {m.only_b}, only the default {m.only_a}, "
+                         f"p = {m.p_value:.2g} ({verdict}); "
                          f"field exits {exits[variant]} vs {exits[name]}.")
     if not lines:
         return ""
@@ -208,7 +215,8 @@ def swarm_section(base: Path) -> str:
         except ImportError:  # pragma: no cover - matplotlib is the viz extra
             pass
         out += [report.swarm_table(summary), ""]
-        out += [report.failure_table([{**s, "controller": f"{s['controller']} (N = {s['n_uavs']})"} for s in summary]), "",
+        by_size = [{**s, "controller": f"{s['controller']} (N = {s['n_uavs']})"} for s in summary]
+        out += [report.failure_table(by_size), "",
                 "T-APF, A-APF and B-APF leave the field mostly through the ground: their UAV–UAV repulsion "
                 "is Khatib's in 3D within ρ1 = 400 m, and where the paths converge it pushes UAVs below "
                 "z = 0 (traced on a development field; none of the methods models the ground as an "
@@ -219,9 +227,11 @@ def swarm_section(base: Path) -> str:
         lines = []
         for n, group in sorted(by_n.items()):
             if NEG in group and TAP in group:
-                lines.append(f"N = {n}: {group[NEG]['maneuvering_agents_mean']:.1f} vs {group[TAP]['maneuvering_agents_mean']:.1f}")
+                neg, tap = group[NEG]["maneuvering_agents_mean"], group[TAP]["maneuvering_agents_mean"]
+                lines.append(f"N = {n}: {neg:.1f} vs {tap:.1f}")
         if lines:
-            out += ["- **Fewer redundant manoeuvres** (seed 000 §3.1; maneuvering agents per episode, negotiated APF vs "
+            out += ["- **Fewer redundant manoeuvres** (seed 000 §3.1; maneuvering agents per episode, "
+                    "negotiated APF vs "
                     "T-APF): " + "; ".join(lines) + ".", ""]
     return "\n".join(out)
 
@@ -263,23 +273,27 @@ def sensitivity_section(folder: Path) -> str:
     summary = {s["controller"]: s for s in evaluation.summarize(rows)}
     out = ["## Sensitivity to `length_scale` and `force_saturation` (60 development fields)", "", _command(run, ""), "",
            "Both are this project's choices (docs/controllers/README.md); 0.5× and 2× of each, one at a time.", "",
-           "| method | length_scale | force_saturation | safe success | success | path, successes [m] | heading change [rad] | energy [kJ] |",
+           "| method | length_scale | force_saturation | safe success | success | path, successes [m] "
+           "| heading change [rad] | energy [kJ] |",
            "|---|---|---|---|---|---|---|---|"]
     for base in (TAP, NEG):
-        for spec, ls, fs in ((base, 100, 0.5), (f"{base}[length_scale=50]", 50, 0.5), (f"{base}[length_scale=200]", 200, 0.5),
+        for spec, ls, fs in ((base, 100, 0.5), (f"{base}[length_scale=50]", 50, 0.5),
+                             (f"{base}[length_scale=200]", 200, 0.5),
                              (f"{base}[force_saturation=0.25]", 100, 0.25), (f"{base}[force_saturation=1]", 100, 1.0)):
             s = summary.get(spec)
             if s is None:
                 continue
-            out.append(f"| {display_name(base)} | {ls} | {fs} | {report.rate_cell(s, 'safe_success')} | {report.rate_cell(s, 'success')} | "
-                       f"{s['path_length_mean']:.1f} | {s['heading_change_mean']:.2f} | {s['energy_mean'] / 1000:.1f} |")
+            cells = f"{report.rate_cell(s, 'safe_success')} | {report.rate_cell(s, 'success')}"
+            out.append(f"| {display_name(base)} | {ls} | {fs} | {cells} | {s['path_length_mean']:.1f} "
+                       f"| {s['heading_change_mean']:.2f} | {s['energy_mean'] / 1000:.1f} |")
     out.append("")
     for base in (TAP, NEG):
         rates = {k: v["success_rate"] for k, v in summary.items() if k.partition("[")[0] == base}
         if len(rates) > 1:
             lo, hi = min(rates, key=rates.get), max(rates, key=rates.get)
             out.append(f"- {display_name(base)}: success from {_pct(rates[lo])} (`{lo}`) to {_pct(rates[hi])} (`{hi}`)"
-                       + (" — its numbers depend on this project's choice of the parameter." if rates[hi] - rates[lo] > 0.1
+                       + (" — its numbers depend on this project's choice of the parameter."
+                          if rates[hi] - rates[lo] > 0.1
                           else "."))
     return "\n".join(out + [""])
 
@@ -298,7 +312,8 @@ def write_readme(base: str | Path) -> Path:
         monte_carlo_section(base / "monte_carlo_5km_test"),
         ablation_section(base / "ablations", "Ablations of the negotiated APF (test fields)", NEG,
                          "Each row switches one of the project's additions off (docs/controllers/negotiated_apf.md, "
-                         "docs/controllers/README.md); the last rows are the comparators without the generic additions."),
+                         "docs/controllers/README.md); the last rows are the comparators without the generic "
+                         "additions."),
         fairness_section(base),
         swarm_section(base),
         ablation_section(base / "swarm_ablations", "Ablations of the negotiation (N = 8, test fields)", NEG,

@@ -65,7 +65,8 @@ def _parser() -> argparse.ArgumentParser:
     ev.add_argument("--out", required=True, help="output folder (episodes.csv, summary.*, plots)")
     ev.add_argument("--resume", action="store_true", help="complete an interrupted run in --out")
     ev.add_argument("--max-steps", type=_positive_int, default=None, help="override the scenario's max_steps")
-    ev.add_argument("--executor", default="local", choices=["local", "ray"], help="where episodes run (ray: the ray extra)")
+    ev.add_argument("--executor", default="local", choices=["local", "ray"],
+                    help="where episodes run (ray: the ray extra)")
     ev.add_argument("--no-plots", action="store_true")
     ev.add_argument("--trajectories", type=_non_negative_int, default=3, help="episodes to plot")
     tr = sub.add_parser("train", help="train a PPO or residual-PPO policy with Stable-Baselines3")
@@ -151,8 +152,9 @@ def _table(summary: list[dict[str, Any]]) -> str:
     for s in summary:
         safe_ci = f"[{100 * s['safe_success_ci_low']:.1f}, {100 * s['safe_success_ci_high']:.1f}]"
         ci = f"[{100 * s['success_ci_low']:.1f}, {100 * s['success_ci_high']:.1f}]"
-        lines.append(f"{_label(s['controller']):<26}{s['episodes']:>9}{100 * s['safe_success_rate']:>15.1f}{safe_ci:>15}"
-                     f"{100 * s['success_rate']:>11.1f}{ci:>15}{s['path_length_mean']:>17.1f}{s['wall_time_mean']:>18.2f}")
+        lines.append(f"{_label(s['controller']):<26}{s['episodes']:>9}"
+                     f"{100 * s['safe_success_rate']:>15.1f}{safe_ci:>15}{100 * s['success_rate']:>11.1f}{ci:>15}"
+                     f"{s['path_length_mean']:>17.1f}{s['wall_time_mean']:>18.2f}")
     modes = [m for m in FAILURE_MODES[1:] if any(s[f"failures_{m}"] for s in summary)]
     if modes:
         lines.append("failure modes: " + "; ".join(
@@ -162,14 +164,14 @@ def _table(summary: list[dict[str, Any]]) -> str:
 
 
 def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
-    from apf_marl import controllers, evaluation, report
+    from apf_marl import controllers, evaluation, policies, report
 
     names = controllers.split_list(args.controllers)
     if not names:
         parser.error(f"--controllers: give at least one; allowed: {', '.join(controllers.names())}")
     for name in names:
         try:
-            controllers.validate(name)
+            policies.validate(name)
         except controllers.ControllerError as e:
             parser.error(f"--controllers: {e}")
     scenario = _load_scenario(parser, args.scenario, args.overrides)
@@ -260,12 +262,13 @@ def _write_summary(out: Path, summary: list[dict[str, Any]]) -> None:
 
 def _render(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     import apf_marl
-    from apf_marl import controllers
+    from apf_marl import policies
+    from apf_marl.controllers import ControllerError
 
     scenario = _load_scenario(parser, args.scenario, args.overrides)
     try:
-        controllers.validate(args.controller)
-    except controllers.ControllerError as e:
+        policies.validate(args.controller)
+    except ControllerError as e:
         parser.error(f"--controller: {e}")
     out = _check_out(parser, args.out, is_dir=False)
     try:
@@ -273,7 +276,7 @@ def _render(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     except ImportError:
         parser.error("render needs imageio and matplotlib: pip install 'apf-marl[viz]'")
     env = apf_marl.parallel_env(scenario, render_mode="rgb_array")
-    ctrl = controllers.make(args.controller, env)
+    ctrl = policies.make(args.controller, env)
     obs, _ = env.reset(seed=args.seed)
     ctrl.reset(seed=args.seed)
     frames = [env.render()]
@@ -308,7 +311,8 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         parser.error(str(e))
     _load_scenario(parser, config.scenario)
     if config.residual is not None and config.residual not in controllers.names():
-        parser.error(f"--residual: unknown base controller {config.residual!r}; allowed: {', '.join(controllers.names())}")
+        allowed = ", ".join(controllers.names())
+        parser.error(f"--residual: unknown base controller {config.residual!r}; allowed: {allowed}")
     out = _check_out(parser, args.out)
     from apf_marl.training.trainer import train
 

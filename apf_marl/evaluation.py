@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import csv
 import functools
-import math
 import os
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass
@@ -20,6 +19,8 @@ from pathlib import Path
 from typing import Any, Callable, Iterable
 
 import numpy as np
+
+from apf_marl.statistics import bootstrap_interval, wilson_interval
 
 __all__ = [
     "COLUMNS",
@@ -68,11 +69,12 @@ class Job:
 def run_job(job: Job) -> dict[str, Any]:
     """Fly one controller × episode and return its episodes.csv row (runs in a worker)."""
     import apf_marl
-    from apf_marl import controllers, metrics
+    from apf_marl import metrics, policies
     from apf_marl.rollout import run_episode
 
-    env = apf_marl.parallel_env(job.scenario) if job.max_steps is None else apf_marl.parallel_env(job.scenario, max_steps=job.max_steps)
-    ctrl = controllers.make(job.controller, env)
+    limit = {} if job.max_steps is None else {"max_steps": job.max_steps}
+    env = apf_marl.parallel_env(job.scenario, **limit)
+    ctrl = policies.make(job.controller, env)
     ep = run_episode(env, ctrl, seed=episode_seed(job.seed, job.episode))
     row = {"controller": job.controller, "scenario": env.scenario.name, "episode": job.episode, "seed": job.seed,
            "category": env.field_category}
@@ -117,13 +119,13 @@ def evaluate(
     called after each finished episode.  ``executor``: ``"local"`` (processes on this machine)
     or ``"ray"`` (Ray tasks; the ``ray`` extra).
     """
-    from apf_marl import controllers as registry
+    from apf_marl import policies
 
     names = list(controllers)
     if not names:
         raise ValueError("controllers: give at least one controller")
     for c in names:
-        registry.validate(c)  # ControllerError is a ValueError naming the allowed forms
+        policies.validate(c)  # ControllerError is a ValueError naming the allowed forms
     if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes <= 0:
         raise ValueError(f"episodes must be a positive integer, got {episodes!r}")
     _check_executor(executor)  # before any file is touched
@@ -316,28 +318,6 @@ _PARSE: dict[str, Callable[[str], Any]] = {"str": str, "int": int, "float": floa
 def _typed(row: dict[str, Any]) -> dict[str, Any]:
     types = _column_types()
     return {k: _PARSE[types[k]](row[k]) if isinstance(row[k], str) else row[k] for k in COLUMNS}
-
-
-def wilson_interval(successes: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
-    """95 % Wilson score interval of a binomial rate."""
-    if n == 0:
-        return (float("nan"), float("nan"))
-    p = successes / n
-    denom = 1 + z**2 / n
-    centre = (p + z**2 / (2 * n)) / denom
-    half = z * math.sqrt(p * (1 - p) / n + z**2 / (4 * n**2)) / denom
-    return (max(0.0, centre - half), min(1.0, centre + half))
-
-
-def bootstrap_interval(values: np.ndarray, n_boot: int = 2000, seed: int = 0) -> tuple[float, float]:
-    """95 % percentile-bootstrap interval of the mean (seeded, so summaries are reproducible)."""
-    v = np.asarray(values, dtype=float)
-    v = v[np.isfinite(v)]
-    if v.size == 0:
-        return (float("nan"), float("nan"))
-    rng = np.random.default_rng(seed)
-    means = rng.choice(v, size=(n_boot, v.size), replace=True).mean(axis=1)
-    return (float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5)))
 
 
 def summarize(rows: list[dict[str, Any]], by: str = "controller") -> list[dict[str, Any]]:

@@ -57,7 +57,8 @@ class RotaryWing:
     @property
     def p0(self) -> float:
         """Blade profile power in hover, P0 = (δ/8) ρ s A Ω³ R³ (≈ 79.86 W)."""
-        return self.profile_drag / 8 * self.air_density * self.solidity * self.disc_area * self.blade_speed**3 * self.rotor_radius**3
+        return (self.profile_drag / 8 * self.air_density * self.solidity * self.disc_area
+                * self.blade_speed**3 * self.rotor_radius**3)
 
     @property
     def pi(self) -> float:

@@ -50,7 +50,8 @@ def summary_plots(summary: list[dict[str, Any]], out: Path) -> None:
         hi = np.array([s[f"{key}_ci_high"] for s in summary]) * scale
         fig, ax = plt.subplots(figsize=(6, 4))
         ax.bar(x, mean, color="tab:blue", alpha=0.8)
-        ax.errorbar(x, mean, yerr=[np.maximum(mean - lo, 0), np.maximum(hi - mean, 0)], fmt="none", ecolor="k", capsize=4)
+        ax.errorbar(x, mean, yerr=[np.maximum(mean - lo, 0), np.maximum(hi - mean, 0)], fmt="none", ecolor="k",
+                    capsize=4)
         ax.set_xticks(x, names)
         ax.set_ylabel(ylabel)
         ax.set_title(ylabel + " (95 % CI)")
@@ -133,7 +134,7 @@ def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes:
     if episodes <= 0:
         return
     import apf_marl
-    from apf_marl import controllers as registry
+    from apf_marl import policies
     from apf_marl.evaluation import episode_seed
     from apf_marl.rollout import run_episode
     from apf_marl.controllers import display_name
@@ -147,8 +148,8 @@ def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes:
         ax = axes[0, k]
         ax3 = fig_3d.add_subplot(1, episodes, k + 1, projection="3d")
         for c, name in enumerate(controllers):
-            env = apf_marl.parallel_env(scenario) if max_steps is None else apf_marl.parallel_env(scenario, max_steps=max_steps)
-            ep = run_episode(env, registry.make(name, env), seed=episode_seed(seed, k))
+            env = apf_marl.parallel_env(scenario, **({} if max_steps is None else {"max_steps": max_steps}))
+            ep = run_episode(env, policies.make(name, env), seed=episode_seed(seed, k))
             if c == 0:
                 _draw_obstacles_top(ax, env.field_obstacles)
                 ax.plot(*ep.starts[:, :2].T, "ko", ms=4)

@@ -13,7 +13,8 @@ from typing import Any, Iterable
 from apf_marl.controllers import RE_IMPLEMENTED, display_name
 from apf_marl.metrics import FAILURE_MODES
 
-__all__ = ["category_table", "rate_cell", "failure_table", "paired_table", "results_table", "summary_markdown", "swarm_table"]
+__all__ = ["category_table", "rate_cell", "failure_table", "paired_table", "results_table", "summary_markdown",
+           "swarm_table"]
 
 
 def rate_cell(s: dict[str, Any], key: str) -> str:
@@ -66,7 +67,8 @@ def category_table(summary: list[dict[str, Any]]) -> str:
     for s in sorted(summary, key=lambda s: (s["category"], s["controller"])):
         fails = {m: s[f"failures_{m}"] for m in FAILURE_MODES[1:] if s[f"failures_{m}"]}
         main = max(fails, key=fails.get) if fails else "–"
-        lines.append([s["category"], display_name(s["controller"]), rate_cell(s, "safe_success"), rate_cell(s, "success"),
+        lines.append([s["category"], display_name(s["controller"]), rate_cell(s, "safe_success"),
+                      rate_cell(s, "success"),
                       f"{main} ({fails[main]})" if fails else "–"])
     return _table(head, lines)
 
@@ -91,14 +93,16 @@ def paired_table(rows: list[dict[str, Any]], reference: str, others: list[str]) 
     fields both solve."""
     from apf_marl import statistics
 
-    head = ["method vs " + display_name(reference), "success: only ref / only method, p", "safe success: only ref / only method, p",
+    head = ["method vs " + display_name(reference), "success: only ref / only method, p",
+            "safe success: only ref / only method, p",
             "fields both solve", "Δ path [m] (95 % CI)", "Δ energy [kJ] (95 % CI)", "Δ heading change [rad] (95 % CI)",
             "energy ratio", "heading-change ratio"]
     lines = []
     for name in others:
         m_s = statistics.mcnemar(rows, reference, name, "success")
         m_ss = statistics.mcnemar(rows, reference, name, "safe_success")
-        d = {k: statistics.paired_difference(rows, reference, name, k) for k in ("path_length", "energy", "heading_change")}
+        d = {k: statistics.paired_difference(rows, reference, name, k)
+             for k in ("path_length", "energy", "heading_change")}
         e, h = d["energy"], d["heading_change"]
         lines.append([
             display_name(name), f"{m_s.only_a} / {m_s.only_b}, p = {m_s.p_value:.2g}",
@@ -113,7 +117,8 @@ def paired_table(rows: list[dict[str, Any]], reference: str, others: list[str]) 
 
 def summary_markdown(summary: list[dict[str, Any]], scenario: str, episodes: int, seed: int) -> str:
     """The ``summary.md`` of one evaluation: the results table and the failure modes."""
-    note = ("\n\\* our re-implementations (seed 000 does not describe A-APF and B-APF; docs/controllers/escape_apf.md)\n"
+    note = ("\n\\* our re-implementations (seed 000 does not describe A-APF and B-APF; "
+            "docs/controllers/escape_apf.md)\n"
             if any(s["controller"].partition("[")[0] in RE_IMPLEMENTED for s in summary) else "\n")
     return (f"# {scenario}: {episodes} episodes, seed {seed}\n\n" + results_table(summary) + "\n" + note
             + "\n## Failure modes (docs/metrics.md)\n\n" + failure_table(summary) + "\n")

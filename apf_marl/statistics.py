@@ -1,4 +1,5 @@
-"""Paired comparisons of two controllers on the same fields (docs/metrics.md).
+"""Intervals of one controller's rates and means, and paired comparisons of two on the same fields
+(docs/metrics.md).
 
 Every controller of an evaluation flies the same fields, so differences are paired by episode:
 bootstrap intervals of the mean difference over the fields both solve, and the exact McNemar
@@ -9,14 +10,36 @@ dependency).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from apf_marl.evaluation import bootstrap_interval
+__all__ = ["McNemar", "PairedDifference", "bootstrap_interval", "mcnemar", "paired_difference", "paired_rows",
+           "wilson_interval"]
 
-__all__ = ["McNemar", "PairedDifference", "mcnemar", "paired_difference", "paired_rows"]
+
+def wilson_interval(successes: int, n: int, z: float = 1.959963984540054) -> tuple[float, float]:
+    """95 % Wilson score interval of a binomial rate."""
+    if n == 0:
+        return (float("nan"), float("nan"))
+    p = successes / n
+    denom = 1 + z**2 / n
+    centre = (p + z**2 / (2 * n)) / denom
+    half = z * math.sqrt(p * (1 - p) / n + z**2 / (4 * n**2)) / denom
+    return (max(0.0, centre - half), min(1.0, centre + half))
+
+
+def bootstrap_interval(values: np.ndarray, n_boot: int = 2000, seed: int = 0) -> tuple[float, float]:
+    """95 % percentile-bootstrap interval of the mean (seeded, so summaries are reproducible)."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0:
+        return (float("nan"), float("nan"))
+    rng = np.random.default_rng(seed)
+    means = rng.choice(v, size=(n_boot, v.size), replace=True).mean(axis=1)
+    return (float(np.percentile(means, 2.5)), float(np.percentile(means, 97.5)))
 
 
 def paired_rows(rows: list[dict[str, Any]], a: str, b: str) -> list[tuple[dict[str, Any], dict[str, Any]]]:

@@ -16,7 +16,7 @@ __all__ = ["warm_up"]
 def warm_up() -> float:
     """Fly a few steps through scenes that use every kernel (boxes and U-shapes, moving
     obstacles, several UAVs); returns the seconds spent."""
-    from apf_marl import controllers, parallel_env
+    from apf_marl import parallel_env, policies
     from apf_marl.rollout import run_episode
 
     t0 = time.perf_counter()
@@ -24,7 +24,7 @@ def warm_up() -> float:
         for scenario, controller in (("complex_u_clutter", "a_apf"), ("complex_u_clutter", "negotiated_apf"),
                                      ("crossing_3uav", "negotiated_apf"), ("monte_carlo_5km", "t_apf")):
             env = parallel_env(scenario)
-            run_episode(env, controllers.make(controller, env), seed=0, max_steps=5)
+            run_episode(env, policies.make(controller, env), seed=0, max_steps=5)
     return time.perf_counter() - t0
 
 

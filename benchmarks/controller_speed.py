@@ -58,7 +58,8 @@ def main() -> None:
     cases = [("crossing_3uav", lambda: apf_marl.parallel_env("crossing_3uav")),
              ("30 UAVs, 30 obstacles", lambda: apf_marl.parallel_env(benchmark_scenario(30)))]
     ratio = f"{'numpy us':>10}{'speed-up':>10}" if _jit.AVAILABLE else ""
-    print(f"{'case':<24}{'controller':<16}{'act us/step':>13}{'env us/step':>13}{'act share':>11}{'total us':>10}{ratio}")
+    print(f"{'case':<24}{'controller':<16}{'act us/step':>13}{'env us/step':>13}{'act share':>11}"
+          f"{'total us':>10}{ratio}")
     for label, make in cases:
         for name in controllers.names():
             act, env_t = best(make, name)
@@ -69,7 +70,8 @@ def main() -> None:
             print(row)
     act, env_t = best(lambda: apf_marl.parallel_env("crossing_3uav"), "negotiated_apf")
     total = act + env_t
-    print(f"goal: 3 UAVs, env step + negotiated act <= 150 us: {total:.0f} us -> {'met' if total <= 150 else 'NOT met'}")
+    verdict = "met" if total <= 150 else "NOT met"
+    print(f"goal: 3 UAVs, env step + negotiated act <= 150 us: {total:.0f} us -> {verdict}")
 
 
 if __name__ == "__main__":

@@ -33,7 +33,8 @@ def benchmark_scenario(n_agents: int, n_obstacles: int = 30, seed: int = 0) -> d
         vel = [float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 0.0] if k % 3 == 0 else [0.0, 0.0, 0.0]
         kind = ("cylinder", "box", "u_shape")[k % 3]
         if kind == "cylinder":
-            obstacles.append({"type": "cylinder", "center": [x, y], "radius": 40.0, "height": [0.0, 300.0], "velocity": vel})
+            obstacles.append({"type": "cylinder", "center": [x, y], "radius": 40.0, "height": [0.0, 300.0],
+                              "velocity": vel})
         elif kind == "box":
             obstacles.append({"type": "box", "center": [x, y, 150.0], "size": [80.0, 60.0, 300.0],
                               "yaw": float(rng.uniform(-3, 3)), "velocity": vel})

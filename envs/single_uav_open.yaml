@@ -1,7 +1,7 @@
 name: single_uav_open
 description: >
   A learning sanity check, not from the seeds: one UAV in open air, its goal 400 m away at 90
-  degrees to its left, so flying straight (or at random) misses; no obstacles, no neighbours;
+  degrees to its left, so flying straight (or at random) misses; no obstacles, no neighbors;
   a 30 m goal radius.
 dt: 0.1
 max_steps: 600

@@ -302,8 +302,8 @@ def test_shared_force_kernels_are_bit_identical(monkeypatch):
 
 
 def test_negotiation_kernels_are_bit_identical(monkeypatch):
-    """Criticality and the yield/resolve decision of the negotiated APF on random neighbours,
-    with ties of criticality and neighbours that have not answered."""
+    """Criticality and the yield/resolve decision of the negotiated APF on random neighbors,
+    with ties of criticality and neighbors that have not answered."""
     from types import SimpleNamespace
 
     from apf_marl.controllers.negotiated_apf import announced_plans, criticality, negotiation
@@ -316,7 +316,7 @@ def test_negotiation_kernels_are_bit_identical(monkeypatch):
                         nb_velocity=spread(rng, (n, k, 3), -1, 1.5), nb_message=message,
                         nb_age=rng.uniform(0, 1, (n, k)), nb_valid=rng.random((n, k)) < 0.9)
     conflict = rng.random((n, k)) < 0.6
-    for cols in (k, 3):  # the pairwise sum of numpy over 10 and over 3 neighbours
+    for cols in (k, 3):  # the pairwise sum of numpy over 10 and over 3 neighbors
         q = SimpleNamespace(**{a: (b[:, :cols] if b.ndim > 1 and b.shape[1] == k else b) for a, b in vars(p).items()})
         fast, ref = both(monkeypatch, lambda: criticality(q, conflict[:, :cols]))
         assert_same_bits(fast, ref)
@@ -334,7 +334,7 @@ def test_negotiation_kernels_are_bit_identical(monkeypatch):
 
 
 def random_observations(rng: np.random.Generator, layout, n: int, position: np.ndarray) -> np.ndarray:
-    """Observation rows of ``layout`` with random neighbours (some at distance 0, engaged or
+    """Observation rows of ``layout`` with random neighbors (some at distance 0, engaged or
     tied in criticality, stale) and random sensed cylinders, boxes and U-shapes."""
     k, m, msg = layout.n_neighbors, layout.n_obstacles, layout.message_size
     goal = spread(rng, (n, 3), 0, 2.5)
@@ -424,8 +424,8 @@ def test_uav_contact_kernels_are_bit_identical(monkeypatch, subset):
 
 
 @pytest.mark.parametrize(("delay", "drop", "comm_range"), [(0.0, 0.0, None), (0.25, 0.3, 60.0)])
-def test_neighbour_block_kernel_is_bit_identical(monkeypatch, delay, drop, comm_range):
-    """The observation's neighbour slots over 30 steps of a link with latency, loss and range
+def test_neighbor_block_kernel_is_bit_identical(monkeypatch, delay, drop, comm_range):
+    """The observation's neighbor slots over 30 steps of a link with latency, loss and range
     (stale, missing and out-of-range senders), for more and fewer slots than senders."""
     from apf_marl.world.link import DataLink
 
@@ -439,7 +439,7 @@ def test_neighbour_block_kernel_is_bit_identical(monkeypatch, delay, drop, comm_
         link.broadcast(step, payload, rng.random(n) < 0.9, rng)
         link.deliver(step)
         for k in (3, n + 2):
-            fast, ref = both(monkeypatch, lambda: link.neighbour_block(step, position, k))
+            fast, ref = both(monkeypatch, lambda: link.neighbor_block(step, position, k))
             assert_same_bits(fast, ref)
     assert (fast[..., -1] == 0).any() and (fast[..., -1] == 1).any()
 
@@ -534,5 +534,5 @@ def test_negotiated_kernel_perception_equals_perception(monkeypatch):
                      (p.heading, p.gamma, p.velocity, p.speed, p.position, p.goal, p.goal_distance, p.nb_position,
                       p.nb_velocity, p.nb_valid, p.nb_message, p.nb_age, g.kind))
     points = rng.uniform(-150, 150, (40, 30, 3))
-    assert_same_bits(cc.slot_distance(points, *tables), g.distance(points))
-    assert_same_bits(cc.slot_closest(*tables), g.closest())
+    assert_same_bits(cc.slot_distance(points, tables), g.distance(points))
+    assert_same_bits(cc.slot_closest(tables), g.closest())

@@ -143,7 +143,7 @@ def test_actions_are_finite_and_in_space_in_degenerate_states(name):
     ctrl = controllers.make(name, env)
     coincide = {a: o.copy() for a, o in obs.items()}
     sl = env.layout.neighbor_slice
-    coincide["uav_1"][sl.start:sl.start + 3] = 0.0  # neighbour reported at distance 0
+    coincide["uav_1"][sl.start:sl.start + 3] = 0.0  # neighbor reported at distance 0
     for o in (obs, coincide):
         acts = ctrl.act(o)
         for a, act in acts.items():
@@ -181,7 +181,7 @@ def test_negotiated_memory_is_per_agent_and_forgotten_at_episode_start():
 
 
 def test_negotiation_travels_over_the_link():
-    """With every packet lost, no UAV hears a neighbour: the message slots it sends change nothing
+    """With every packet lost, no UAV hears a neighbor: the message slots it sends change nothing
     it receives, and the run equals one where messages are zeroed before they are sent."""
     env = apf_marl.parallel_env("crossing_3uav", link={"drop": 1.0})
     obs, _ = env.reset(seed=0)
@@ -262,7 +262,7 @@ def test_an_announced_plan_that_resolves_the_conflict_keeps_the_receiver_on_cour
 
     from apf_marl.controllers.negotiated_apf import announced_plans, negotiation
 
-    # UAV i flies east at 20 m/s; neighbour j, 60 m ahead-left (t_c 3 s: HIGH), flies south across its path
+    # UAV i flies east at 20 m/s; neighbor j, 60 m ahead-left (t_c 3 s: HIGH), flies south across its path
     def perception(plan_heading, plan_speed):
         message = np.array([[[0.9, plan_heading, 0.5, plan_speed]]])  # E_j > E_i: j outranks i
         return SimpleNamespace(nb_position=np.array([[[60.0, 60.0, 0.0]]]), velocity=np.array([[20.0, 0.0, 0.0]]),

@@ -15,7 +15,7 @@ pytest.importorskip("stable_baselines3", reason="the rl extra is part of the dev
 from stable_baselines3.common.vec_env import VecCheckNan  # noqa: E402
 
 import apf_marl  # noqa: E402
-from apf_marl import controllers, evaluation  # noqa: E402
+from apf_marl import controllers, evaluation, policies  # noqa: E402
 from apf_marl.cli import main  # noqa: E402
 from apf_marl.rollout import run_episode  # noqa: E402
 from apf_marl.training import (  # noqa: E402
@@ -229,9 +229,9 @@ def test_smoke_ppo_and_residual_train_save_reload_evaluate(tmp_path):
     rows = evaluation.evaluate(["negotiated_apf", f"residual:{res}"], crossing, episodes=2, seed=0, workers=2)
     assert len(rows) == 4 and all(np.isfinite(r["path_length"]) for r in rows)
     with pytest.raises(controllers.ControllerError, match="trained as residual"):
-        controllers.make(f"ppo:{res}", apf_marl.parallel_env(crossing))
+        policies.make(f"ppo:{res}", apf_marl.parallel_env(crossing))
     with pytest.raises(controllers.ControllerError, match="expects observations of shape"):
-        controllers.make(f"ppo:{ppo}", apf_marl.parallel_env("u_trap"))
+        policies.make(f"ppo:{ppo}", apf_marl.parallel_env("u_trap"))
 
 
 def test_ppo_learns_the_open_air_turn(tmp_path):

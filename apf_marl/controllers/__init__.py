@@ -3,9 +3,10 @@
     >>> from apf_marl import controllers
     >>> ctrl = controllers.make("negotiated_apf", env, tau=15.0)
     >>> actions = ctrl.act(observations)
-    >>> ppo = controllers.make("ppo:runs/ppo_open/model.zip", env)          # a trained policy
-    >>> res = controllers.make("residual:runs/res/model.zip", env)          # base APF + residual
     >>> off = controllers.make("negotiated_apf[safety_margin=0,turn_memory=0]", env)  # an ablation
+
+Trained policies (``ppo:PATH``, ``residual:PATH``) are not controllers of this package: they
+load through :func:`apf_marl.policies.make`, which takes every spec the harness can fly.
 """
 
 from __future__ import annotations
@@ -16,10 +17,11 @@ from typing import Any
 from apf_marl.controllers.base import Controller
 from apf_marl.controllers.escape_apf import AApf, BApf
 from apf_marl.controllers.negotiated_apf import NegotiatedApf
-from apf_marl.controllers.params import ControllerError
+from apf_marl.controllers.params import ControllerError, load_params
 from apf_marl.controllers.t_apf import TraditionalApf
 
-__all__ = ["BASELINES", "Controller", "ControllerError", "display_name", "make", "names", "parse_spec", "split_list", "validate"]
+__all__ = ["BASELINES", "Controller", "ControllerError", "display_name", "make", "names", "parse_spec", "split_list",
+           "validate"]
 
 RE_IMPLEMENTED = ("a_apf", "b_apf")
 """Comparators re-implemented to docs/controllers/escape_apf.md (seed 000 does not describe them): starred in tables."""
@@ -87,40 +89,26 @@ def split_list(text: str) -> list[str]:
 
 
 def _allowed() -> str:
-    return f"{', '.join(names())}, or ppo:PATH / residual:PATH to a model.zip from `apf-marl train`"
+    return ", ".join(names())
 
 
 def validate(name: str) -> None:
-    """Raise :class:`ControllerError` unless ``name`` is a registered controller or a learned
-    policy spec (``ppo:PATH`` / ``residual:PATH``) whose model file exists."""
-    kind, sep, path = name.partition(":")
-    if sep:
-        from apf_marl.controllers.learned import LEARNED_KINDS
-
-        if kind not in LEARNED_KINDS:
-            raise ControllerError(f"unknown controller {name!r}; allowed: {_allowed()}")
-        if not Path(path).is_file():
-            raise ControllerError(f"controller {name!r}: no model file {path!r}")
-    else:
-        base, params = parse_spec(name)
-        if base not in _REGISTRY:
-            raise ControllerError(f"unknown controller {name!r}; allowed: {_allowed()}")
-        if params:
-            from apf_marl.controllers.params import load_params
-
-            cls = _REGISTRY[base]
-            load_params(cls.Params, cls.name, params)  # unknown or out-of-range parameters raise here
+    """Raise :class:`ControllerError` unless ``name`` is a registered controller, optionally with
+    parameter overrides (``negotiated_apf[safety_margin=0]``) that its Params accept."""
+    if ":" in name:
+        raise ControllerError(f"controller {name!r} is a trained policy: load it with apf_marl.policies.make")
+    base, params = parse_spec(name)
+    if base not in _REGISTRY:
+        raise ControllerError(f"unknown controller {name!r}; allowed: {_allowed()}")
+    if params:
+        cls = _REGISTRY[base]
+        load_params(cls.Params, cls.name, params)  # unknown or out-of-range parameters raise here
 
 
 def make(name: str, env: Any = None, **params: Any) -> Controller:
-    """Controller ``name`` for ``env`` (or ``scenario=`` and ``layout=``), parameters from
-    ``configs/apf_seed000.yaml`` overridden by ``params``; ``ppo:PATH`` and ``residual:PATH``
-    load a trained policy (apf_marl.controllers.learned)."""
+    """Controller ``name`` (a registered name, optionally ``NAME[key=value,...]``) for ``env`` (or
+    ``scenario=`` and ``layout=``), parameters from ``configs/apf_seed000.yaml`` overridden by the
+    spec's and then by ``params``."""
     validate(name)
-    kind, sep, path = name.partition(":")
-    if sep:
-        from apf_marl.controllers.learned import LearnedPolicy
-
-        return LearnedPolicy(env, path=path, kind=kind, **params)
     base, overrides = parse_spec(name)
     return _REGISTRY[base](env, **{**overrides, **params})

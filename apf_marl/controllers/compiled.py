@@ -9,20 +9,64 @@ that the results are bit-identical.  Offsets are formed as in the reference: a b
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
 from apf_marl._jit import njit
+from apf_marl.slots import (
+    GAMMA, GOAL_DISTANCE, GOAL_VECTOR, HEADING, NB_FIXED_SIZE, NB_MESSAGE, NB_POSITION, NB_VELOCITY, OB_CENTER,
+    OB_DIMENSIONS, OB_THICKNESS, OB_TYPE, OB_VALID, OBSTACLE_SLOT_SIZE, POSITION, SPEED, VELOCITY,
+)
 from apf_marl.world.compiled import box_closest, box_distance, cylinder_closest, cylinder_distance, minimum
 from apf_marl.world.obstacles import BOX, CYLINDER, U_SHAPE
 
-__all__ = ["perceive", "perception", "slot_closest", "slot_distance", "slot_tables"]
+__all__ = ["Sensed", "SlotTables", "perceive", "perception", "slot_closest", "slot_distance", "slot_tables"]
+
+
+class SlotTables(NamedTuple):
+    """Each agent's sensed obstacle slots as the distance kernels read them
+    (:meth:`apf_marl.controllers.perception.SlotGeometry.kernel_tables`): ``(N, M, ...)``."""
+
+    center: np.ndarray  # (N, M, 3) slot centre relative to the agent
+    cyl_radius: np.ndarray  # (N, M)
+    half_height: np.ndarray  # (N, M)
+    is_cyl: np.ndarray  # (N, M) bool: a valid cylinder slot
+    valid: np.ndarray  # (N, M) bool
+    box_used: np.ndarray  # (N, M, 3) bool: which of the slot's three box primitives exist
+    box_offset: np.ndarray  # (N, M, 3, 3) primitive centre relative to the slot centre
+    box_half: np.ndarray  # (N, M, 3, 3) half extents
+    box_cos: np.ndarray  # (N, M, 1) cos of the slot's yaw
+    box_sin: np.ndarray  # (N, M, 1)
+
+
+class Sensed(NamedTuple):
+    """What :func:`perception` reads of a batch of observations (``Perception`` and its
+    ``SlotGeometry``, for the negotiated APF's kernel)."""
+
+    heading: np.ndarray
+    gamma: np.ndarray
+    velocity: np.ndarray  # (N, 3)
+    speed: np.ndarray
+    position: np.ndarray  # (N, 3)
+    goal: np.ndarray  # (N, 3) goal − position
+    goal_distance: np.ndarray
+    nb_position: np.ndarray  # (N, K, 3) relative, dead-reckoned
+    nb_velocity: np.ndarray  # (N, K, 3)
+    nb_valid: np.ndarray  # (N, K) bool
+    nb_message: np.ndarray  # (N, K, m)
+    nb_age: np.ndarray  # (N, K)
+    tables: SlotTables
+    kind: np.ndarray  # (N, M) obstacle kind, −1: invalid slot
+    has_box: bool  # any valid box or U-shape slot
 
 
 @njit
-def slot_distance(points, center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half,
-                  box_cos, box_sin):
-    """Signed distance from ``points (N, S, 3)`` (agent-relative) to each agent's slots: ``(N, S, M)``."""
+def slot_distance(points, t):
+    """Signed distance from ``points (N, S, 3)`` (agent-relative) to each agent's slots ``t``
+    (:class:`SlotTables`): ``(N, S, M)``."""
+    center, valid, is_cyl = t.center, t.valid, t.is_cyl
+    box_used, box_offset, box_half, box_cos, box_sin = t.box_used, t.box_offset, t.box_half, t.box_cos, t.box_sin
     n, n_pts, m = points.shape[0], points.shape[1], valid.shape[1]
     out = np.empty((n, n_pts, m))
     for i in range(n):
@@ -34,7 +78,7 @@ def slot_distance(points, center, cyl_radius, half_height, is_cyl, valid, box_us
             for j in range(n_pts):
                 rx, ry, rz = points[i, j, 0] - cx, points[i, j, 1] - cy, points[i, j, 2] - cz
                 if is_cyl[i, k]:
-                    out[i, j, k] = cylinder_distance(rx, ry, rz, cyl_radius[i, k], half_height[i, k])
+                    out[i, j, k] = cylinder_distance(rx, ry, rz, t.cyl_radius[i, k], t.half_height[i, k])
                     continue
                 best = np.inf
                 for b in range(3):
@@ -50,9 +94,11 @@ def slot_distance(points, center, cyl_radius, half_height, is_cyl, valid, box_us
 
 
 @njit
-def slot_closest(center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half, box_cos, box_sin):
-    """Clearance ``(N, M)`` of each agent (at the origin) to its slots and the closest surface
-    points ``(N, M, 3)`` relative to the agent (inf / 0 for invalid slots)."""
+def slot_closest(t):
+    """Clearance ``(N, M)`` of each agent (at the origin) to its slots ``t`` (:class:`SlotTables`)
+    and the closest surface points ``(N, M, 3)`` relative to the agent (inf / 0 for invalid slots)."""
+    center, cyl_radius, half_height, is_cyl, valid = t.center, t.cyl_radius, t.half_height, t.is_cyl, t.valid
+    box_used, box_offset, box_half, box_cos, box_sin = t.box_used, t.box_offset, t.box_half, t.box_cos, t.box_sin
     n, m = valid.shape[0], valid.shape[1]
     dist = np.empty((n, m))
     closest = np.zeros((n, m, 3))
@@ -85,7 +131,7 @@ def slot_closest(center, cyl_radius, half_height, is_cyl, valid, box_used, box_o
 @njit
 def perceive(nb, ob, m, compensate):
     """What :meth:`apf_marl.controllers.perception.Perception.from_batch` computes from the
-    neighbour ``(N, K, 8 + m)`` and obstacle ``(N, M, 16)`` views: the neighbours' positions
+    neighbor ``(N, K, 8 + m)`` and obstacle ``(N, M, 16)`` views: the neighbors' positions
     (dead-reckoned when ``compensate``), their valid flags, the obstacle slots' valid flags and
     types (the argmax of the one-hot, −1 for an invalid slot)."""
     n, k_slots, m_slots = nb.shape[0], nb.shape[1], ob.shape[1]
@@ -95,19 +141,20 @@ def perceive(nb, ob, m, compensate):
     kind = np.empty((n, m_slots), dtype=np.int64)
     for i in range(n):
         for k in range(k_slots):
-            age = nb[i, k, 6 + m]
+            age = nb[i, k, NB_MESSAGE + m]  # the slot's tail: age, valid
             for c in range(3):
-                position[i, k, c] = nb[i, k, c] + nb[i, k, 3 + c] * age if compensate else nb[i, k, c]
-            nb_valid[i, k] = nb[i, k, 7 + m] > 0.5
+                rel = nb[i, k, NB_POSITION + c]
+                position[i, k, c] = rel + nb[i, k, NB_VELOCITY + c] * age if compensate else rel
+            nb_valid[i, k] = nb[i, k, NB_MESSAGE + m + 1] > 0.5
         for k in range(m_slots):
-            ob_valid[i, k] = ob[i, k, 15] > 0.5
+            ob_valid[i, k] = ob[i, k, OB_VALID] > 0.5
             best = 0
             for c in range(3):  # np.argmax: the first maximum, a nan first of all
-                v = ob[i, k, c]
+                v = ob[i, k, OB_TYPE + c]
                 if v != v:
                     best = c
                     break
-                if v > ob[i, k, best]:
+                if v > ob[i, k, OB_TYPE + best]:
                     best = c
             kind[i, k] = best if ob_valid[i, k] else -1
     return position, nb_valid, ob_valid, kind
@@ -129,8 +176,9 @@ def slot_tables(ob, valid, kind):
     for i in range(n):
         for k in range(m):
             for c in range(3):
-                center[i, k, c] = ob[i, k, 3 + c]
-            depth, width, height, thickness = ob[i, k, 6], ob[i, k, 7], ob[i, k, 8], ob[i, k, 9]
+                center[i, k, c] = ob[i, k, OB_CENTER + c]
+            depth, width, height = ob[i, k, OB_DIMENSIONS], ob[i, k, OB_DIMENSIONS + 1], ob[i, k, OB_DIMENSIONS + 2]
+            thickness = ob[i, k, OB_THICKNESS]
             cyl_radius[i, k], half_height[i, k] = depth / 2, height / 2
             is_cyl[i, k] = valid[i, k] and kind[i, k] == CYLINDER
             shaped = valid[i, k] and (kind[i, k] == BOX or kind[i, k] == U_SHAPE)
@@ -161,35 +209,37 @@ def slot_tables(ob, valid, kind):
                 box_offset[i, k, b, 0] = cs * local[b, 0] - sn * local[b, 1]
                 box_offset[i, k, b, 1] = sn * local[b, 0] + cs * local[b, 1]
                 box_offset[i, k, b, 2] = local[b, 2]
-    return center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half, box_cos, box_sin
+    return SlotTables(center, cyl_radius, half_height, is_cyl, valid, box_used, box_offset, box_half, box_cos, box_sin)
 
 
 @njit
 def perception(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, compensate):
     """What the negotiated APF's kernel reads of :class:`Perception` for a batch of observations
-    ``(N, size)`` (``Perception.from_batch`` and ``SlotGeometry``): ``(heading, gamma, velocity,
-    speed, position, goal, goal_distance, nb_position, nb_velocity, nb_valid, nb_message, nb_age,
-    tables, kind, has_box)``."""
+    ``(N, size)`` (``Perception.from_batch`` and ``SlotGeometry``): a :class:`Sensed`."""
     n = obs.shape[0]
-    nb_size = 8 + m
+    nb_size = NB_FIXED_SIZE + m
     nb = np.empty((n, n_neighbors, nb_size))
-    ob = np.empty((n, n_obstacles, 16))
+    ob = np.empty((n, n_obstacles, OBSTACLE_SLOT_SIZE))
     position, velocity, goal = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3))
     speed, heading, gamma, goal_distance = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
     for i in range(n):
         for c in range(3):
-            position[i, c], velocity[i, c], goal[i, c] = obs[i, c], obs[i, 3 + c], obs[i, 9 + c]
-        speed[i], heading[i], gamma[i], goal_distance[i] = obs[i, 6], obs[i, 7], obs[i, 8], obs[i, 12]
+            position[i, c], velocity[i, c] = obs[i, POSITION + c], obs[i, VELOCITY + c]
+            goal[i, c] = obs[i, GOAL_VECTOR + c]
+        speed[i], heading[i], gamma[i] = obs[i, SPEED], obs[i, HEADING], obs[i, GAMMA]
+        goal_distance[i] = obs[i, GOAL_DISTANCE]
         for k in range(n_neighbors):
             for c in range(nb_size):
                 nb[i, k, c] = obs[i, nb_start + k * nb_size + c]
         for k in range(n_obstacles):
-            for c in range(16):
-                ob[i, k, c] = obs[i, ob_start + k * 16 + c]
+            for c in range(OBSTACLE_SLOT_SIZE):
+                ob[i, k, c] = obs[i, ob_start + k * OBSTACLE_SLOT_SIZE + c]
     nb_position, nb_valid, ob_valid, kind = perceive(nb, ob, m, compensate)
     has_box = False
     for i in range(n):
         for k in range(n_obstacles):
             has_box = has_box or (ob_valid[i, k] and (kind[i, k] == BOX or kind[i, k] == U_SHAPE))
-    return (heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb[:, :, 3:6], nb_valid,
-            nb[:, :, 6:6 + m], nb[:, :, 6 + m], slot_tables(ob, ob_valid, kind), kind, has_box)
+    nb_velocity = nb[:, :, NB_VELOCITY:NB_VELOCITY + 3]
+    nb_message, nb_age = nb[:, :, NB_MESSAGE:NB_MESSAGE + m], nb[:, :, NB_MESSAGE + m]
+    return Sensed(heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb_velocity, nb_valid,
+                  nb_message, nb_age, slot_tables(ob, ob_valid, kind), kind, has_box)

@@ -12,6 +12,7 @@ that the results are bit-identical.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
@@ -30,12 +31,108 @@ from apf_marl.controllers.compiled_forces import (
 from apf_marl.world.compiled import maximum, minimum
 from apf_marl.world.obstacles import U_SHAPE
 
-__all__ = ["act", "action", "criticality", "detect", "forces", "negotiation", "plan"]
+__all__ = [
+    "CommandSettings", "Detection", "NegotiatedMemory", "NegotiatedParams", "ObservationSlots", "Plan",
+    "act", "action", "criticality", "detect", "forces", "negotiation", "plan",
+]
+
+
+class NegotiatedParams(NamedTuple):
+    """``NegotiatedApf.kernel_params``: the planning section of configs/apf_seed000.yaml, the
+    force parameters and what the controller derives (docs/controllers/negotiated_apf.md)."""
+
+    prediction_speed: float
+    safe_distance: float  # obstacle conflicts: L_safe + safety_margin
+    tau: float
+    d1_obstacle: float
+    d1_uav: float
+    criticality_scale: float
+    high_warning_time: float
+    virtual_target_release: float
+    stall_distance: float
+    k_rep: float
+    k_att: float
+    length_scale: float
+    influence_obstacle: float
+    influence_uav: float
+    goal_exponent: float
+    regulating_cos: float  # cos(π − ε)
+    regulating_side: float
+    force_saturation: float
+    v_max: float
+    safe_uav: float  # UAV conflicts: the scenario's L_safe
+    direct_in_uav_conflict: float  # 1: no command lag while a UAV conflict lasts
+
+
+class ObservationSlots(NamedTuple):
+    """Where the neighbor and obstacle blocks start in an observation, and their slot counts."""
+
+    nb_start: int
+    n_neighbors: int
+    ob_start: int
+    n_obstacles: int
+    message_size: int
+
+
+class NegotiatedMemory(NamedTuple):
+    """The per-agent memory arrays (``RowMemory``), updated in place by :func:`act`."""
+
+    token: np.ndarray  # priority token
+    target: np.ndarray  # (rows, 3) virtual target, absolute
+    active: np.ndarray  # holds a virtual target
+    anchor: np.ndarray  # (rows, 3) the stall test's anchor
+    anchored: np.ndarray  # the anchor is set
+    age: np.ndarray  # steps since the anchor was set
+    turn: np.ndarray  # side of the current turn (turn memory)
+
+
+class CommandSettings(NamedTuple):
+    """The command's bounds and loops (``forces.force_to_action``)."""
+
+    low: np.ndarray  # (3,)
+    high: np.ndarray  # (3,)
+    gamma_min: float
+    gamma_max: float
+    dt: float
+    response_time: np.ndarray  # (N,) heading loop time constant per agent
+    speed_gain: np.ndarray  # (N,) speed loop gain per agent
+    action_size: int
+
+
+class Detection(NamedTuple):
+    """Step 1's findings: the fields of ``negotiated_apf.Conflicts``, in its order."""
+
+    path: np.ndarray
+    obstacle: np.ndarray
+    obstacle_time: np.ndarray
+    uav: np.ndarray
+    uav_time: np.ndarray
+    criticality: np.ndarray
+    clearance: np.ndarray
+    closest: np.ndarray
+    gain_obstacle: np.ndarray
+    gain_uav: np.ndarray
+
+
+class Plan(NamedTuple):
+    """What :func:`plan` decides (steps 1–4, the virtual targets' release, the trap test) and the
+    stall test's new anchors and ages for the memory."""
+
+    found: Detection
+    e_msg: np.ndarray
+    token: np.ndarray
+    resolve: np.ndarray
+    intent: np.ndarray
+    vt_active: np.ndarray
+    vt_rel: np.ndarray
+    trap: np.ndarray
+    anchor: np.ndarray
+    age: np.ndarray
 
 
 @njit
 def criticality(nb_position, velocity, nb_velocity, uav_conflict):
-    """E_i = Σ_j R_ij over conflicting neighbours (seed 000 §2.3.5), as
+    """E_i = Σ_j R_ij over conflicting neighbors (seed 000 §2.3.5), as
     :func:`apf_marl.controllers.negotiated_apf.criticality` computes it: ``(N,)``."""
     rows, slots = uav_conflict.shape
     weighted = np.empty(slots)
@@ -116,7 +213,7 @@ def _row_min(values):
 
 
 @njit
-def _neighbour_distances(nb_position, nb_valid):
+def _neighbor_distances(nb_position, nb_valid):
     """``forces.unit(−nb_position)`` with invalid slots at distance inf: ``(away, distance)``."""
     rows, slots = nb_valid.shape
     away, norm = unit_rows((-nb_position).reshape(rows * slots, 3))
@@ -133,7 +230,7 @@ def detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_veloc
            prediction_speed, safe_distance, safe_uav, tau, d1_obstacle, d1_uav, tables):
     """:func:`apf_marl.controllers.negotiated_apf.detect`: ``(path, obstacle conflict, its t_c,
     UAV conflict, its t_c, criticality, clearance, closest points, gain exponent for obstacles,
-    for UAVs)``; ``tables`` are :meth:`SlotGeometry.kernel_tables`."""
+    for UAVs)`` as a :class:`Detection`; ``tables`` are :meth:`SlotGeometry.kernel_tables`."""
     n, samples = speed.shape[0], times.shape[0]
     path = np.empty((n, samples, 3))
     beyond = np.empty((n, samples), dtype=np.bool_)
@@ -148,7 +245,7 @@ def detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_veloc
         for s in range(samples):
             path[i, s, 0], path[i, s, 1], path[i, s, 2] = vx * times[s], vy * times[s], vz * times[s]
             beyond[i, s] = pred_speed * times[s] > reach
-    clear_path = slot_distance(path, *tables)
+    clear_path = slot_distance(path, tables)
     for i in range(n):
         for s in range(samples):
             if beyond[i, s]:
@@ -156,13 +253,13 @@ def detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_veloc
     obs_conflict, obs_tc = obstacle_conflicts(clear_path, times, safe_distance)
     uav_conflict, uav_tc, _ = uav_conflicts(nb_position, velocity, nb_velocity, nb_valid, safe_uav, tau)
     crit = criticality(nb_position, velocity, nb_velocity, uav_conflict)
-    clearance, closest = slot_closest(*tables)
-    _, nb_distance = _neighbour_distances(nb_position, nb_valid)
+    clearance, closest = slot_closest(tables)
+    _, nb_distance = _neighbor_distances(nb_position, nb_valid)
     gain_obs, gain_uav = _row_min(clearance), _row_min(nb_distance)
     for i in range(n):
         gain_obs[i] = minimum(gain_obs[i], d1_obstacle) / d1_obstacle
         gain_uav[i] = minimum(gain_uav[i], d1_uav) / d1_uav
-    return path, obs_conflict, obs_tc, uav_conflict, uav_tc, crit, clearance, closest, gain_obs, gain_uav
+    return Detection(path, obs_conflict, obs_tc, uav_conflict, uav_tc, crit, clearance, closest, gain_obs, gain_uav)
 
 
 @njit
@@ -216,7 +313,7 @@ def forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_positi
     _sum_slots(f2, f_rep2)
     slots = nb_valid.shape[1]
     if slots:
-        away_nb, dist_nb = _neighbour_distances(nb_position, nb_valid)
+        away_nb, dist_nb = _neighbor_distances(nb_position, nb_valid)
         eta_u = _gains(k_rep, gain_uav, conflict_coefficient(uav_tc, tau, resolve))
         g1, g2 = goal_weighted_repulsion(away_nb, dist_nb, u_target, power_n, power_n1, eta_u, influence_uav, n,
                                          scale)
@@ -268,9 +365,11 @@ def action(total, heading, gamma, turn_side, low, high, g_lo, g_hi, response_tim
 
 
 @njit
-def _u_cavity_any(path, kind, center, half_height, valid, box_half, box_cos, box_sin):
+def _u_cavity_any(path, kind, tables):
     """``u_cavity_mask(path, p).any(axis=1)``: whether a point of each agent's predicted path
     ``(N, S, 3)`` lies in the cavity of a sensed U-shape, ``(N,)``."""
+    center, half_height, valid = tables.center, tables.half_height, tables.valid
+    box_half, box_cos, box_sin = tables.box_half, tables.box_cos, tables.box_sin
     n, samples, m = path.shape[0], path.shape[1], valid.shape[1]
     out = np.zeros(n, dtype=np.bool_)
     for i in range(n):
@@ -292,27 +391,25 @@ def _u_cavity_any(path, kind, center, half_height, valid, box_half, box_cos, box
 
 
 @njit
-def plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, nb_velocity, nb_valid, nb_message,
-         nb_age, tables, kind, has_box, times, rows, token_mem, target_mem, active_mem, anchor_mem, anchored_mem,
-         age_mem, window, prm, dt):
+def plan(sensed, times, rows, memory, window, prm, dt):
     """:meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf._plan`: steps 1–4, the release of
-    reached virtual targets and the trap test, reading the memory (rows ``rows`` of the ``*_mem``
-    arrays) and writing nothing.  ``prm`` is ``NegotiatedApf.kernel_params``.  Returns the ten
-    fields of ``Conflicts``, then ``e_msg, token, resolve, intent, vt_active, vt_rel, trap`` and
-    the stall test's new anchors ``(N, 3)`` and ages ``(N,)`` for the memory."""
-    (prediction_speed, safe_distance, tau, d1_obstacle, d1_uav, criticality_scale, high_warning_time, release,
-     stall_distance) = prm[:9]
-    found = detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_velocity, nb_valid, times,
-                   prediction_speed, safe_distance, prm[19], tau, d1_obstacle, d1_uav, tables)  # prm[19]: L_safe
-    n = speed.shape[0]
+    reached virtual targets and the trap test, from ``sensed`` (``compiled.Sensed``), reading the
+    memory (rows ``rows`` of :class:`NegotiatedMemory`) and writing nothing; ``prm`` is
+    :class:`NegotiatedParams`.  Returns a :class:`Plan`."""
+    p = sensed
+    found = detect(p.heading, p.gamma, p.velocity, p.speed, p.goal_distance, p.nb_position, p.nb_velocity,
+                   p.nb_valid, times, prm.prediction_speed, prm.safe_distance, prm.safe_uav, prm.tau,
+                   prm.d1_obstacle, prm.d1_uav, p.tables)
+    n = p.speed.shape[0]
     e_msg, token = np.empty(n), np.empty(n)
     for i in range(n):
-        e_msg[i] = math.tanh(found[5][i] / criticality_scale)
-        token[i] = token_mem[rows[i]]
-    v_max, safe_uav = prm[18], prm[19]  # NegotiatedApf.kernel_params, after the force parameters
-    _, plan_clear = announced_plans(nb_position, velocity, nb_velocity, nb_valid, nb_message, v_max, safe_uav, tau)
-    resolve, intent = negotiation(found[3], found[4], e_msg, nb_message, nb_age, token, high_warning_time, dt,
-                                  plan_clear)
+        e_msg[i] = math.tanh(found.criticality[i] / prm.criticality_scale)
+        token[i] = memory.token[rows[i]]
+    _, plan_clear = announced_plans(p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, p.nb_message, prm.v_max,
+                                    prm.safe_uav, prm.tau)
+    resolve, intent = negotiation(found.uav, found.uav_time, e_msg, p.nb_message, p.nb_age, token,
+                                  prm.high_warning_time, dt, plan_clear)
+    position = p.position
     vt_active = np.empty(n, dtype=np.bool_)
     vt_rel = np.empty((n, 3))
     trap = np.zeros(n, dtype=np.bool_)
@@ -320,66 +417,60 @@ def plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, 
     for i in range(n):
         r = rows[i]
         for c in range(3):
-            vt_rel[i, c] = target_mem[r, c] - position[i, c]
+            vt_rel[i, c] = memory.target[r, c] - position[i, c]
         reach = math.sqrt(vt_rel[i, 0] * vt_rel[i, 0] + vt_rel[i, 1] * vt_rel[i, 1] + vt_rel[i, 2] * vt_rel[i, 2])
-        vt_active[i] = active_mem[r] and not reach <= release
+        vt_active[i] = memory.active[r] and not reach <= prm.virtual_target_release
         # the stall test (NegotiatedApf._stalled)
-        anchor[i, :] = anchor_mem[r, :] if anchored_mem[r] else position[i, :]
-        age[i] = (age_mem[r] if anchored_mem[r] else 0) + 1
+        anchor[i, :] = memory.anchor[r, :] if memory.anchored[r] else position[i, :]
+        age[i] = (memory.age[r] if memory.anchored[r] else 0) + 1
         if age[i] >= window:
             dx, dy, dz = position[i, 0] - anchor[i, 0], position[i, 1] - anchor[i, 1], position[i, 2] - anchor[i, 2]
-            trap[i] = math.sqrt(dx * dx + dy * dy + dz * dz) < stall_distance
+            trap[i] = math.sqrt(dx * dx + dy * dy + dz * dz) < prm.stall_distance
             anchor[i, :] = position[i, :]
             age[i] = 0
-    if has_box:
-        cavity = _u_cavity_any(found[0], kind, tables[0], tables[2], tables[4], tables[7], tables[8], tables[9])
+    if p.has_box:
+        cavity = _u_cavity_any(found.path, p.kind, p.tables)
         for i in range(n):
             trap[i] = (not vt_active[i] and cavity[i]) or trap[i]
-    return found + (e_msg, token, resolve, intent, vt_active, vt_rel, trap, anchor, age)
+    return Plan(found, e_msg, token, resolve, intent, vt_active, vt_rel, trap, anchor, age)
 
 
 @njit
-def act(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, times, rows, token_mem, target_mem, active_mem,
-        anchor_mem, anchored_mem, age_mem, turn_mem, window, prm, low, high, g_lo, g_hi, dt, response_time, speed_gain,
-        size):
+def act(obs, slots, times, rows, memory, window, prm, cmd):
     """:meth:`apf_marl.controllers.negotiated_apf.NegotiatedApf.act_batch` from the observations
-    ``(N, size)``: the perception (``compiled.perception``), :func:`plan`, then, unless an agent
-    is trapped and must scan for a virtual target (in Python), the memory and steps 5–6.  Returns
-    ``(done, actions (N, size) float32)``: with an agent trapped, ``(False, empty)`` and nothing
-    written (the caller runs :func:`plan` again).  Only the two are returned because numba boxes
-    each returned array (~1 µs apiece)."""
-    (heading, gamma, velocity, speed, position, goal, goal_distance, nb_position, nb_velocity, nb_valid, nb_message,
-     nb_age, tables, kind, has_box) = perception(obs, nb_start, n_neighbors, ob_start, n_obstacles, m, True)
-    planned = plan(heading, gamma, velocity, speed, position, goal_distance, nb_position, nb_velocity, nb_valid,
-                   nb_message, nb_age, tables, kind, has_box, times, rows, token_mem, target_mem, active_mem,
-                   anchor_mem, anchored_mem, age_mem, window, prm, dt)
-    (_, _, _, _, uav_tc, _, clearance, closest, gain_obs, gain_uav, e_msg, token, resolve, intent, vt_active,
-     vt_rel, trap, anchor, age) = planned
-    obs_conflict, obs_tc = planned[1], planned[2]
-    (k_rep, k_att, scale, influence_obstacle, influence_uav, n_exp, cos_limit, side, force_saturation) = prm[9:18]
-    tau = prm[2]
-    n = speed.shape[0]
-    if trap.any():
-        return False, np.zeros((0, size), dtype=np.float32)
+    ``(N, size)`` (``slots``: :class:`ObservationSlots`): the perception (``compiled.perception``),
+    :func:`plan`, then, unless an agent is trapped and must scan for a virtual target (in Python),
+    the memory (:class:`NegotiatedMemory`, in place) and steps 5–6 (``cmd``: :class:`CommandSettings`).
+    Returns ``(done, actions (N, size) float32)``: with an agent trapped, ``(False, empty)`` and
+    nothing written (the caller runs :func:`plan` again).  Only the two are returned because numba
+    boxes each returned array (~1 µs apiece)."""
+    p = perception(obs, slots.nb_start, slots.n_neighbors, slots.ob_start, slots.n_obstacles, slots.message_size,
+                   True)
+    planned = plan(p, times, rows, memory, window, prm, cmd.dt)
+    found = planned.found
+    n = p.speed.shape[0]
+    if planned.trap.any():
+        return False, np.zeros((0, cmd.action_size), dtype=np.float32)
     target = np.empty((n, 3))
     turn = np.empty(n)
+    vt_active, vt_rel = planned.vt_active, planned.vt_rel
     for i in range(n):
         r = rows[i]
-        anchor_mem[r, :] = anchor[i, :]
-        age_mem[r] = age[i]
-        anchored_mem[r] = True
-        active_mem[r] = vt_active[i]
+        memory.anchor[r, :] = planned.anchor[i, :]
+        memory.age[r] = planned.age[i]
+        memory.anchored[r] = True
+        memory.active[r] = vt_active[i]
         for c in range(3):
-            target_mem[r, c] = position[i, c] + vt_rel[i, c] if vt_active[i] else 0.0
-            target[i, c] = vt_rel[i, c] if vt_active[i] else goal[i, c]
-        turn[i] = turn_mem[r]
-    total = forces(target, clearance, closest, obs_conflict, obs_tc, gain_obs, nb_position, nb_valid, uav_tc,
-                   resolve, gain_uav, k_rep, k_att, scale, tau, influence_obstacle, influence_uav, n_exp,
-                   cos_limit, side)
-    direct_in_conflict = prm[20]  # NegotiatedApf.kernel_params: the last entry
-    response, gain = command_loops(planned[3], response_time, speed_gain, dt, direct_in_conflict)
-    out = action(total, heading, gamma, turn, low, high, g_lo, g_hi, response, force_saturation, speed,
-                 gain, e_msg, intent, token, size)
+            memory.target[r, c] = p.position[i, c] + vt_rel[i, c] if vt_active[i] else 0.0
+            target[i, c] = vt_rel[i, c] if vt_active[i] else p.goal[i, c]
+        turn[i] = memory.turn[r]
+    total = forces(target, found.clearance, found.closest, found.obstacle, found.obstacle_time, found.gain_obstacle,
+                   p.nb_position, p.nb_valid, found.uav_time, planned.resolve, found.gain_uav, prm.k_rep, prm.k_att,
+                   prm.length_scale, prm.tau, prm.influence_obstacle, prm.influence_uav, prm.goal_exponent,
+                   prm.regulating_cos, prm.regulating_side)
+    response, gain = command_loops(found.uav, cmd.response_time, cmd.speed_gain, cmd.dt, prm.direct_in_uav_conflict)
+    out = action(total, p.heading, p.gamma, turn, cmd.low, cmd.high, cmd.gamma_min, cmd.gamma_max, response,
+                 prm.force_saturation, p.speed, gain, planned.e_msg, planned.intent, planned.token, cmd.action_size)
     for i in range(n):
-        turn_mem[rows[i]] = turn[i]
+        memory.turn[rows[i]] = turn[i]
     return True, out

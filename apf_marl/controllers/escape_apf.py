@@ -163,7 +163,8 @@ class AApf(TrapEscapeApf):
         # (ours: when both perpendicular targets are walled off, as inside a U, back out).
         order = []
         for ang in (np.pi / 2, 3 * np.pi / 4, np.pi):
-            pair = np.stack([np.cos(ang) * e1 + np.sin(ang) * e2, np.cos(ang) * e1 - np.sin(ang) * e2]) * c.escape_distance
+            left, right = np.cos(ang) * e1 + np.sin(ang) * e2, np.cos(ang) * e1 - np.sin(ang) * e2
+            pair = np.stack([left, right]) * c.escape_distance
             pts = np.zeros((p.position.shape[0], 2, 3))
             pts[i] = pair
             d = p.obstacles.distance(pts)[i]  # (2, M)

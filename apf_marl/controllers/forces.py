@@ -1,7 +1,7 @@
 """APF building blocks shared by every variant (no variant re-implements a force).
 
 All functions are vectorised over a leading agent axis and, where it applies, a slot axis
-(neighbours K or obstacles M).  Normalisation used by every force here: distances are divided
+(neighbors K or obstacles M).  Normalisation used by every force here: distances are divided
 by one length scale (``scale``; configs: ``length_scale`` = 100 m, seed 000's threshold d¹), so
 the gains of seed 000 §3 (k_att = 1, k_rep = 40) act on dimensionless distances.  Forces are then
 dimensionless too; only their direction and their size relative to each other matter.
@@ -101,7 +101,7 @@ def uav_conflicts(
     rel_position: np.ndarray, own_velocity: np.ndarray, nb_velocity: np.ndarray, valid: np.ndarray,
     safe_distance: float, tau: float,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """UAV–UAV conflict detection of seed 000 §2.2.1, for every agent × neighbour slot.
+    """UAV–UAV conflict detection of seed 000 §2.2.1, for every agent × neighbor slot.
 
     1. Distance: conflict if ‖ξ_j − ξ_i‖ ≤ 2 L_safe (t_c = 0).
     2. Velocity obstacle: cone of radius 2 L_safe around ξ_j, half angle α0 = arcsin(2L_safe/‖r‖);

@@ -6,11 +6,11 @@ Step 1  conflict detection and warning from latency-compensated data (§2.1 dead
 Step 2–3 a LOW warning with other UAVs starts criticality negotiation (§2.3.5): threat R_ij,
         criticality E_i = Σ R_ij, broadcast every step.  The most critical UAV of a conflict
         resolves it and broadcasts its plan (the heading and speed it commands, held over the
-        look-ahead).  A UAV outranked by a neighbour (higher E_j) keeps its course (no
-        repulsion from that neighbour) on a LOW warning; it predicts its conflict against the
-        neighbour's announced plan and keeps its course on a HIGH warning too when the plan
+        look-ahead).  A UAV outranked by a neighbor (higher E_j) keeps its course (no
+        repulsion from that neighbor) on a LOW warning; it predicts its conflict against the
+        neighbor's announced plan and keeps its course on a HIGH warning too when the plan
         resolves it (§3.1: "receiving this plan, determines that conflict is resolved and
-        maintains its course").  Until the neighbour has answered (its E_j is still 0) it waits,
+        maintains its course").  Until the neighbor has answered (its E_j is still 0) it waits,
         but only while the time left before the HIGH threshold exceeds a round trip (twice the
         packet age plus one step): the rounds are bounded by the predicted collision time with
         the cumulative latency compensated.
@@ -47,11 +47,12 @@ from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
 from apf_marl.controllers.memory import RowMemory
 from apf_marl.controllers.params import ApfParams, ControllerError
+from apf_marl.controllers.compiled import Sensed
 from apf_marl.controllers.perception import Perception
 from apf_marl.world.obstacles import U_SHAPE
 
-__all__ = ["Conflicts", "NegotiatedApf", "NegotiatedApfParams", "announced_plans", "criticality", "detect", "negotiation",
-           "u_cavity_mask"]
+__all__ = ["Conflicts", "NegotiatedApf", "NegotiatedApfParams", "announced_plans", "criticality", "detect",
+           "negotiation", "u_cavity_mask"]
 
 
 @dataclass(frozen=True)
@@ -79,7 +80,8 @@ class NegotiatedApfParams(ApfParams):
 
     def check(self, section: str) -> None:
         if self.goal_exponent < 1.0:
-            raise ControllerError(f"{section}.goal_exponent: must be >= 1 (F2 diverges at the goal otherwise), got {self.goal_exponent}")
+            raise ControllerError(f"{section}.goal_exponent: must be >= 1 (F2 diverges at the goal otherwise), "
+                                  f"got {self.goal_exponent}")
         if self.tau <= 0 or self.path_samples < 2:
             raise ControllerError(f"{section}: tau must be > 0 and path_samples >= 2")
         if self.regulating_side not in (-1.0, 1.0):
@@ -101,16 +103,17 @@ class Conflicts:
     path: np.ndarray  # (N, S, 3) the predicted path, relative
     obstacle: np.ndarray  # (N, M) conflict with each obstacle slot
     obstacle_time: np.ndarray  # (N, M) its t_c (inf: none)
-    uav: np.ndarray  # (N, K) conflict with each neighbour slot
+    uav: np.ndarray  # (N, K) conflict with each neighbor slot
     uav_time: np.ndarray  # (N, K) its t_c
     criticality: np.ndarray  # (N,) E_i
     clearance: np.ndarray  # (N, M) clearance to each obstacle slot (inf: invalid)
     closest: np.ndarray  # (N, M, 3) the slots' closest surface points, relative
     gain_obstacle: np.ndarray  # (N,) min(ρ_min, d¹)/d¹ over obstacles: the adaptive gain's exponent
-    gain_uav: np.ndarray  # (N,) the same over neighbours
+    gain_uav: np.ndarray  # (N,) the same over neighbors
 
 
-def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray, uav_safe_distance: float | None = None) -> Conflicts:
+def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray,
+           uav_safe_distance: float | None = None) -> Conflicts:
     """Step 1, from latency-compensated data (seed 000 §2.1–§2.2), and E_i of step 2.
 
     Obstacles: the predicted path, sampled at ``times`` over τ but not past the goal; it is
@@ -150,7 +153,7 @@ def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray, uav_safe_di
 
 
 def criticality(p: Perception, uav_conflict: np.ndarray) -> np.ndarray:
-    """E_i = Σ_j R_ij over the neighbours in conflict, R_ij = ‖ξ_i − ξ_j‖ − (ξ_i − ξ_j)·(v_i − v_j)
+    """E_i = Σ_j R_ij over the neighbors in conflict, R_ij = ‖ξ_i − ξ_j‖ − (ξ_i − ξ_j)·(v_i − v_j)
     when they close in, else 0 (seed 000 §2.3.5): ``(N,)``."""
     if _jit.ENABLED:
         return compiled.criticality(p.nb_position, p.velocity, p.nb_velocity, uav_conflict)
@@ -162,12 +165,12 @@ def criticality(p: Perception, uav_conflict: np.ndarray) -> np.ndarray:
 
 
 def announced_plans(p: Perception, v_max: float, safe_distance: float, tau: float) -> tuple[np.ndarray, np.ndarray]:
-    """Each neighbour's announced plan and whether it resolves the conflict: ``(has_plan,
+    """Each neighbor's announced plan and whether it resolves the conflict: ``(has_plan,
     plan_clear)``, each ``(N, K)``.
 
-    A neighbour that resolves a UAV conflict broadcasts its planned heading and airspeed
+    A neighbor that resolves a UAV conflict broadcasts its planned heading and airspeed
     (message slots 1 and 3); the receiver predicts the conflict (``forces.uav_conflicts``)
-    with the neighbour flying that plan (its climb rate unchanged) instead of its present
+    with the neighbor flying that plan (its climb rate unchanged) instead of its present
     velocity: ``plan_clear`` where the planned paths keep 2 L_safe apart within τ.
     """
     if _jit.ENABLED:
@@ -189,9 +192,9 @@ def negotiation(
     resolves any (then it broadcasts its plan) ``(N,)``.
 
     A conflict is HIGH when t_c ≤ ``high_warning_time``, else LOW.  The agent keeps its course
-    for a neighbour that reports a higher criticality (ties broken by the priority token) on a
-    LOW warning, and on a HIGH one too when that neighbour's announced plan resolves the
-    conflict (``announced_plans``; not within 2 L_safe, t_c = 0); it waits for a neighbour that
+    for a neighbor that reports a higher criticality (ties broken by the priority token) on a
+    LOW warning, and on a HIGH one too when that neighbor's announced plan resolves the
+    conflict (``announced_plans``; not within 2 L_safe, t_c = 0); it waits for a neighbor that
     has not answered yet while the time left before the HIGH threshold exceeds a round trip;
     otherwise it resolves.  ``e_msg`` is the agent's own broadcast criticality,
     tanh(E_i / criticality_scale).
@@ -203,7 +206,7 @@ def negotiation(
     high = uav_conflict & (uav_tc <= high_warning_time)
     low = uav_conflict & ~high
     nb_e, nb_token = p.nb_message[..., 0], p.nb_message[..., 2]
-    engaged = nb_e > 0.0  # the neighbour has detected conflicts and told us its E_j
+    engaged = nb_e > 0.0  # the neighbor has detected conflicts and told us its E_j
     tie = np.abs(nb_e - e_msg[:, None]) <= 1e-3
     outranked = engaged & ((nb_e > e_msg[:, None] + 1e-3) | (tie & (nb_token > token[:, None])))
     round_trip = 2.0 * (nb_age + dt)
@@ -259,14 +262,11 @@ class NegotiatedApf(Controller):
         self._path_times = np.linspace(0.0, c.tau, int(c.path_samples))
         self._regulating_cos = float(np.cos(np.pi - c.regulating_epsilon))  # as forces.regulating_force forms it
         self._stall_window = max(1, int(round(c.stall_window / self.dt)))
-        # the order compiled_negotiated.plan and act unpack: [:9] steps 1-4, [9:18] the forces, then
-        # v_max (the plans' speed unit), L_safe itself (UAV conflicts and plans), direct_in_uav_conflict
-        self.kernel_params = tuple(float(v) for v in (
-            c.prediction_speed, c.safe_distance, c.tau, c.d1_obstacle, c.d1_uav, c.criticality_scale,
-            c.high_warning_time, c.virtual_target_release, c.stall_distance, c.k_rep, c.k_att, c.length_scale,
-            c.influence_obstacle, c.influence_uav, c.goal_exponent, self._regulating_cos, c.regulating_side,
-            c.force_saturation, float(self.high[0]), self.params.safe_distance, c.direct_in_uav_conflict,
-        ))
+        names = compiled.NegotiatedParams._fields
+        derived = {"regulating_cos": self._regulating_cos, "v_max": float(self.high[0]),
+                   "safe_uav": self.params.safe_distance}  # UAV conflicts and plans keep L_safe itself
+        self.kernel_params = compiled.NegotiatedParams(
+            **{k: float(derived[k] if k in derived else getattr(c, k)) for k in names})
 
     # -- memory ---------------------------------------------------------------------------------
     def reset(self, seed: int | None = None) -> None:
@@ -320,28 +320,32 @@ class NegotiatedApf(Controller):
         if not _jit.ENABLED:
             p = Perception.from_batch(observations, self.layout, compensate=True)
             return self._finish(p, rows, *self._plan(p, rows))
-        m = self.memory.arrays
-        memory = (m["token"], m["target"], m["active"], m["anchor"], m["anchored"], m["age"])
-        lay = self.layout
+        memory = compiled.NegotiatedMemory(**self.memory.arrays)
         obs = np.ascontiguousarray(observations, dtype=np.float64)
-        done, out = compiled.act(
-            obs, lay.neighbor_slice.start, lay.n_neighbors, lay.obstacle_slice.start, lay.n_obstacles,
-            lay.message_size, self._path_times, rows, *memory, m["turn"], self._stall_window, self.kernel_params,
-            self.low, self.high, float(self.gamma_bounds[0]), float(self.gamma_bounds[1]), self.dt,
-            self.response_time, self.speed_gain, self.action_size,
-        )
+        done, out = compiled.act(obs, self._slots, self._path_times, rows, memory, self._stall_window,
+                                 self.kernel_params, self._command_settings())
         if done:
             return out
         # an agent is trapped and scans for a virtual target (numpy): the plan again, then the rest
-        p = Perception.from_batch(obs, lay, compensate=True)
+        p = Perception.from_batch(obs, self.layout, compensate=True)
         g = p.obstacles
-        *planned, anchor, age = compiled.plan(
-            p.heading, p.gamma, p.velocity, p.speed, p.position, p.goal_distance, p.nb_position, p.nb_velocity,
-            p.nb_valid, p.nb_message, p.nb_age, g.kernel_tables(), g.kind, g.has_box, self._path_times, rows,
-            *memory, self._stall_window, self.kernel_params, self.dt,
-        )
-        m["anchor"][rows], m["age"][rows], m["anchored"][rows] = anchor, age, True
-        return self._finish(p, rows, Conflicts(*planned[:10]), *planned[10:])
+        sensed = Sensed(p.heading, p.gamma, p.velocity, p.speed, p.position, p.goal, p.goal_distance, p.nb_position,
+                        p.nb_velocity, p.nb_valid, p.nb_message, p.nb_age, g.kernel_tables(), g.kind, g.has_box)
+        planned = compiled.plan(sensed, self._path_times, rows, memory, self._stall_window, self.kernel_params,
+                                self.dt)
+        memory.anchor[rows], memory.age[rows], memory.anchored[rows] = planned.anchor, planned.age, True
+        return self._finish(p, rows, Conflicts(*planned.found), planned.e_msg, planned.token, planned.resolve,
+                            planned.intent, planned.vt_active, planned.vt_rel, planned.trap)
+
+    @property
+    def _slots(self) -> compiled.ObservationSlots:
+        lay = self.layout
+        return compiled.ObservationSlots(lay.neighbor_slice.start, lay.n_neighbors, lay.obstacle_slice.start,
+                                         lay.n_obstacles, lay.message_size)
+
+    def _command_settings(self) -> compiled.CommandSettings:
+        return compiled.CommandSettings(self.low, self.high, float(self.gamma_bounds[0]), float(self.gamma_bounds[1]),
+                                        self.dt, self.response_time, self.speed_gain, self.action_size)
 
     def _plan(self, p: Perception, rows: np.ndarray) -> tuple:
         """Steps 1–4, the release of reached virtual targets and the trap test (numpy; the kernel

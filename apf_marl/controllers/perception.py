@@ -1,4 +1,4 @@
-"""What a controller rebuilds from a batch of observations: own state, neighbours, obstacles.
+"""What a controller rebuilds from a batch of observations: own state, neighbors, obstacles.
 
 Everything here reads only the observation vector (see docs/observation.md), for all agents at
 once: arrays have a leading agent axis.  Positions are relative to the observing UAV (it sits at
@@ -27,7 +27,7 @@ _NO_SLOTS = (np.zeros((1, 1, 3)), np.zeros((1, 1)), np.zeros((1, 1)), np.zeros((
 
 
 def dead_reckoning(rel_position: np.ndarray, velocity: np.ndarray, age: np.ndarray) -> np.ndarray:
-    """Neighbour positions compensated for link latency and loss (seed 000 §2.1).
+    """Neighbor positions compensated for link latency and loss (seed 000 §2.1).
 
     ξ_j(t) = ξ_j(t − t_delay) + ξ̇_j(t − t_delay) · t_delay, with t_delay the packet's age (for a
     lost packet, the time since the last received update).
@@ -76,14 +76,14 @@ class SlotGeometry:
         )
         self.box_half = local_h
 
-    def kernel_tables(self) -> tuple[np.ndarray, ...]:
-        """The arrays :mod:`apf_marl.controllers.compiled` takes, after the query points (with
-        nothing sensed, every slot is invalid and the kernels answer inf as :meth:`distance` does)."""
+    def kernel_tables(self) -> compiled.SlotTables:
+        """The slots as :mod:`apf_marl.controllers.compiled` reads them (with nothing sensed,
+        every slot is invalid and the kernels answer inf as :meth:`distance` does)."""
         if not self.any:
-            return _NO_SLOTS + (self.valid,) + _NO_BOXES
+            return compiled.SlotTables(*_NO_SLOTS, self.valid, *_NO_BOXES)
         boxes = ((self.box_used, self.box_offset, self.box_half, self.box_cos, self.box_sin)
                  if self.has_box else _NO_BOXES)
-        return (self.center, self.cyl_radius, self.half_height, self.is_cyl, self.valid) + boxes
+        return compiled.SlotTables(self.center, self.cyl_radius, self.half_height, self.is_cyl, self.valid, *boxes)
 
     def bounding_radius(self) -> np.ndarray:
         """Half the diagonal of each slot's bounding box, ``(N, M)``."""
@@ -101,7 +101,7 @@ class SlotGeometry:
         if not self.any:
             return np.full(points.shape[:2] + self.valid.shape[1:], np.inf)
         if _jit.ENABLED:
-            return compiled.slot_distance(points, *self.kernel_tables())
+            return compiled.slot_distance(points, self.kernel_tables())
         rel = points[:, :, None, :] - self.center[:, None, :, :]  # (N, S, M, 3)
         d = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
         if self.has_box:
@@ -117,7 +117,7 @@ class SlotGeometry:
         if not self.any:
             return np.full(self.valid.shape, np.inf), np.zeros(self.valid.shape + (3,))
         if _jit.ENABLED:
-            return compiled.slot_closest(*self.kernel_tables())
+            return compiled.slot_closest(self.kernel_tables())
         rel = -self.center  # the agent sits at the origin
         d, q = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
         if self.has_box:
@@ -129,7 +129,8 @@ class SlotGeometry:
             take1 = d_box[..., 1] < d_box[..., 0]
             d01 = np.where(take1, d_box[..., 1], d_box[..., 0])
             take2 = d_box[..., 2] < d01
-            q_box = np.where(take2[..., None], q_box[..., 2, :], np.where(take1[..., None], q_box[..., 1, :], q_box[..., 0, :]))
+            q01 = np.where(take1[..., None], q_box[..., 1, :], q_box[..., 0, :])
+            q_box = np.where(take2[..., None], q_box[..., 2, :], q01)
             d = np.where(self.is_cyl, d, np.where(take2, d_box[..., 2], d01))
             q = np.where(self.is_cyl[..., None], q, q_box)
         return np.where(self.valid, d, np.inf), np.where(self.valid[..., None], q + self.center, 0.0)
@@ -137,7 +138,7 @@ class SlotGeometry:
 
 @dataclass
 class Perception:
-    """One step's observations of N agents, decoded and with neighbours dead-reckoned."""
+    """One step's observations of N agents, decoded and with neighbors dead-reckoned."""
 
     position: np.ndarray  # (N, 3) absolute
     velocity: np.ndarray  # (N, 3)

@@ -30,7 +30,7 @@ class TApfParams(ApfParams):
 
 def khatib_field(p: Perception, c: ApfParams) -> np.ndarray:
     """Σ Khatib repulsion (seed 002 eqs 6–10) of every sensed obstacle within ρ0 and every
-    received neighbour within ρ1, in units of ``length_scale``."""
+    received neighbor within ρ1, in units of ``length_scale``."""
     clearance, closest = p.obstacles.closest()
     away, _ = forces.unit(-closest)
     f = forces.khatib_repulsion(away, clearance, c.k_rep, c.influence_obstacle, c.length_scale).sum(axis=1)

@@ -14,7 +14,10 @@ import math
 import numpy as np
 
 from apf_marl._jit import njit
-from apf_marl.world.compiled import maximum, minimum, neighbour_block, obstacle_block
+from apf_marl.slots import (
+    GAMMA, GOAL_DISTANCE, GOAL_VECTOR, HEADING, NEIGHBORS_START, OBSTACLE_SLOT_SIZE, POSITION, SPEED, VELOCITY,
+)
+from apf_marl.world.compiled import maximum, minimum, neighbor_block, obstacle_block
 
 __all__ = ["observations", "step_outcome"]
 
@@ -25,27 +28,29 @@ def observations(position, velocity, speed, heading, gamma, goal, k, ring, last_
     """``(N, size)`` float32 observations, as :meth:`ObservationLayout.encode` builds them."""
     n = position.shape[0]
     payload = ring.shape[2] + 2
-    size = 13 + k * payload + m * 16
+    size = NEIGHBORS_START + k * payload + m * OBSTACLE_SLOT_SIZE
     out = np.zeros((n, size), dtype=np.float32)
     for i in range(n):
         gx, gy, gz = goal[i, 0] - position[i, 0], goal[i, 1] - position[i, 1], goal[i, 2] - position[i, 2]
-        own = (position[i, 0], position[i, 1], position[i, 2], velocity[i, 0], velocity[i, 1], velocity[i, 2],
-               speed[i], heading[i], gamma[i], gx, gy, gz, math.sqrt(gx * gx + gy * gy + gz * gz))
-        for f in range(13):
-            out[i, f] = own[f]
+        for c in range(3):
+            out[i, POSITION + c] = position[i, c]
+            out[i, VELOCITY + c] = velocity[i, c]
+        out[i, SPEED], out[i, HEADING], out[i, GAMMA] = speed[i], heading[i], gamma[i]
+        out[i, GOAL_VECTOR], out[i, GOAL_VECTOR + 1], out[i, GOAL_VECTOR + 2] = gx, gy, gz
+        out[i, GOAL_DISTANCE] = math.sqrt(gx * gx + gy * gy + gz * gz)
     if k:
-        block = neighbour_block(ring, last_step, latest, history, now_step, max_age_steps, dt, position, k)
+        block = neighbor_block(ring, last_step, latest, history, now_step, max_age_steps, dt, position, k)
         for i in range(n):
             for s in range(k):
                 for f in range(payload):
-                    out[i, 13 + s * payload + f] = block[i, s, f]
+                    out[i, NEIGHBORS_START + s * payload + f] = block[i, s, f]
     if m and has_obstacles:
         block = obstacle_block(clearance, sensing_range, descriptor, position, m)
-        start = 13 + k * payload
+        start = NEIGHBORS_START + k * payload
         for i in range(n):
             for s in range(m):
-                for f in range(16):
-                    out[i, start + s * 16 + f] = block[i, s, f]
+                for f in range(OBSTACLE_SLOT_SIZE):
+                    out[i, start + s * OBSTACLE_SLOT_SIZE + f] = block[i, s, f]
     return out
 
 

@@ -4,13 +4,13 @@ Layout (float32, world frame, SI units; see docs/observation.md for the slot tab
 
     own        x, y, z, vx, vy, vz, speed, heading φ, flight-path angle γ          (9)
     goal       goal − position (3), distance to goal                              (4)
-    K × neighbour (nearest first by last received position):
+    K × neighbor (nearest first by last received position):
                rel. position (3), velocity (3), message (m), age, valid           (8 + m)
     M × obstacle (nearest sensed first by clearance):
                type one-hot [cylinder, box, u_shape] (3), rel. centre (3),
                size (3), thickness, yaw, velocity (3), clearance, valid           (16)
 
-Invalid neighbour and obstacle slots are all zeros.  Positions of neighbours come from their last
+Invalid neighbor and obstacle slots are all zeros.  Positions of neighbors come from their last
 received broadcast (delayed and possibly stale: the ``age`` slot says by how much); obstacles are
 sensed exactly within the sensing range.
 """
@@ -25,23 +25,20 @@ import numpy as np
 from gymnasium import spaces
 
 from apf_marl import _jit
+from apf_marl import slots as S
 from apf_marl.environment import compiled as compiled_env
 from apf_marl.world.link import smallest
 from apf_marl.world.world import World
 
 __all__ = ["ObservationLayout", "decode", "fields", "split"]
 
-OWN_FIELDS = ("x", "y", "z", "vx", "vy", "vz", "speed", "heading", "gamma")
-GOAL_FIELDS = ("goal_dx", "goal_dy", "goal_dz", "goal_distance")
-OBSTACLE_FIELDS = (
-    "is_cylinder", "is_box", "is_u_shape", "dx", "dy", "dz", "size_x", "size_y", "size_z",
-    "thickness", "yaw", "vx", "vy", "vz", "clearance", "valid",
-)
+OWN_FIELDS, GOAL_FIELDS, OBSTACLE_FIELDS = S.OWN_FIELDS, S.GOAL_FIELDS, S.OBSTACLE_FIELDS
 
 
 @dataclass(frozen=True)
 class ObservationLayout:
-    """Slot counts of one scenario's observation vector."""
+    """Slot counts of one scenario's observation vector; the offsets inside each block are
+    :mod:`apf_marl.slots`'s."""
 
     n_neighbors: int
     n_obstacles: int
@@ -50,24 +47,24 @@ class ObservationLayout:
 
     @cached_property
     def neighbor_size(self) -> int:
-        return 8 + self.message_size
+        return S.NB_FIXED_SIZE + self.message_size
 
     @cached_property
     def own_slice(self) -> slice:
-        return slice(0, 9)
+        return slice(0, S.OWN_SIZE)
 
     @cached_property
     def goal_slice(self) -> slice:
-        return slice(9, 13)
+        return slice(S.OWN_SIZE, S.NEIGHBORS_START)
 
     @cached_property
     def neighbor_slice(self) -> slice:
-        return slice(13, 13 + self.n_neighbors * self.neighbor_size)
+        return slice(S.NEIGHBORS_START, S.NEIGHBORS_START + self.n_neighbors * self.neighbor_size)
 
     @cached_property
     def obstacle_slice(self) -> slice:
         start = self.neighbor_slice.stop
-        return slice(start, start + self.n_obstacles * len(OBSTACLE_FIELDS))
+        return slice(start, start + self.n_obstacles * S.OBSTACLE_SLOT_SIZE)
 
     @cached_property
     def size(self) -> int:
@@ -128,19 +125,19 @@ class ObservationLayout:
         ]
         rows = np.arange(n)[:, None]
         if K:
-            parts.append(world.link.neighbour_block(world.steps, pos, K).reshape(n, -1))
+            parts.append(world.link.neighbor_block(world.steps, pos, K).reshape(n, -1))
         if M:
             obs = world.obstacles
             if obs.n:
                 sensed = np.where(world.clearance <= sensing_range, world.clearance, np.inf)
                 pick, ok = smallest(sensed, M)
                 block = obs.descriptor[pick]  # (n, M, 16)
-                block[..., 3:6] -= pos[:, None, :]
-                block[..., 14] = world.clearance[rows, pick]
+                block[..., S.OB_CENTER:S.OB_CENTER + 3] -= pos[:, None, :]
+                block[..., S.OB_CLEARANCE] = world.clearance[rows, pick]
                 block[~ok] = 0.0
                 parts.append(block.reshape(n, -1))
             else:
-                parts.append(np.zeros((n, M * len(OBSTACLE_FIELDS))))
+                parts.append(np.zeros((n, M * S.OBSTACLE_SLOT_SIZE)))
         return np.concatenate(parts, axis=1, dtype=np.float32)
 
 
@@ -148,18 +145,18 @@ def decode(obs: np.ndarray, layout: ObservationLayout) -> dict[str, Any]:
     """Named fields of one observation ``(size,)`` or a batch ``(..., size)``."""
     own, goal, nb, ob = split(obs, layout)
     m = layout.message_size
-    ob_valid = ob[..., 15] > 0.5
-    return fields(own, goal, nb, ob, m, nb[..., 7 + m] > 0.5, ob_valid,
-                  np.where(ob_valid, ob[..., 0:3].argmax(axis=-1), -1))
+    ob_valid = ob[..., S.OB_VALID] > 0.5
+    return fields(own, goal, nb, ob, m, nb[..., S.nb_valid(m)] > 0.5, ob_valid,
+                  np.where(ob_valid, ob[..., S.OB_TYPE:S.OB_TYPE + 3].argmax(axis=-1), -1))
 
 
 def split(obs: np.ndarray, layout: ObservationLayout) -> tuple[np.ndarray, ...]:
-    """Views of the own ``(..., 9)``, goal ``(..., 4)``, neighbour ``(..., K, 8 + m)`` and obstacle
+    """Views of the own ``(..., 9)``, goal ``(..., 4)``, neighbor ``(..., K, 8 + m)`` and obstacle
     ``(..., M, 16)`` parts of observations ``(..., size)``."""
     obs = np.asarray(obs)
     lead = obs.shape[:-1]
     nb = obs[..., layout.neighbor_slice].reshape(*lead, layout.n_neighbors, layout.neighbor_size)
-    ob = obs[..., layout.obstacle_slice].reshape(*lead, layout.n_obstacles, len(OBSTACLE_FIELDS))
+    ob = obs[..., layout.obstacle_slice].reshape(*lead, layout.n_obstacles, S.OBSTACLE_SLOT_SIZE)
     return obs[..., layout.own_slice], obs[..., layout.goal_slice], nb, ob
 
 
@@ -168,30 +165,31 @@ def fields(
     ob_valid: np.ndarray, ob_type: np.ndarray,
 ) -> dict[str, Any]:
     """:func:`decode`'s dict from the :func:`split` views and the three fields it computes: the
-    neighbour and obstacle valid flags and the obstacle type (−1: invalid slot)."""
+    neighbor and obstacle valid flags and the obstacle type (−1: invalid slot)."""
+    goal_at = S.GOAL_VECTOR - S.OWN_SIZE  # the goal view starts after the own block
     return {
-        "position": own[..., 0:3],
-        "velocity": own[..., 3:6],
-        "speed": own[..., 6],
-        "heading": own[..., 7],
-        "gamma": own[..., 8],
-        "goal_vector": goal[..., 0:3],
-        "goal_distance": goal[..., 3],
+        "position": own[..., S.POSITION:S.POSITION + 3],
+        "velocity": own[..., S.VELOCITY:S.VELOCITY + 3],
+        "speed": own[..., S.SPEED],
+        "heading": own[..., S.HEADING],
+        "gamma": own[..., S.GAMMA],
+        "goal_vector": goal[..., goal_at:goal_at + 3],
+        "goal_distance": goal[..., S.GOAL_DISTANCE - S.OWN_SIZE],
         "neighbors": {
-            "rel_position": nb[..., 0:3],
-            "velocity": nb[..., 3:6],
-            "message": nb[..., 6 : 6 + m],
-            "age": nb[..., 6 + m],
+            "rel_position": nb[..., S.NB_POSITION:S.NB_POSITION + 3],
+            "velocity": nb[..., S.NB_VELOCITY:S.NB_VELOCITY + 3],
+            "message": nb[..., S.NB_MESSAGE:S.NB_MESSAGE + m],
+            "age": nb[..., S.nb_age(m)],
             "valid": nb_valid,
         },
         "obstacles": {
             "type": ob_type,
-            "rel_center": ob[..., 3:6],
-            "size": ob[..., 6:9],
-            "thickness": ob[..., 9],
-            "yaw": ob[..., 10],
-            "velocity": ob[..., 11:14],
-            "clearance": ob[..., 14],
+            "rel_center": ob[..., S.OB_CENTER:S.OB_CENTER + 3],
+            "size": ob[..., S.OB_DIMENSIONS:S.OB_DIMENSIONS + 3],
+            "thickness": ob[..., S.OB_THICKNESS],
+            "yaw": ob[..., S.OB_YAW],
+            "velocity": ob[..., S.OB_VELOCITY:S.OB_VELOCITY + 3],
+            "clearance": ob[..., S.OB_CLEARANCE],
             "valid": ob_valid,
         },
     }

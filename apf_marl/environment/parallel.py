@@ -28,7 +28,7 @@ class UavSwarmEnv(ParallelEnv):
     ## Description
     Each agent is one UAV with the point-mass kinematics of seed 000 §1 (airspeed v, heading φ,
     flight-path angle γ; controls ζ = [v, ω, μ]) flying from its start to its goal.  Obstacles
-    may move.  Every UAV broadcasts its state and a short message every step; neighbours receive
+    may move.  Every UAV broadcasts its state and a short message every step; neighbors receive
     it after ``link.delay`` seconds unless it is lost (probability ``link.drop``) or out of range.
 
     ## Action Space
@@ -162,7 +162,8 @@ class UavSwarmEnv(ParallelEnv):
         goal = np.array([a.goal for a in agents], dtype=float)
         to_goal = goal - start
         heading = np.array(
-            [a.heading if a.heading is not None else math.atan2(float(d[1]), float(d[0])) for a, d in zip(agents, to_goal)]
+            [a.heading if a.heading is not None else math.atan2(float(d[1]), float(d[0]))
+             for a, d in zip(agents, to_goal)]
         )
         speed = np.array([a.speed if a.speed is not None else s.uav.speed[1] for a in agents])
         speed = clip(speed, *s.uav.speed)

@@ -192,7 +192,7 @@ class LinkSpec(_Spec):
     message_size: Annotated[int, Field(ge=0, le=64)] = 4
     """Message slots appended to each action and broadcast with the state."""
     max_age: Positive = 5.0
-    """A neighbour's last packet older than this is reported invalid, s (>= delay)."""
+    """A neighbor's last packet older than this is reported invalid, s (>= delay)."""
 
     @model_validator(mode="after")
     def _check(self) -> "LinkSpec":
@@ -211,7 +211,7 @@ class ObservationSpec(_Spec):
     """Observation slot counts."""
 
     neighbors: Annotated[int, Field(ge=0)] | None = None
-    """K nearest neighbours reported; null: min(n_agents − 1, 6)."""
+    """K nearest neighbors reported; null: min(n_agents − 1, 6)."""
     obstacles: Annotated[int, Field(ge=0)] = 8
     """M nearest sensed obstacles reported."""
 
@@ -226,7 +226,7 @@ class RewardSpec(_Spec):
     collision: float = -100.0
     """On a collision or leaving the bounds."""
     separation: float = -1.0
-    """Per step with a neighbour closer than safe_distance."""
+    """Per step with a neighbor closer than safe_distance."""
     control: float = -0.01
     """Times the mean square of the normalised turn and climb commands."""
 

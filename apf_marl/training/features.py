@@ -15,7 +15,8 @@ import numpy as np
 from gymnasium import spaces
 
 from apf_marl import _libm
-from apf_marl.environment.observation import OBSTACLE_FIELDS, ObservationLayout
+from apf_marl import slots as S
+from apf_marl.environment.observation import ObservationLayout
 from apf_marl.scenarios.spec import Scenario
 
 __all__ = ["PolicyFeatures"]
@@ -38,7 +39,7 @@ class PolicyFeatures:
     """``(N, obs_size + extra)`` raw observations → ``(N, size)`` float32 policy features.
 
     Per agent: goal direction (3, unit, heading frame), goal distance as ``tanh(d/ρ0)`` and
-    ``min(d, ρ0)/ρ0``, normalised speed, γ/γ_max, climb rate v_z/v_max; per neighbour slot its
+    ``min(d, ρ0)/ρ0``, normalised speed, γ/γ_max, climb rate v_z/v_max; per neighbor slot its
     relative position/ρ0 and velocity/v_max (heading frame), message, age (s) and valid flag; per
     obstacle slot the type one-hot, centre/ρ0 (heading frame), size/ρ0, thickness/ρ0, the yaw
     relative to φ as (cos, sin), velocity/v_max, clearance/ρ0 and valid flag. Invalid slots stay 0.
@@ -69,10 +70,10 @@ class PolicyFeatures:
         if obs.shape[1] != L.size + self.extra:
             raise ValueError(f"observation has {obs.shape[1]} slots, expected {L.size + self.extra}")
         n = obs.shape[0]
-        heading = obs[:, 7]
+        heading = obs[:, S.HEADING]
         cos, sin = np.cos(heading), np.sin(heading)
-        goal = obs[:, 9:12]
-        dist = obs[:, 12]
+        goal = obs[:, S.GOAL_VECTOR:S.GOAL_VECTOR + 3]
+        dist = obs[:, S.GOAL_DISTANCE]
         unit = goal / np.maximum(dist, 1e-9)[:, None]
         unit_xy = _to_heading_frame(unit[:, :2], cos, sin)
         span = max(self.v_max - self.v_min, 1e-9)
@@ -81,40 +82,44 @@ class PolicyFeatures:
             unit[:, 2:3],
             _libm.tanh(dist / self.reach)[:, None],
             (np.minimum(dist, self.reach) / self.reach)[:, None],
-            (2.0 * (obs[:, 6] - self.v_min) / span - 1.0)[:, None],
-            (obs[:, 8] / max(self.gamma_max, 1e-9))[:, None],
-            (obs[:, 5] / self.v_max)[:, None],
+            (2.0 * (obs[:, S.SPEED] - self.v_min) / span - 1.0)[:, None],
+            (obs[:, S.GAMMA] / max(self.gamma_max, 1e-9))[:, None],
+            (obs[:, S.VELOCITY + 2] / self.v_max)[:, None],
         ]
         K = L.n_neighbors
         if K:
             m = L.message_size
             nb = obs[:, L.neighbor_slice].reshape(n, K, L.neighbor_size)
             c, s = cos[:, None], sin[:, None]
-            rel = _heading_frame_3d(nb[..., 0:3], c, s, self.reach)
-            vel = _heading_frame_3d(nb[..., 3:6], c, s, self.v_max)
-            block = np.concatenate([rel, vel, nb[..., 6 : 6 + m], nb[..., 6 + m : 8 + m]], axis=-1)
-            parts.append((block * nb[..., 7 + m : 8 + m]).reshape(n, -1))
+            rel = _heading_frame_3d(nb[..., S.NB_POSITION:S.NB_POSITION + 3], c, s, self.reach)
+            vel = _heading_frame_3d(nb[..., S.NB_VELOCITY:S.NB_VELOCITY + 3], c, s, self.v_max)
+            age, valid = S.nb_age(m), S.nb_valid(m)
+            message = nb[..., S.NB_MESSAGE:S.NB_MESSAGE + m]
+            block = np.concatenate([rel, vel, message, nb[..., age:age + 1], nb[..., valid:valid + 1]], axis=-1)
+            parts.append((block * nb[..., valid:valid + 1]).reshape(n, -1))
         M = L.n_obstacles
         if M:
-            ob = obs[:, L.obstacle_slice].reshape(n, M, len(OBSTACLE_FIELDS))
+            ob = obs[:, L.obstacle_slice].reshape(n, M, S.OBSTACLE_SLOT_SIZE)
             c, s = cos[:, None], sin[:, None]
-            centre = _heading_frame_3d(ob[..., 3:6], c, s, self.reach)
-            rel_yaw = ob[..., 10] - heading[:, None]
-            vel = _heading_frame_3d(ob[..., 11:14], c, s, self.v_max)
+            centre = _heading_frame_3d(ob[..., S.OB_CENTER:S.OB_CENTER + 3], c, s, self.reach)
+            rel_yaw = ob[..., S.OB_YAW] - heading[:, None]
+            vel = _heading_frame_3d(ob[..., S.OB_VELOCITY:S.OB_VELOCITY + 3], c, s, self.v_max)
+            valid = ob[..., S.OB_VALID:S.OB_VALID + 1]
             block = np.concatenate(
                 [
-                    ob[..., 0:3],
+                    ob[..., S.OB_TYPE:S.OB_TYPE + 3],
                     centre,
-                    ob[..., 6:10] / self.reach,
+                    ob[..., S.OB_DIMENSIONS:S.OB_DIMENSIONS + 3] / self.reach,
+                    ob[..., S.OB_THICKNESS:S.OB_THICKNESS + 1] / self.reach,
                     np.cos(rel_yaw)[..., None],
                     np.sin(rel_yaw)[..., None],
                     vel,
-                    ob[..., 14:15] / self.reach,
-                    ob[..., 15:16],
+                    ob[..., S.OB_CLEARANCE:S.OB_CLEARANCE + 1] / self.reach,
+                    valid,
                 ],
                 axis=-1,
             )
-            parts.append((block * ob[..., 15:16]).reshape(n, -1))
+            parts.append((block * valid).reshape(n, -1))
         if self.extra:
             parts.append(obs[:, L.size :])
         out = np.clip(np.concatenate(parts, axis=1), -CLIP, CLIP).astype(np.float32)

@@ -45,7 +45,8 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> SwarmVecEnv:
 
 def latest_checkpoint(out: Path) -> Path | None:
     """The checkpoint of ``out`` with the most steps, or None."""
-    found = [(int(m.group(1)), p) for p in (out / "checkpoints").glob("model_*_steps.zip") if (m := CHECKPOINT.search(p.name))]
+    found = [(int(m.group(1)), p) for p in (out / "checkpoints").glob("model_*_steps.zip")
+             if (m := CHECKPOINT.search(p.name))]
     return max(found)[1] if found else None
 
 
@@ -145,7 +146,8 @@ def train(
         )
     model.set_logger(_logger(out / "logs"))
     callbacks = [
-        CheckpointCallback(save_freq=max(config.checkpoint_every // venv.num_envs, 1), save_path=str(out / "checkpoints"),
+        CheckpointCallback(save_freq=max(config.checkpoint_every // venv.num_envs, 1),
+                           save_path=str(out / "checkpoints"),
                            name_prefix="model"),
     ]
     if progress:

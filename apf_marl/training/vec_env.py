@@ -63,7 +63,8 @@ class SwarmVecEnv(VecEnv):
         raw_obs = first.observation_space(a0)
         self.raw_action_space = first.action_space(a0)
         self.features = (
-            PolicyFeatures(first.layout, first.scenario, extra=raw_obs.shape[0] - first.layout.size) if features else None
+            PolicyFeatures(first.layout, first.scenario, extra=raw_obs.shape[0] - first.layout.size)
+            if features else None
         )
         obs_space = self.features.space if features else raw_obs
         self.command_only = command_only and self.raw_action_space.shape[0] > 3

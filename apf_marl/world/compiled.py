@@ -10,16 +10,97 @@ loop over UAV–obstacle pairs costs a fraction of that.
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 
 from apf_marl._jit import njit
+from apf_marl.slots import NB_POSITION, OB_CENTER, OB_CLEARANCE, OB_VELOCITY
 
 __all__ = [
-    "advance", "bounds_and_obstacles", "broadcast_mask", "box_closest", "box_distance", "clearance_within", "cylinder_closest",
-    "cylinder_distance", "events", "first_entry", "fly", "ground_velocity", "integrate", "maximum", "minimum",
-    "neighbour_block", "obstacle_block", "pairwise_distance", "smallest", "step", "swept_obstacles", "swept_uavs",
+    "FlightLimits", "ObstacleGeometry", "ObstacleMotion", "StepContext", "StepResult", "UavState",
+    "advance", "bounds_and_obstacles", "broadcast_mask", "box_closest", "box_distance", "clearance_within",
+    "cylinder_closest", "cylinder_distance", "events", "first_entry", "fly", "ground_velocity", "integrate",
+    "maximum", "minimum",
+    "neighbor_block", "obstacle_block", "pairwise_distance", "smallest", "step", "swept_obstacles", "swept_uavs",
 ]
+
+
+class ObstacleGeometry(NamedTuple):
+    """An obstacle field as the distance kernels read it (``ObstacleField.geometry``): the centres
+    and bounding radii, then the primitive tables (a cylinder is one primitive, a box one box, a
+    U-shape three boxes; docs/ARCHITECTURE.md)."""
+
+    center: np.ndarray  # (n, 3) obstacle centres; a moving field updates them in place
+    bound_radius: np.ndarray  # (n,) radius of the bounding sphere about the centre
+    cyl_slot: np.ndarray  # (n,) row of the obstacle in the cylinder tables, −1: not a cylinder
+    cyl_radius: np.ndarray  # (cylinders,)
+    cyl_half_h: np.ndarray  # (cylinders,) half height
+    box_slot: np.ndarray  # (n,) row of the obstacle in box_gather, −1: no boxes
+    box_gather: np.ndarray  # (rows, 3) the obstacle's box primitives, −1: padding
+    box_offset: np.ndarray  # (boxes, 3) primitive centre relative to the obstacle centre
+    box_half: np.ndarray  # (boxes, 3) half extents in the primitive's frame
+    box_cos: np.ndarray  # (boxes,) cos of the primitive's yaw
+    box_sin: np.ndarray  # (boxes,) sin of the primitive's yaw
+
+
+class ObstacleMotion(NamedTuple):
+    """What :func:`advance` moves: obstacle velocities, half extents (for the reflection at the
+    bounds) and the observation descriptor rows that carry centre and velocity."""
+
+    moving: bool
+    velocity: np.ndarray  # (n, 3)
+    half_extent: np.ndarray  # (n, 3)
+    descriptor: np.ndarray  # (n, 16)
+
+
+class UavState(NamedTuple):
+    """The UAVs' state arrays, updated in place by :func:`step`."""
+
+    position: np.ndarray  # (N, 3)
+    speed: np.ndarray  # (N,)
+    heading: np.ndarray  # (N,)
+    gamma: np.ndarray  # (N,) flight-path angle
+    command: np.ndarray  # (N, 3) ζ = [v, ω, μ] of the last step
+    message: np.ndarray  # (N, m) broadcast payload
+    active: np.ndarray  # (N,) bool: still flying
+
+
+class FlightLimits(NamedTuple):
+    """``kinematics.UavLimits`` as the kernels take it."""
+
+    low: np.ndarray  # (3,) lower bounds of ζ
+    high: np.ndarray  # (3,) upper bounds of ζ
+    max_acceleration: float  # m/s², −1: no limit
+    gamma_min: float
+    gamma_max: float
+
+
+class StepContext(NamedTuple):
+    """A step's settings: time step, wind, bounds, goals and the UAV radius."""
+
+    dt: float
+    wind: np.ndarray  # (3,)
+    bounds_min: np.ndarray  # (3,)
+    bounds_max: np.ndarray  # (3,)
+    goal: np.ndarray  # (N, 3)
+    goal_radius: float
+    radius: float  # UAV radius
+    clearance_horizon: float  # clearances are exact up to this distance
+
+
+class StepResult(NamedTuple):
+    """What :func:`step` returns (``World.step`` keeps the distances and velocities)."""
+
+    clearance: np.ndarray  # (N, n) UAV–obstacle clearance
+    distance: np.ndarray  # (N, N) UAV–UAV centre distance, inf on the diagonal
+    reached: np.ndarray  # (N,) bool
+    obstacle_hit: np.ndarray  # (N,) obstacle id or −1
+    uav_hit: np.ndarray  # (N,) UAV index or −1
+    out_of_bounds: np.ndarray  # (N,) bool
+    failed: np.ndarray  # (N,) bool
+    ended: np.ndarray  # (N,) bool
+    velocity: np.ndarray  # (N, 3) ground velocity
 
 
 @njit
@@ -158,30 +239,32 @@ def box_distance(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
 
 
 @njit
-def _obstacle_distance(px, py, pz, o, center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather,
-                       box_offset, box_half, box_cos, box_sin):
-    """:meth:`apf_marl.world.obstacles.ObstacleField.pair_distance` of one point–obstacle pair."""
-    k = cyl_slot[o]
+def _obstacle_distance(px, py, pz, o, g):
+    """:meth:`apf_marl.world.obstacles.ObstacleField.pair_distance` of one point–obstacle pair
+    (``g``: :class:`ObstacleGeometry`)."""
+    center = g.center
+    k = g.cyl_slot[o]
     if k >= 0:
         return cylinder_distance(px - center[o, 0], py - center[o, 1], pz - center[o, 2],
-                                  cyl_radius[k], cyl_half_h[k])
+                                  g.cyl_radius[k], g.cyl_half_h[k])
     best = np.inf
-    row = box_slot[o]
-    for j in range(box_gather.shape[1]):
-        p = box_gather[row, j]
+    row = g.box_slot[o]
+    offset, half = g.box_offset, g.box_half
+    for j in range(g.box_gather.shape[1]):
+        p = g.box_gather[row, j]
         if p < 0:
             continue
-        d = box_distance(px - (center[o, 0] + box_offset[p, 0]), py - (center[o, 1] + box_offset[p, 1]),
-                          pz - (center[o, 2] + box_offset[p, 2]), box_half[p, 0], box_half[p, 1],
-                          box_half[p, 2], box_cos[p], box_sin[p])
+        d = box_distance(px - (center[o, 0] + offset[p, 0]), py - (center[o, 1] + offset[p, 1]),
+                          pz - (center[o, 2] + offset[p, 2]), half[p, 0], half[p, 1], half[p, 2],
+                          g.box_cos[p], g.box_sin[p])
         best = minimum(best, d)
     return best
 
 
 @njit
-def clearance_within(points, horizon, center, bound_radius, cyl_slot, cyl_radius, cyl_half_h, box_slot,
-                     box_gather, box_offset, box_half, box_cos, box_sin):
-    """:meth:`apf_marl.world.obstacles.ObstacleField.clearance_within`."""
+def clearance_within(points, horizon, g):
+    """:meth:`apf_marl.world.obstacles.ObstacleField.clearance_within` (``g``: :class:`ObstacleGeometry`)."""
+    center, bound_radius = g.center, g.bound_radius
     n_pts, n = points.shape[0], center.shape[0]
     out = np.empty((n_pts, n))
     for i in range(n_pts):
@@ -190,18 +273,16 @@ def clearance_within(points, horizon, center, bound_radius, cyl_slot, cyl_radius
             rx, ry, rz = px - center[o, 0], py - center[o, 1], pz - center[o, 2]
             bound = math.sqrt(rx * rx + ry * ry + rz * rz) - bound_radius[o]
             if bound <= horizon:
-                bound = _obstacle_distance(px, py, pz, o, center, cyl_slot, cyl_radius, cyl_half_h, box_slot,
-                                           box_gather, box_offset, box_half, box_cos, box_sin)
+                bound = _obstacle_distance(px, py, pz, o, g)
             out[i, o] = bound
     return out
 
 
 @njit
-def swept_obstacles(a, b, length, end_clearance, shift, l_obs, moving, radius, center, cyl_slot, cyl_radius,
-                    cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin):
+def swept_obstacles(a, b, length, end_clearance, shift, l_obs, moving, radius, g):
     """:meth:`apf_marl.world.world.World._swept_obstacles`: earliest sampled s with clearance
     below ``radius`` along each segment a → b, and the obstacle (lowest id on ties)."""
-    k_rows, n = a.shape[0], center.shape[0]
+    k_rows, n = a.shape[0], g.center.shape[0]
     s_hit = np.full(k_rows, np.inf)
     obstacle = np.full(k_rows, -1)
     candidate = np.zeros((k_rows, n), dtype=np.bool_)
@@ -232,8 +313,7 @@ def swept_obstacles(a, b, length, end_clearance, shift, l_obs, moving, radius, c
                 px = a[u, 0] + s * dx + t * shift[o, 0]
                 py = a[u, 1] + s * dy + t * shift[o, 1]
                 pz = a[u, 2] + s * dz + t * shift[o, 2]
-                d = _obstacle_distance(px, py, pz, o, center, cyl_slot, cyl_radius, cyl_half_h, box_slot,
-                                       box_gather, box_offset, box_half, box_cos, box_sin)
+                d = _obstacle_distance(px, py, pz, o, g)
                 if d < radius:
                     if s < s_hit[u]:
                         s_hit[u] = s
@@ -359,19 +439,18 @@ def obstacle_block(clearance, sensing_range, descriptor, position, m):
             o = pick[i, s]
             block[i, s, :] = descriptor[o, :]
             for k in range(3):
-                block[i, s, 3 + k] -= position[i, k]
-            block[i, s, 14] = clearance[i, o]
+                block[i, s, OB_CENTER + k] -= position[i, k]
+            block[i, s, OB_CLEARANCE] = clearance[i, o]
     return block
 
 
 @njit
-def bounds_and_obstacles(idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving,
-                         radius, center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset,
-                         box_half, box_cos, box_sin):
+def bounds_and_obstacles(idx, a, b, clearance, shift, l_obs, moving, ctx, g):
     """The first part of :meth:`apf_marl.world.world.World._detect` for the rows ``idx``: step
     lengths, which steps end near their goal, and the first failure along each step — leaving
     the bounds or entering an obstacle — as ``(length, near, s_fail, hit_obstacle, out)``, the
-    last three over all UAVs."""
+    last three over all UAVs (``ctx``: :class:`StepContext`, ``g``: :class:`ObstacleGeometry`)."""
+    goal, goal_radius, bounds_min, bounds_max = ctx.goal, ctx.goal_radius, ctx.bounds_min, ctx.bounds_max
     n_all = goal.shape[0]
     k_rows = idx.shape[0]
     s_fail = np.full(n_all, np.inf)
@@ -398,13 +477,11 @@ def bounds_and_obstacles(idx, a, b, goal, goal_radius, bounds_min, bounds_max, c
         if outside:
             s_fail[i] = minimum(maximum(s, 0.0), 1.0)
             out[i] = True
-    if center.shape[0]:
-        end = np.empty((k_rows, center.shape[0]))
+    if g.center.shape[0]:
+        end = np.empty((k_rows, g.center.shape[0]))
         for r in range(k_rows):
             end[r, :] = clearance[idx[r], :]
-        s_obs, which = swept_obstacles(a, b, length, end, shift, l_obs, moving, radius, center, cyl_slot,
-                                       cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half,
-                                       box_cos, box_sin)
+        s_obs, which = swept_obstacles(a, b, length, end, shift, l_obs, moving, ctx.radius, g)
         for r in range(k_rows):
             i = idx[r]
             if s_obs[r] < s_fail[i]:
@@ -468,8 +545,8 @@ def swept_uavs(idx, distance, a, move, length, reach):
 
 
 @njit
-def neighbour_block(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
-    """The neighbour slots of :meth:`ObservationLayout.encode`: ``(n, k, payload + 2)`` —
+def neighbor_block(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
+    """The neighbor slots of :meth:`ObservationLayout.encode`: ``(n, k, payload + 2)`` —
     the k nearest valid senders by last received position (``DataLink.nearest``), their payload
     with the position made relative, the packet's age and 1 (valid); invalid slots all zeros."""
     n, payload = last_step.shape[0], ring.shape[2]
@@ -494,23 +571,22 @@ def neighbour_block(ring, last_step, latest, history, now_step, max_age_steps, d
                 continue
             c = pick[r, s]
             g = last_step[r, c] % history
-            for f in range(payload):
-                block[r, s, f] = ring[g, c, f] - positions[r, f] if f < 3 else ring[g, c, f]
-            block[r, s, payload] = (now_step - last_step[r, c]) * dt
-            block[r, s, payload + 1] = 1.0
+            for f in range(payload):  # the packet [position, velocity, message] fills the slot's head
+                relative = NB_POSITION <= f < NB_POSITION + 3
+                block[r, s, f] = ring[g, c, f] - positions[r, f - NB_POSITION] if relative else ring[g, c, f]
+            block[r, s, payload] = (now_step - last_step[r, c]) * dt  # age
+            block[r, s, payload + 1] = 1.0  # valid
     return block
 
 
 @njit
-def events(idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving, radius, distance,
-           center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin):
+def events(idx, a, b, clearance, shift, l_obs, moving, distance, ctx, g):
     """:meth:`apf_marl.world.world.World._detect` whole: ``(reached, obstacle_hit, uav_hit,
     out_of_bounds)`` over all UAVs, from :func:`bounds_and_obstacles`, the goal entry
     (:func:`first_entry`) and :func:`swept_uavs`, combined as the reference does."""
+    goal, goal_radius = ctx.goal, ctx.goal_radius
     n = goal.shape[0]
-    length, near, s_fail, hit_obs, out = bounds_and_obstacles(
-        idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving, radius, center,
-        cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin)
+    length, near, s_fail, hit_obs, out = bounds_and_obstacles(idx, a, b, clearance, shift, l_obs, moving, ctx, g)
     s_goal = np.full(n, np.inf)
     hit_uav = np.full(n, -1)
     move = b - a
@@ -520,7 +596,7 @@ def events(idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shif
             s_goal[i] = first_entry(a[r, 0] - goal[i, 0], a[r, 1] - goal[i, 1], a[r, 2] - goal[i, 2],
                                     move[r, 0], move[r, 1], move[r, 2], goal_radius)
     if idx.shape[0] > 1:
-        s_uav, other = swept_uavs(idx, distance, a, move, length, 2.0 * radius)
+        s_uav, other = swept_uavs(idx, distance, a, move, length, 2.0 * ctx.radius)
         for r in range(idx.shape[0]):
             i = idx[r]
             if s_uav[r] < s_fail[i]:
@@ -551,37 +627,34 @@ def advance(center, velocity, half_extent, descriptor, dt, bounds_min, bounds_ma
             center[o, k] = c
             if below or above:
                 velocity[o, k] = -velocity[o, k]
-            descriptor[o, 3 + k] = center[o, k]
-            descriptor[o, 11 + k] = velocity[o, k]
+            descriptor[o, OB_CENTER + k] = center[o, k]
+            descriptor[o, OB_VELOCITY + k] = velocity[o, k]
 
 
 @njit
-def step(idx, action, position, speed, heading, gamma, command, message, low, high, max_acceleration, g_lo, g_hi,
-         wind, dt, active, moving, center, velocity, half_extent, descriptor, bounds_min, bounds_max, horizon,
-         bound_radius, goal, goal_radius, radius, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset,
-         box_half, box_cos, box_sin):
-    """:meth:`apf_marl.world.world.World.step` up to the broadcast, in place (UAV state, obstacles,
-    ``active``): :func:`fly`, :func:`advance`, :func:`clearance_within`, :func:`pairwise_distance`,
-    :func:`events` and :func:`ground_velocity`.  Returns ``(clearance, distance, reached,
-    obstacle_hit, uav_hit, out_of_bounds, failed, ended, velocity)``."""
-    a, b = fly(idx, action, position, speed, heading, gamma, command, message, low, high, max_acceleration, g_lo,
-               g_hi, wind, dt)
+def step(idx, action, uav, limits, motion, ctx, g):
+    """:meth:`apf_marl.world.world.World.step` up to the broadcast, in place (``uav``:
+    :class:`UavState`, the obstacle centres in ``g`` and ``motion``'s velocities and descriptor):
+    :func:`fly`, :func:`advance`, :func:`clearance_within`, :func:`pairwise_distance`,
+    :func:`events` and :func:`ground_velocity`.  Returns a :class:`StepResult`."""
+    a, b = fly(idx, action, uav.position, uav.speed, uav.heading, uav.gamma, uav.command, uav.message, limits.low,
+               limits.high, limits.max_acceleration, limits.gamma_min, limits.gamma_max, ctx.wind, ctx.dt)
+    center = g.center
     n_obs = center.shape[0]
     shift = np.zeros((n_obs, 3))
     l_obs = np.zeros(n_obs)
-    if moving:
+    if motion.moving:
         start = center.copy()
-        advance(center, velocity, half_extent, descriptor, dt, bounds_min, bounds_max)
+        advance(center, motion.velocity, motion.half_extent, motion.descriptor, ctx.dt, ctx.bounds_min,
+                ctx.bounds_max)
         for o in range(n_obs):  # World._obstacle_shift
             for k in range(3):
                 shift[o, k] = center[o, k] - start[o, k]
             l_obs[o] = math.sqrt(shift[o, 0] * shift[o, 0] + shift[o, 1] * shift[o, 1] + shift[o, 2] * shift[o, 2])
-    clearance = clearance_within(position, horizon, center, bound_radius, cyl_slot, cyl_radius, cyl_half_h,
-                                 box_slot, box_gather, box_offset, box_half, box_cos, box_sin)
-    distance = pairwise_distance(position)
-    reached, obstacle_hit, uav_hit, out_of_bounds = events(
-        idx, a, b, goal, goal_radius, bounds_min, bounds_max, clearance, shift, l_obs, moving, radius, distance,
-        center, cyl_slot, cyl_radius, cyl_half_h, box_slot, box_gather, box_offset, box_half, box_cos, box_sin)
+    clearance = clearance_within(uav.position, ctx.clearance_horizon, g)
+    distance = pairwise_distance(uav.position)
+    reached, obstacle_hit, uav_hit, out_of_bounds = events(idx, a, b, clearance, shift, l_obs, motion.moving,
+                                                           distance, ctx, g)
     failed = np.empty(reached.shape[0], dtype=np.bool_)
     ended = np.empty(reached.shape[0], dtype=np.bool_)
     for i in range(reached.shape[0]):  # StepEvents.failed and .ended
@@ -589,9 +662,9 @@ def step(idx, action, position, speed, heading, gamma, command, message, low, hi
         ended[i] = reached[i] or failed[i]
     for r in range(idx.shape[0]):
         if ended[idx[r]]:
-            active[idx[r]] = False
-    return (clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, failed, ended,
-            ground_velocity(speed, heading, gamma, wind))
+            uav.active[idx[r]] = False
+    return StepResult(clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, failed, ended,
+                      ground_velocity(uav.speed, uav.heading, uav.gamma, ctx.wind))
 
 
 @njit

@@ -53,6 +53,10 @@ class UavLimits:
         a_max = -1.0 if self.max_acceleration is None else float(self.max_acceleration)
         return a_max, float(self.flight_path_angle[0]), float(self.flight_path_angle[1])
 
+    def kernel(self) -> compiled.FlightLimits:
+        """These limits as the compiled step takes them."""
+        return compiled.FlightLimits(self.low(), self.high(), *self.kernel_bounds())
+
 
 def command_from_action(action: np.ndarray, limits: UavLimits) -> np.ndarray:
     """Map normalised actions ``(N, 3)`` in [-1, 1] linearly onto ζ = [v, ω, μ] in its bounds.

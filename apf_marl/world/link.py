@@ -4,7 +4,7 @@ Every live UAV broadcasts one packet per step: its state (position, ground veloc
 message slots of its last action.  A packet sent at step k (time k·dt) reaches receiver j at the
 first step time ≥ k·dt + delay, unless it is lost (independently per sender, receiver and
 packet, probability ``drop``) or the receiver was beyond ``range`` when it was sent.  Each
-receiver keeps the last packet it got from every sender, so the age of a neighbour's information
+receiver keeps the last packet it got from every sender, so the age of a neighbor's information
 is ``now − send time`` (≥ delay).  Entries older than ``max_age`` are reported invalid.
 
 Storage: senders' payloads live once in a ring of the last H steps; each receiver keeps only the
@@ -19,6 +19,7 @@ from collections import deque
 import numpy as np
 
 from apf_marl import _jit
+from apf_marl import slots as S
 from apf_marl.world import compiled
 
 __all__ = ["DataLink"]
@@ -138,17 +139,17 @@ class DataLink:
         """
         return smallest(self._received_sq_distance(now_step, positions), k)
 
-    def neighbour_block(self, now_step: int, positions: np.ndarray, k: int) -> np.ndarray:
-        """The observation's neighbour slots ``(n, k, payload_size + 2)``: for the k nearest
+    def neighbor_block(self, now_step: int, positions: np.ndarray, k: int) -> np.ndarray:
+        """The observation's neighbor slots ``(n, k, payload_size + 2)``: for the k nearest
         senders (:meth:`nearest`), the last received payload with its position made relative
         to the receiver, the packet's age (s) and 1 (valid); invalid or padding slots all zeros."""
         if _jit.ENABLED:
-            return compiled.neighbour_block(self._ring, self.last_step, self.latest, self.history, now_step,
+            return compiled.neighbor_block(self._ring, self.last_step, self.latest, self.history, now_step,
                                             self.max_age_steps, self.dt, positions, k)
         pick, ok = self.nearest(now_step, positions, k)
         rows = np.arange(self.n)[:, None]
         got = self.received(np.broadcast_to(rows, pick.shape), pick)  # (n, k, payload)
-        got[..., 0:3] -= positions[:, None, :]
+        got[..., S.NB_POSITION:S.NB_POSITION + 3] -= positions[:, None, :]
         age = self.age(now_step)[rows, pick]
         block = np.concatenate([got, age[..., None], np.ones((self.n, k, 1))], axis=2)
         block[~ok] = 0.0

@@ -13,6 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from apf_marl import _jit
+from apf_marl import slots as S
 from apf_marl.world import compiled
 from apf_marl.world.geometry import (
     box_closest_rel,
@@ -119,15 +120,15 @@ class ObstacleField:
 
     def _build_descriptor(self) -> np.ndarray:
         """``(n, 16)`` observation rows: one-hot kind, centre, size, thickness, yaw, velocity,
-        clearance (filled per query), valid (see :mod:`apf_marl.environment.observation`)."""
-        d = np.zeros((self.n, 16))
-        d[np.arange(self.n), self.kind] = 1.0
-        d[:, 3:6] = self.center
-        d[:, 6:9] = self.size
-        d[:, 9] = self.thickness
-        d[:, 10] = np.mod(self.yaw + np.pi, 2 * np.pi) - np.pi
-        d[:, 11:14] = self.velocity
-        d[:, 15] = 1.0
+        clearance (filled per query), valid (the obstacle slot of :mod:`apf_marl.slots`)."""
+        d = np.zeros((self.n, S.OBSTACLE_SLOT_SIZE))
+        d[np.arange(self.n), S.OB_TYPE + self.kind] = 1.0
+        d[:, S.OB_CENTER:S.OB_CENTER + 3] = self.center
+        d[:, S.OB_DIMENSIONS:S.OB_DIMENSIONS + 3] = self.size
+        d[:, S.OB_THICKNESS] = self.thickness
+        d[:, S.OB_YAW] = np.mod(self.yaw + np.pi, 2 * np.pi) - np.pi
+        d[:, S.OB_VELOCITY:S.OB_VELOCITY + 3] = self.velocity
+        d[:, S.OB_VALID] = 1.0
         return d
 
     @classmethod
@@ -177,8 +178,8 @@ class ObstacleField:
         self.center = np.where(below, 2 * lo - self.center, self.center)
         self.center = np.where(above, 2 * hi - self.center, self.center)
         self.velocity = np.where(below | above, -self.velocity, self.velocity)
-        self.descriptor[:, 3:6] = self.center
-        self.descriptor[:, 11:14] = self.velocity
+        self.descriptor[:, S.OB_CENTER:S.OB_CENTER + 3] = self.center
+        self.descriptor[:, S.OB_VELOCITY:S.OB_VELOCITY + 3] = self.velocity
 
     def in_u_cavity(self, points: np.ndarray) -> np.ndarray:
         """Whether each point ``(P, 3)`` lies inside the cavity of a U-shape: ``(P,)``.
@@ -273,7 +274,7 @@ class ObstacleField:
         The cheap sphere test keeps the exact query to the few nearby point–obstacle pairs.
         """
         if _jit.ENABLED:
-            return compiled.clearance_within(points, float(horizon), self.center, self._bound_radius, *self.kernel_geometry())
+            return compiled.clearance_within(points, float(horizon), self.geometry)
         rel = points[:, None, :] - self.center[None, :, :]
         bound = np.sqrt((rel * rel).sum(axis=-1)) - self._bound_radius
         near_p, near_o = np.nonzero(bound <= horizon)
@@ -281,11 +282,18 @@ class ObstacleField:
             bound[near_p, near_o] = self.pair_distance(points[near_p], near_o)
         return bound
 
-    def kernel_geometry(self) -> tuple[np.ndarray, ...]:
-        """The primitive tables the compiled distance kernels take (:mod:`apf_marl.world.compiled`),
-        after the obstacle centres (which move)."""
-        return (self._cyl_slot, self._cyl_radius, self._cyl_half_h, self._box_slot, self._box_gather,
-                self._box_offset, self._box_half, self._box_cos, self._box_sin)
+    @property
+    def geometry(self) -> compiled.ObstacleGeometry:
+        """The field as the compiled distance kernels read it (the centres are this field's own
+        array, so a moving field's kernels update them in place)."""
+        return compiled.ObstacleGeometry(
+            self.center, self._bound_radius, self._cyl_slot, self._cyl_radius, self._cyl_half_h, self._box_slot,
+            self._box_gather, self._box_offset, self._box_half, self._box_cos, self._box_sin)
+
+    @property
+    def motion(self) -> compiled.ObstacleMotion:
+        """What the compiled step moves (:func:`apf_marl.world.compiled.advance`)."""
+        return compiled.ObstacleMotion(self.moving, self.velocity, self.half_extent, self.descriptor)
 
     def describe(self, i: int) -> str:
         return f"{KIND_NAMES[self.kind[i]]} #{i}"

@@ -160,18 +160,16 @@ class World:
         """
         idx = np.flatnonzero(self.active)
         if _jit.ENABLED:  # the whole step up to the broadcast in one kernel
-            lim, field = self.limits, self.obstacles
-            (self.clearance, self.distance, *events, self.velocity) = compiled.step(
-                idx, action, self.position, self.speed, self.heading, self.gamma, self.command, self.message,
-                lim.low(), lim.high(), *lim.kernel_bounds(), self.wind, self.dt, self.active, field.moving,
-                field.center, field.velocity, field.half_extent, field.descriptor, self.bounds_min,
-                self.bounds_max, self.clearance_horizon, field.bound_radius, self.goal, self.goal_radius,
-                self.radius, *field.kernel_geometry(),
-            )
+            field = self.obstacles
+            uav = compiled.UavState(self.position, self.speed, self.heading, self.gamma, self.command, self.message,
+                                    self.active)
+            out = compiled.step(idx, action, uav, self.limits.kernel(), field.motion, self._step_context(),
+                                field.geometry)
+            self.clearance, self.distance, self.velocity = out.clearance, out.distance, out.velocity
             self.steps += 1
             self.time = self.steps * self.dt
             self._broadcast()
-            return StepEvents(*events)
+            return StepEvents(out.reached, out.obstacle_hit, out.uav_hit, out.out_of_bounds, out.failed, out.ended)
         command = command_from_action(action[idx, :3], self.limits)
         p0 = self.position[idx]
         pos, speed, heading, gamma = integrate(
@@ -194,18 +192,18 @@ class World:
         self._broadcast()
         return events
 
+    def _step_context(self) -> compiled.StepContext:
+        return compiled.StepContext(self.dt, self.wind, self.bounds_min, self.bounds_max, self.goal,
+                                    self.goal_radius, self.radius, self.clearance_horizon)
+
     def _detect(
         self, idx: np.ndarray, a: np.ndarray, b: np.ndarray, obstacle_start: np.ndarray | None
     ) -> StepEvents:
         """Events along each active UAV's segment a → b (rows of ``idx``); cheap bounds first."""
         if _jit.ENABLED:
-            field = self.obstacles
             shift, l_obs = self._obstacle_shift(obstacle_start)
-            return StepEvents(*compiled.events(
-                idx, a, b, self.goal, self.goal_radius, self.bounds_min, self.bounds_max, self.clearance,
-                shift, l_obs, obstacle_start is not None, self.radius, self.distance, field.center,
-                *field.kernel_geometry(),
-            ))
+            return StepEvents(*compiled.events(idx, a, b, self.clearance, shift, l_obs, obstacle_start is not None,
+                                               self.distance, self._step_context(), self.obstacles.geometry))
         n = self.n
         s_goal = np.full(n, NO_EVENT)
         hit_uav = np.full(n, -1)

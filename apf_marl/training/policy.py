@@ -1,7 +1,7 @@
 """A trained Stable-Baselines3 policy as a controller, scored by the same harness as the APFs.
 
-``controllers.make("ppo:runs/NAME/model.zip", env)`` flies a plain PPO policy;
-``controllers.make("residual:runs/NAME/model.zip", env)`` flies its base controller plus the
+``policies.make("ppo:runs/NAME/model.zip", env)`` flies a plain PPO policy;
+``policies.make("residual:runs/NAME/model.zip", env)`` flies its base controller plus the
 learned residual (apf_marl.training.residual). The run's ``train_config.yaml``, written beside
 the model by ``apf-marl train``, says which algorithm, base controller and α produced it.
 """
@@ -14,12 +14,17 @@ from typing import Any
 
 import numpy as np
 
+from apf_marl import controllers
 from apf_marl.controllers.base import Controller
 from apf_marl.controllers.params import ControllerError
+from apf_marl.training.config import TrainConfig, algorithm_class
+from apf_marl.training.features import PolicyFeatures
+from apf_marl.training.residual import residual_command
 
 __all__ = ["LearnedPolicy", "LEARNED_KINDS", "run_config_path"]
 
 LEARNED_KINDS = ("ppo", "residual")
+"""The ``KIND:PATH`` prefixes of trained policies (``apf_marl.policies.make``)."""
 
 
 def run_config_path(model_path: Path) -> Path | None:
@@ -33,8 +38,6 @@ def run_config_path(model_path: Path) -> Path | None:
 
 @functools.lru_cache(maxsize=8)
 def _load(path: str, mtime: float) -> tuple[Any, Any]:
-    from apf_marl.training.config import TrainConfig, algorithm_class
-
     model_path = Path(path)
     cfg_path = run_config_path(model_path)
     if cfg_path is None:
@@ -49,10 +52,8 @@ class LearnedPolicy(Controller):
 
     name = "learned"
 
-    def __init__(self, env: Any = None, *, path: str, kind: str = "ppo", scenario: Any = None, layout: Any = None) -> None:
-        from apf_marl import controllers
-        from apf_marl.training.features import PolicyFeatures
-
+    def __init__(self, env: Any = None, *, path: str, kind: str = "ppo", scenario: Any = None,
+                 layout: Any = None) -> None:
         if kind not in LEARNED_KINDS:
             raise ControllerError(f"unknown learned-policy kind {kind!r}; allowed: {', '.join(LEARNED_KINDS)}")
         model_path = Path(path)
@@ -78,7 +79,7 @@ class LearnedPolicy(Controller):
         expected = self.model.observation_space.shape
         if expected != self.features.space.shape:
             raise ControllerError(f"{self.name}: the model expects observations of shape {expected}, this "
-                                  f"scenario gives {self.features.space.shape} (neighbour/obstacle slot counts differ)")
+                                  f"scenario gives {self.features.space.shape} (neighbor/obstacle slot counts differ)")
 
     def reset(self, seed: int | None = None) -> None:
         super().reset(seed)
@@ -86,8 +87,6 @@ class LearnedPolicy(Controller):
             self.base.reset(seed)
 
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
-        from apf_marl.training.residual import residual_command
-
         if self.base is not None:
             base = self.base.act_batch(observations, agents)
             x = np.concatenate([observations, base[:, :3]], axis=1)

@@ -1,10 +1,12 @@
-"""Optional compilation of the hot paths with numba (the ``fast`` extra).
+"""Compilation of the hot paths with numba (a core dependency).
 
-With numba installed, the world's per-step kernels (:mod:`apf_marl.world.compiled`) run compiled;
-without it, or with ``APF_MARL_JIT=0`` in the environment, the numpy code they mirror runs
-instead.  The two give bit-identical results (``tests/test_compiled.py`` checks every kernel
-against its numpy reference and whole trajectories with the kernels on and off), so numbers never
-depend on whether numba is installed — only the speed does.
+The hot entry points — the world step, the link and the observation encoder, the controllers'
+slot geometry, the negotiated APF's act — have a numpy reference beside their kernel; with
+``APF_MARL_JIT=0`` in the environment (or ``ENABLED`` set False, as the tests do) the reference
+runs instead.  The two give bit-identical results (``tests/test_compiled.py`` checks every such
+kernel against its reference and whole trajectories with the kernels on and off), so numbers
+never depend on the switch — only the speed does.  Small helpers (the shared force terms) are
+kernels only; ``NUMBA_DISABLE_JIT=1`` runs every kernel as plain Python for a debugger.
 
 ``ENABLED`` is read at each call, so a test may switch it off and on.
 """
@@ -24,7 +26,7 @@ os.environ.setdefault("NUMBA_DISABLE_INTEL_SVML", "1")
 
 try:
     import numba
-except ImportError:  # the fast extra is not installed: the numpy reference runs
+except ImportError:  # a broken install: the references run, the kernel-only helpers as Python
     numba = None
 
 AVAILABLE: bool = numba is not None
@@ -68,11 +70,15 @@ if AVAILABLE:
     drop_stale_cache()
 
 
-def njit(fn: Callable[..., Any]) -> Callable[..., Any]:
+def njit(fn: Callable[..., Any] | None = None, *, inline: bool = False) -> Any:
     """Compile ``fn`` in nopython mode, cached on disk, with numpy's division semantics
     (x / 0 gives ±inf or nan, no exception) and no fast-math, so IEEE results match numpy's.
-    Without numba, ``fn`` is returned as is (and never called: ``ENABLED`` is False)."""
+    ``@njit(inline=True)`` inlines a small helper into its callers at numba's IR level: one that
+    takes a named tuple of arrays and runs in an inner loop would otherwise copy the whole tuple
+    at every call.  Without numba, ``fn`` is returned as is (a plain Python function)."""
+    if fn is None:
+        return lambda f: njit(f, inline=inline)
     if numba is None:
         return fn
-    return numba.njit(cache=True, nogil=True, error_model="numpy")(fn)
+    return numba.njit(cache=True, nogil=True, error_model="numpy", inline="always" if inline else "never")(fn)
 

@@ -11,6 +11,7 @@ flight; ``resume=True`` completes it without duplicates); at the end the file is
 from __future__ import annotations
 
 import csv
+import dataclasses
 import functools
 import os
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
@@ -20,6 +21,7 @@ from typing import Any, Callable, Iterable
 
 import numpy as np
 
+from apf_marl.metrics import FAILURE_MODES, EpisodeMetrics
 from apf_marl.statistics import bootstrap_interval, wilson_interval
 
 __all__ = [
@@ -37,13 +39,10 @@ __all__ = [
     "bootstrap_interval",
 ]
 
-COLUMNS = [
-    "controller", "scenario", "episode", "seed", "category", "success", "safe_success", "agents",
-    "agents_succeeded", "lsafe_violation_time", "failure_mode", "collisions", "collisions_obstacle",
-    "collisions_uav", "out_of_bounds", "path_length", "steps", "time_to_goal", "min_separation",
-    "min_clearance", "energy", "heading_change", "heading_change_max", "heading_changes",
-    "climb_change", "rmse", "maneuvering_agents", "act_time", "wall_time",
-]
+JOB_COLUMNS = {"controller": "str", "scenario": "str", "episode": "int", "seed": "int", "category": "str"}
+"""The columns that say which episode a row is, before the metrics (with their types)."""
+COLUMNS = [*JOB_COLUMNS, *(f.name for f in dataclasses.fields(EpisodeMetrics))]
+"""episodes.csv's header: the job columns, then one per :class:`~apf_marl.metrics.EpisodeMetrics` field."""
 TIMING_COLUMNS = ("act_time", "wall_time")
 
 SPLITS = {"development": 0, "test": 1000}
@@ -299,17 +298,8 @@ EXECUTORS: dict[str, Callable[[list[Job], int, Callable[[dict[str, Any]], None]]
 
 @functools.lru_cache(maxsize=None)
 def _column_types() -> dict[str, str]:
-    """Each column's type name, from ``EpisodeMetrics``'s annotations and the job columns."""
-    from dataclasses import fields
-
-    from apf_marl.metrics import EpisodeMetrics
-
-    types = {"controller": "str", "scenario": "str", "episode": "int", "seed": "int", "category": "str"}
-    types.update({f.name: str(f.type) for f in fields(EpisodeMetrics)})
-    missing = set(types) ^ set(COLUMNS)
-    if missing:  # a metric added to EpisodeMetrics but not to COLUMNS (or the reverse) is a bug
-        raise RuntimeError(f"episodes.csv COLUMNS and EpisodeMetrics disagree on {sorted(missing)}")
-    return types
+    """Each column's type name, from the job columns and ``EpisodeMetrics``'s annotations."""
+    return {**JOB_COLUMNS, **{f.name: str(f.type) for f in dataclasses.fields(EpisodeMetrics)}}
 
 
 _PARSE: dict[str, Callable[[str], Any]] = {"str": str, "int": int, "float": float, "bool": lambda v: v == "True"}
@@ -321,47 +311,44 @@ def _typed(row: dict[str, Any]) -> dict[str, Any]:
 
 
 def summarize(rows: list[dict[str, Any]], by: str = "controller") -> list[dict[str, Any]]:
-    """Per controller (or per ``by`` value: ``("controller", "category")`` groups by both):
-    success and safe success with their Wilson CIs, agent-level success, collisions by kind,
-    the failure-mode counts (``failures_<mode>``); mean, std and bootstrap CI of path length,
-    energy, time to goal, heading change and RMSE over the successful episodes (as seed 000's
-    table), of the minimum clearance and separation, L_safe violation time, maneuvering agents,
-    mission wall time and act time over all episodes; the median mission wall time."""
-    from apf_marl.metrics import FAILURE_MODES
-
+    """Per controller (or per ``by`` value: ``("controller", "category")`` groups by both): every
+    :class:`~apf_marl.metrics.EpisodeMetrics` field aggregated as its ``summary`` metadata says
+    (:data:`apf_marl.metrics.AGGREGATIONS`: success and safe success with Wilson CIs, collisions
+    summed, the failure-mode counts, means with std and bootstrap CI over the successful episodes
+    — path length, energy, time to goal, heading change, RMSE, as seed 000's table — or over all),
+    and the agent-level success rate."""
     keys = (by,) if isinstance(by, str) else tuple(by)
     out = []
     for group in dict.fromkeys(tuple(r[k] for k in keys) for r in rows):
         rs = [r for r in rows if tuple(r[k] for k in keys) == group]
-        n = len(rs)
         ok = [r for r in rs if r["success"]]
-        safe = sum(bool(r["safe_success"]) for r in rs)
-        lo, hi = wilson_interval(len(ok), n)
-        safe_lo, safe_hi = wilson_interval(safe, n)
-        agents = sum(r["agents"] for r in rs)
         entry: dict[str, Any] = dict(zip(keys, group))
-        entry.update({
-            "episodes": n, "success_rate": len(ok) / n, "success_ci_low": lo, "success_ci_high": hi,
-            "safe_success_rate": safe / n, "safe_success_ci_low": safe_lo, "safe_success_ci_high": safe_hi,
-            "agent_success_rate": sum(r["agents_succeeded"] for r in rs) / max(agents, 1),
-            "collisions": sum(r["collisions"] for r in rs),
-            "collisions_obstacle": sum(r["collisions_obstacle"] for r in rs),
-            "collisions_uav": sum(r["collisions_uav"] for r in rs),
-            "out_of_bounds": sum(r["out_of_bounds"] for r in rs),
-        })
-        for mode in FAILURE_MODES:
-            entry[f"failures_{mode}"] = sum(r["failure_mode"] == mode for r in rs)
-        for key, subset in (("path_length", ok), ("wall_time", rs), ("energy", ok), ("time_to_goal", ok),
-                            ("heading_change", ok), ("rmse", ok), ("min_clearance", rs), ("min_separation", rs),
-                            ("lsafe_violation_time", rs), ("maneuvering_agents", rs), ("act_time", rs)):
-            vals = np.array([r[key] for r in subset], dtype=float)
-            vals = vals[np.isfinite(vals)]
-            entry[f"{key}_mean"] = float(vals.mean()) if vals.size else float("nan")
-            entry[f"{key}_std"] = float(vals.std(ddof=1)) if vals.size > 1 else float("nan")
-            ci = bootstrap_interval(vals)
-            entry[f"{key}_ci_low"], entry[f"{key}_ci_high"] = ci
-        entry["min_separation_min"] = float(min((r["min_separation"] for r in rs), default=float("nan")))
-        entry["min_clearance_min"] = float(min((r["min_clearance"] for r in rs), default=float("nan")))
-        entry["wall_time_median"] = float(np.median([r["wall_time"] for r in rs]))
+        entry["episodes"] = len(rs)
+        for f in dataclasses.fields(EpisodeMetrics):
+            for how in f.metadata["summary"]:
+                entry.update(_aggregate(f.name, how, rs, ok))
+        entry["agent_success_rate"] = sum(r["agents_succeeded"] for r in rs) / max(sum(r["agents"] for r in rs), 1)
         out.append(entry)
     return out
+
+
+def _aggregate(name: str, how: str, rows: list[dict[str, Any]], successes: list[dict[str, Any]]) -> dict[str, Any]:
+    """The summary entries of one metric aggregated one way (:data:`apf_marl.metrics.AGGREGATIONS`)."""
+    if how == "rate":
+        hits = sum(bool(r[name]) for r in rows)
+        lo, hi = wilson_interval(hits, len(rows))
+        return {f"{name}_rate": hits / len(rows), f"{name}_ci_low": lo, f"{name}_ci_high": hi}
+    if how == "sum":
+        return {name: sum(r[name] for r in rows)}
+    if how == "counts":
+        return {f"failures_{mode}": sum(r[name] == mode for r in rows) for mode in FAILURE_MODES}
+    if how == "min":
+        return {f"{name}_min": float(min((r[name] for r in rows), default=float("nan")))}
+    if how == "median":
+        return {f"{name}_median": float(np.median([r[name] for r in rows]))}
+    vals = np.array([r[name] for r in (successes if how == "mean of successes" else rows)], dtype=float)
+    vals = vals[np.isfinite(vals)]
+    lo, hi = bootstrap_interval(vals)
+    return {f"{name}_mean": float(vals.mean()) if vals.size else float("nan"),
+            f"{name}_std": float(vals.std(ddof=1)) if vals.size > 1 else float("nan"),
+            f"{name}_ci_low": lo, f"{name}_ci_high": hi}

@@ -11,7 +11,7 @@ agents.
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field
 from typing import Any
 
 import numpy as np
@@ -19,6 +19,7 @@ import numpy as np
 from apf_marl.rollout import Episode
 
 __all__ = [
+    "AGGREGATIONS",
     "AgentMetrics",
     "EpisodeMetrics",
     "FAILURE_MODES",
@@ -244,34 +245,54 @@ class AgentMetrics:
     maneuvering: bool
 
 
+AGGREGATIONS = ("rate", "sum", "counts", "mean", "mean of successes", "min", "median")
+"""How ``evaluation.summarize`` may aggregate an :class:`EpisodeMetrics` field over episodes:
+``rate`` the share of True with its Wilson CI (``<name>_rate``, ``_ci_low``, ``_ci_high``);
+``sum`` the total (``<name>``); ``counts`` one count per value (``failures_<mode>`` for the failure
+mode); ``mean`` and ``mean of successes`` the mean, std and bootstrap CI over all or over the
+successful episodes (``<name>_mean``, ``_std``, ``_ci_low``, ``_ci_high``); ``min`` and ``median``
+over all episodes (``<name>_min``, ``<name>_median``)."""
+
+
+def _metric(*summary: str) -> Any:
+    """A field of :class:`EpisodeMetrics` with the aggregations its summary shows (none: the CSV only)."""
+    assert all(s in AGGREGATIONS for s in summary), summary
+    return field(metadata={"summary": summary})
+
+
 @dataclass(frozen=True)
 class EpisodeMetrics:
-    """One row of episodes.csv (timings: ``act_time`` per step and ``wall_time``, s)."""
+    """One row of episodes.csv (timings: ``act_time`` per step and ``wall_time``, s).
 
-    success: bool
-    safe_success: bool
-    agents: int
-    agents_succeeded: int
-    lsafe_violation_time: float
-    failure_mode: str
-    collisions: int
-    collisions_obstacle: int
-    collisions_uav: int
-    out_of_bounds: int
-    path_length: float
-    steps: int
-    time_to_goal: float
-    min_separation: float
-    min_clearance: float
-    energy: float
-    heading_change: float
-    heading_change_max: float
-    heading_changes: int
-    climb_change: float
-    rmse: float
-    maneuvering_agents: int
-    act_time: float
-    wall_time: float
+    This dataclass is the schema: episodes.csv has one column per field (after the job's
+    columns, ``evaluation.COLUMNS``), typed by its annotation, and ``evaluation.summarize``
+    aggregates each field as its ``summary`` metadata says (:data:`AGGREGATIONS`).  A new metric
+    is one field here and the line of :func:`episode_metrics` that computes it."""
+
+    success: bool = _metric("rate")
+    safe_success: bool = _metric("rate")
+    agents: int = _metric()
+    agents_succeeded: int = _metric()  # agent_success_rate = Σ agents_succeeded / Σ agents
+    lsafe_violation_time: float = _metric("mean")
+    failure_mode: str = _metric("counts")
+    collisions: int = _metric("sum")
+    collisions_obstacle: int = _metric("sum")
+    collisions_uav: int = _metric("sum")
+    out_of_bounds: int = _metric("sum")
+    path_length: float = _metric("mean of successes")
+    steps: int = _metric()
+    time_to_goal: float = _metric("mean of successes")
+    min_separation: float = _metric("mean", "min")
+    min_clearance: float = _metric("mean", "min")
+    energy: float = _metric("mean of successes")
+    heading_change: float = _metric("mean of successes")
+    heading_change_max: float = _metric()
+    heading_changes: int = _metric()
+    climb_change: float = _metric()
+    rmse: float = _metric("mean of successes")
+    maneuvering_agents: int = _metric("mean")
+    act_time: float = _metric("mean")
+    wall_time: float = _metric("mean", "median")
 
     def row(self) -> dict[str, Any]:
         return asdict(self)

@@ -1,9 +1,9 @@
-"""Env-steps/s and agent-steps/s of random-action rollouts, beside mpe2's simple_spread_v3.
+"""Env-steps/s and agent-steps/s of random-action rollouts, beside mpe2's simple_spread (v4; v3 before mpe2 1.2).
 
     python benchmarks/step_throughput.py [--seconds 3] [--profile N]
 
 apf-marl runs N = 3, 30 and 300 UAVs among 30 obstacles (10 cylinders, 10 boxes, 10 U-shapes,
-a third of them moving) with a 100 ms, 10 %-loss link; mpe2's simple_spread_v3 (continuous
+a third of them moving) with a 100 ms, 10 %-loss link; mpe2's simple_spread (continuous
 actions) runs at N = 3 and 30 when mpe2 is installed.  Both draw actions from a pre-sampled pool,
 so the figures measure the env, not the sampler; both truncate after 200 steps and reset.
 Twenty untimed steps come first (numba compiles or loads its kernels on first use).
@@ -87,10 +87,13 @@ def apf_env(n: int) -> Any:
 
 def mpe_env(n: int) -> Any | None:
     try:
-        from mpe2 import simple_spread_v3
+        from mpe2 import simple_spread_v4 as simple_spread  # mpe2 >= 1.2
     except ImportError:
-        return None
-    return simple_spread_v3.parallel_env(N=n, max_cycles=EPISODE, continuous_actions=True)
+        try:
+            from mpe2 import simple_spread_v3 as simple_spread
+        except ImportError:
+            return None
+    return simple_spread.parallel_env(N=n, max_cycles=EPISODE, continuous_actions=True)
 
 
 def main() -> None:
@@ -109,7 +112,7 @@ def main() -> None:
     rows: list[tuple[str, int, float, float]] = []
     makers: list[tuple[str, Callable[[int], Any], tuple[int, ...]]] = [
         ("apf-marl (30 obstacles)", apf_env, (3, 30, 300)),
-        ("mpe2 simple_spread_v3", mpe_env, (3, 30)),
+        ("mpe2 simple_spread", mpe_env, (3, 30)),
     ]
     for label, make, sizes in makers:
         for n in sizes:

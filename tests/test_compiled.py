@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 import apf_marl
-from apf_marl import _jit, controllers
+from apf_marl import _jit, _libm, controllers
+from apf_marl._fast import clip, stack_last
 from apf_marl.rollout import run_episode
 from apf_marl.scenarios import build_obstacles
 from apf_marl.scenarios.spec import BoxSpec, CylinderSpec, UShapeSpec
@@ -237,16 +238,77 @@ def spread(rng: np.random.Generator, shape, low: float = -3.0, high: float = 3.0
     return np.where(rng.random(shape) < 0.1, 0.0, x)
 
 
-def test_shared_force_kernels_are_bit_identical(monkeypatch):
-    """The building blocks of ``controllers.forces`` on random inputs: zero vectors, vertical and
-    opposed forces, slots out of range (inf), scalar and per-slot gains, fractional exponents."""
+_TINY = 1e-12
+
+
+def _unit(v):
+    n = np.sqrt((v * v).sum(axis=-1))
+    return v / np.maximum(n, _TINY)[..., None], n
+
+
+def _goal_weighted_repulsion(away, distance, to_goal, goal_distance, eta, influence, n, scale):
+    """Ge & Cui's F1, F2 in numpy (the oracle of forces.goal_weighted_repulsion)."""
+    rho_g = goal_distance / scale
+    rho = np.maximum(distance, 1e-3) / scale
+    base = np.where(distance <= influence, 1.0 / rho - 1.0 / (influence / scale), 0.0)
+    f1 = eta * base * _libm.power(rho_g, n) / rho**2
+    f2 = 0.5 * n * eta * base**2 * _libm.power(rho_g, n - 1.0)
+    return f1[..., None] * away, f2[..., None] * to_goal
+
+
+def _uav_conflicts(r, own_velocity, nb_velocity, valid, safe_distance, tau):
+    v_rel = own_velocity[:, None, :] - nb_velocity
+    dist = np.sqrt((r * r).sum(axis=-1))
+    vv = (v_rel * v_rel).sum(axis=-1)
+    rv = (r * v_rel).sum(axis=-1)
+    t_c = np.maximum(np.where(vv > _TINY, rv / np.maximum(vv, _TINY), 0.0), 0.0)
+    d_cpa = np.sqrt(np.maximum((r * r).sum(axis=-1) - np.where(vv > _TINY, rv**2 / np.maximum(vv, _TINY), 0.0), 0.0))
+    reach = 2.0 * safe_distance
+    near = dist <= reach
+    conflict = valid & (near | ((rv > 0.0) & (d_cpa < reach) & (t_c < tau)))
+    return conflict, np.where(near, 0.0, t_c), d_cpa
+
+
+def _regulating_force(f_rep1, f_att, epsilon, side):
+    u_rep, n_rep = _unit(f_rep1)
+    u_att, n_att = _unit(f_att)
+    opposed = (n_rep > _TINY) & (n_att > _TINY) & ((u_rep * u_att).sum(axis=-1) <= np.cos(np.pi - epsilon))
+    perp, n_perp = _unit(stack_last(-u_rep[..., 1], u_rep[..., 0], np.zeros_like(u_rep[..., 0])))
+    perp = np.where((n_perp > _TINY)[..., None], perp, np.array([0.0, 1.0, 0.0]))
+    return np.where(opposed[..., None], (n_rep * side)[..., None] * perp, 0.0)
+
+
+def _force_to_action(force, heading, gamma, low, high, gamma_bounds, response, force_saturation, turn_side):
+    u, mag = _unit(force)
+    horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
+    phi_d = np.where(horiz > _TINY, _libm.arctan2(u[..., 1], u[..., 0]), heading)
+    err = np.mod(phi_d - heading + np.pi, 2 * np.pi) - np.pi
+    if turn_side is not None:  # a turn on the spot keeps its side
+        behind = np.abs(err) > 0.5 * np.pi
+        against = behind & (turn_side != 0) & (np.sign(err) != turn_side)
+        err = np.where(against, err + turn_side * 2.0 * np.pi, err)
+        turn_side[...] = np.where(behind, np.sign(err), 0.0)
+    gamma_d = clip(_libm.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
+    gamma_d = np.where(mag > _TINY, gamma_d, 0.0)
+    omega = clip(err / response, low[1], high[1])
+    mu = clip((gamma_d - gamma) / response, low[2], high[2])
+    v = clip(high[0] * np.minimum(1.0, mag / force_saturation) * np.maximum(np.cos(err), 0.0), low[0], high[0])
+    zeta = stack_last(v, omega, mu)
+    span = np.where(high > low, high - low, 1.0)
+    return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)
+
+
+def test_shared_force_kernels_match_their_formulas():
+    """The building blocks of ``controllers.forces`` (kernels only) against their formulas written
+    in numpy here, bit for bit, on random inputs: zero vectors, vertical and opposed forces, slots
+    out of range (inf), scalar and per-slot gains, fractional exponents."""
     from apf_marl.controllers import forces
 
     rng = np.random.default_rng(0)
     n, k = 60, 9
     v = spread(rng, (n, k, 3))
-    assert_same_bits(*both(monkeypatch, lambda: forces.unit(v)))
-    assert_same_bits(*both(monkeypatch, lambda: forces.unit(v[:, 0])))
+    assert_same_bits(forces.unit(v), _unit(v))
+    assert_same_bits(forces.unit(v[:, 0]), _unit(v[:, 0]))
 
     away, _ = forces.unit(spread(rng, (n, k, 3)))
     distance = np.where(rng.random((n, k)) < 0.2, np.inf, rng.uniform(-5, 400, (n, k)))
@@ -254,33 +316,35 @@ def test_shared_force_kernels_are_bit_identical(monkeypatch):
     eta = rng.uniform(0, 100, (n, k))
     for gain in (eta, 40.0):
         for exponent in (1.0, 1.5, 2.0, 3.0):
-            fast, ref = both(monkeypatch, lambda: forces.goal_weighted_repulsion(
-                away, distance, to_goal, goal_distance * 300.0, gain, 250.0, exponent, 100.0))
-            assert_same_bits(fast, ref)
+            args = (away, distance, to_goal, goal_distance * 300.0, gain, 250.0, exponent, 100.0)
+            assert_same_bits(forces.goal_weighted_repulsion(*args), _goal_weighted_repulsion(*args))
 
     t_c = np.where(rng.random((n, k)) < 0.2, np.inf, rng.uniform(-2, 15, (n, k)))
     conflict = rng.random((n, k)) < 0.5
-    assert_same_bits(*both(monkeypatch, lambda: forces.conflict_coefficient(t_c, 10.0, conflict)))
+    assert_same_bits(forces.conflict_coefficient(t_c, 10.0, conflict),
+                     np.where(conflict, np.cos(0.5 * np.pi * clip(t_c / 10.0, 0.0, 1.0)), 0.0))
 
     rel, own_v, nb_v = spread(rng, (n, k, 3), -1, 3), spread(rng, (n, 3), -1, 1.5), spread(rng, (n, k, 3), -1, 1.5)
     rel[:5] = 0.0  # two UAVs at distance 0
     nb_v[5:10] = own_v[5:10, None, :]  # no relative motion
     valid = rng.random((n, k)) < 0.8
-    fast, ref = both(monkeypatch, lambda: forces.uav_conflicts(rel, own_v, nb_v, valid, 30.0, 10.0))
-    assert_same_bits(fast, ref)
+    fast = forces.uav_conflicts(rel, own_v, nb_v, valid, 30.0, 10.0)
+    assert_same_bits(fast, _uav_conflicts(rel, own_v, nb_v, valid, 30.0, 10.0))
     assert fast[0].any() and not fast[0].all()
 
     clear = np.where(rng.random((n, 21, k)) < 0.1, np.inf, rng.uniform(-5, 200, (n, 21, k)))
-    fast, ref = both(monkeypatch, lambda: forces.obstacle_conflicts(clear, np.linspace(0, 10, 21), 30.0))
-    assert_same_bits(fast, ref)
+    times = np.linspace(0, 10, 21)
+    hit = clear <= 30.0
+    assert_same_bits(forces.obstacle_conflicts(clear, times, 30.0),
+                     (hit.any(axis=1), np.where(hit.any(axis=1), times[np.argmax(hit, axis=1)], np.inf)))
 
     f_rep = spread(rng, (n, 3))
     f_rep[:10, :2] = 0.0  # vertical repulsion: no horizontal perpendicular
     f_att = -f_rep * rng.uniform(0.1, 10, (n, 1)) + spread(rng, (n, 3), -4, -1)  # nearly opposed
     f_att[40:] = spread(rng, (20, 3))
     side = rng.choice([-1.0, 1.0], n)
-    fast, ref = both(monkeypatch, lambda: forces.regulating_force(f_rep, f_att, 0.2, side))
-    assert_same_bits(fast, ref)
+    fast = forces.regulating_force(f_rep, f_att, 0.2, side)
+    assert_same_bits(fast, _regulating_force(f_rep, f_att, 0.2, side))
     assert (np.abs(fast).sum(axis=1) > 0).sum() > 20
 
     force = spread(rng, (n, 3))
@@ -289,23 +353,22 @@ def test_shared_force_kernels_are_bit_identical(monkeypatch):
     heading, gamma = rng.uniform(-np.pi, np.pi, n), rng.uniform(-0.5, 0.5, n)
     low, high = np.array([10.0, -0.6, -0.3]), np.array([30.0, 0.6, 0.3])
     turn = rng.choice([-1.0, 0.0, 1.0], n)
-    turns = [turn.copy(), turn.copy()]
-
-    def command(keep: bool):
-        ts = turns[int(not _jit.ENABLED)] if keep else None
-        return forces.force_to_action(force, heading, gamma, low, high, (-0.4, 0.4), 0.1, 2.0, ts)
-
     for keep in (False, True):
-        assert_same_bits(*both(monkeypatch, lambda: command(keep)))
-    assert_same_bits(turns[0], turns[1])
-    assert not np.array_equal(turns[0], turn)
+        kernel_turn, formula_turn = (turn.copy(), turn.copy()) if keep else (None, None)
+        assert_same_bits(forces.force_to_action(force, heading, gamma, low, high, (-0.4, 0.4), 0.1, 2.0, kernel_turn),
+                         _force_to_action(force, heading, gamma, low, high, (-0.4, 0.4), 0.1, 2.0, formula_turn))
+        if keep:
+            assert_same_bits(kernel_turn, formula_turn)
+            assert not np.array_equal(kernel_turn, turn)
 
 
-def test_negotiation_kernels_are_bit_identical(monkeypatch):
+def test_negotiation_kernels_are_bit_identical():
     """Criticality and the yield/resolve decision of the negotiated APF on random neighbors,
-    with ties of criticality and neighbors that have not answered."""
+    with ties of criticality and neighbors that have not answered: the kernels of
+    ``compiled_negotiated`` against the numpy functions of ``negotiated_apf``."""
     from types import SimpleNamespace
 
+    from apf_marl.controllers import compiled_negotiated as cn
     from apf_marl.controllers.negotiated_apf import announced_plans, criticality, negotiation
 
     rng = np.random.default_rng(1)
@@ -318,18 +381,18 @@ def test_negotiation_kernels_are_bit_identical(monkeypatch):
     conflict = rng.random((n, k)) < 0.6
     for cols in (k, 3):  # the pairwise sum of numpy over 10 and over 3 neighbors
         q = SimpleNamespace(**{a: (b[:, :cols] if b.ndim > 1 and b.shape[1] == k else b) for a, b in vars(p).items()})
-        fast, ref = both(monkeypatch, lambda: criticality(q, conflict[:, :cols]))
-        assert_same_bits(fast, ref)
+        fast = cn.criticality(q.nb_position, q.velocity, q.nb_velocity, conflict[:, :cols])
+        assert_same_bits(fast, criticality(q, conflict[:, :cols]))
     e_msg = np.tanh(fast / 50.0)
     p.nb_message[:, 3:5, 0] = e_msg[:, None]  # ties
     t_c = rng.uniform(0, 10, (n, k))
     token = rng.uniform(-1, 1, n)
-    plans, plans_ref = both(monkeypatch, lambda: announced_plans(p, 20.0, 10.0, 20.0))
-    assert_same_bits(plans, plans_ref)
+    plans = cn.announced_plans(p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, p.nb_message, 20.0, 10.0, 20.0)
+    assert_same_bits(plans, announced_plans(p, 20.0, 10.0, 20.0))
     has_plan, plan_clear = plans
     assert has_plan.any() and (~has_plan).any() and plan_clear.any() and (has_plan & ~plan_clear).any()
-    fast, ref = both(monkeypatch, lambda: negotiation(conflict, t_c, e_msg, p, token, 3.0, 0.1, plan_clear))
-    assert_same_bits(fast, ref)
+    fast = cn.negotiation(conflict, t_c, e_msg, p.nb_message, p.nb_age, token, 3.0, 0.1, plan_clear)
+    assert_same_bits(fast, negotiation(conflict, t_c, e_msg, p, token, 3.0, 0.1, plan_clear))
     assert fast[0].any() and (conflict & ~fast[0]).any()  # some conflicts resolved, some yielded
 
 

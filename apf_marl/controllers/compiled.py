@@ -64,7 +64,8 @@ class Sensed(NamedTuple):
 @njit
 def slot_distance(points, t):
     """Signed distance from ``points (N, S, 3)`` (agent-relative) to each agent's slots ``t``
-    (:class:`SlotTables`): ``(N, S, M)``."""
+    (:class:`SlotTables`, passed by Python as a plain tuple): ``(N, S, M)``."""
+    t = SlotTables(*t)
     center, valid, is_cyl = t.center, t.valid, t.is_cyl
     box_used, box_offset, box_half, box_cos, box_sin = t.box_used, t.box_offset, t.box_half, t.box_cos, t.box_sin
     n, n_pts, m = points.shape[0], points.shape[1], valid.shape[1]
@@ -97,6 +98,7 @@ def slot_distance(points, t):
 def slot_closest(t):
     """Clearance ``(N, M)`` of each agent (at the origin) to its slots ``t`` (:class:`SlotTables`)
     and the closest surface points ``(N, M, 3)`` relative to the agent (inf / 0 for invalid slots)."""
+    t = SlotTables(*t)  # Python passes a plain tuple (world/compiled.py's module doc says why)
     center, cyl_radius, half_height, is_cyl, valid = t.center, t.cyl_radius, t.half_height, t.is_cyl, t.valid
     box_used, box_offset, box_half, box_cos, box_sin = t.box_used, t.box_offset, t.box_half, t.box_cos, t.box_sin
     n, m = valid.shape[0], valid.shape[1]

@@ -1,7 +1,10 @@
-"""Compiled kernels of the shared APF building blocks (used when :data:`apf_marl._jit.ENABLED`).
+"""Compiled kernels of the shared APF building blocks: the only implementation of the terms that
+:mod:`apf_marl.controllers.forces` exposes (its doc strings give the formulas and their sources).
 
-Each kernel mirrors one function of :mod:`apf_marl.controllers.forces` operation for operation,
-and ``tests/test_compiled.py`` checks that the results are bit-identical.  Sums follow numpy's
+They are small and run everywhere — the Python controllers call them through ``forces`` and the
+negotiated APF's kernel calls them directly — so they have no numpy twin; ``tests/test_compiled.py``
+checks each against its formula written in numpy, bit for bit (``NUMBA_DISABLE_JIT=1`` runs
+them as Python for a debugger).  Sums follow numpy's
 order: a sum over the last, contiguous axis of a row is numpy's pairwise sum
 (:func:`pairwise_sum`), a sum over another axis runs in index order from +0.0.  The
 transcendental functions are the C library's, as :mod:`apf_marl._libm` applies them in the

@@ -94,8 +94,8 @@ class CommandSettings(NamedTuple):
     gamma_min: float
     gamma_max: float
     dt: float
-    response_time: np.ndarray  # (N,) heading loop time constant per agent
-    speed_gain: np.ndarray  # (N,) speed loop gain per agent
+    response_time: float  # heading loop time constant, s (max(heading_time_constant, dt))
+    speed_gain: float  # speed loop gain per step (min(1, dt / speed_time_constant))
     action_size: int
 
 
@@ -443,7 +443,10 @@ def act(obs, slots, times, rows, memory, window, prm, cmd):
     the memory (:class:`NegotiatedMemory`, in place) and steps 5–6 (``cmd``: :class:`CommandSettings`).
     Returns ``(done, actions (N, size) float32)``: with an agent trapped, ``(False, empty)`` and
     nothing written (the caller runs :func:`plan` again).  Only the two are returned because numba
-    boxes each returned array (~1 µs apiece)."""
+    boxes each returned array (~1 µs apiece).  Python passes the named tuples as plain tuples
+    (``world/compiled.py``'s module doc says why); they are named again here."""
+    slots, memory, prm, cmd = ObservationSlots(*slots), NegotiatedMemory(*memory), NegotiatedParams(*prm), \
+        CommandSettings(*cmd)
     p = perception(obs, slots.nb_start, slots.n_neighbors, slots.ob_start, slots.n_obstacles, slots.message_size,
                    True)
     planned = plan(p, times, rows, memory, window, prm, cmd.dt)

@@ -11,8 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from apf_marl import _jit, _libm
-from apf_marl._fast import clip, stack_last
+from apf_marl import _libm
 from apf_marl.controllers import compiled_forces as compiled
 
 __all__ = [
@@ -28,17 +27,13 @@ __all__ = [
     "virtual_target_scan",
 ]
 
-_TINY = 1e-12
 _NO_TURN = np.zeros(0)  # the kernel's turn_side when the caller keeps none
 
 
 def unit(v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Unit vectors along the last axis and the norms (zero vectors stay zero)."""
-    if _jit.ENABLED:
-        u, n = compiled.unit_rows(v.reshape(-1, 3))
-        return u.reshape(v.shape), n.reshape(v.shape[:-1])
-    n = np.sqrt((v * v).sum(axis=-1))
-    return v / np.maximum(n, _TINY)[..., None], n
+    """Unit vectors along the last axis and the norms (zero vectors stay zero: v / max(‖v‖, 1e-12))."""
+    u, n = compiled.unit_rows(np.ascontiguousarray(v, dtype=float).reshape(-1, 3))
+    return u.reshape(v.shape), n.reshape(v.shape[:-1])
 
 
 def attraction(goal_vector: np.ndarray, k_att: float, scale: float) -> np.ndarray:
@@ -75,26 +70,17 @@ def goal_weighted_repulsion(
     −∇U = F1 n_OR + F2 n_RG with F1 = η (1/ρ − 1/ρ0) ρ_gⁿ / ρ² (away from the obstacle) and
     F2 = (n/2) η (1/ρ − 1/ρ0)² ρ_g^(n−1) (toward the goal) — seed 000 §2.3.2, F¹_obs and F²_obs.
     ``to_goal (..., 3)`` is the unit vector UAV → goal.  Returns ``(F1 vectors, F2 vectors)``.
+    Distances in units of ``scale``; ρ is floored at 1 mm, and both are 0 beyond ρ0.
     """
     rho_g = goal_distance / scale
-    if _jit.ENABLED:
-        eta = eta if np.shape(eta) == distance.shape else np.broadcast_to(eta, distance.shape)
-        powers = _libm.power(rho_g, n), _libm.power(rho_g, n - 1.0)
-        return compiled.goal_weighted_repulsion(away, distance, to_goal, *powers, eta, influence, n, scale)
-    rho = np.maximum(distance, 1e-3) / scale
-    rho0 = influence / scale
-    inside = distance <= influence
-    base = np.where(inside, 1.0 / rho - 1.0 / rho0, 0.0)
-    f1 = eta * base * _libm.power(rho_g, n) / rho**2
-    f2 = 0.5 * n * eta * base**2 * _libm.power(rho_g, n - 1.0)
-    return f1[..., None] * away, f2[..., None] * to_goal
+    eta = eta if np.shape(eta) == distance.shape else np.broadcast_to(eta, distance.shape)
+    power_n, power_n1 = _libm.power(rho_g, n), _libm.power(rho_g, n - 1.0)
+    return compiled.goal_weighted_repulsion(away, distance, to_goal, power_n, power_n1, eta, influence, n, scale)
 
 
 def conflict_coefficient(t_c: np.ndarray, tau: float, conflict: np.ndarray) -> np.ndarray:
-    """λ1 = cos(π/2 · t_c/τ) when a conflict is predicted, else 0 (seed 000 eq. λ1)."""
-    if _jit.ENABLED:
-        return compiled.conflict_coefficient(t_c, tau, conflict)
-    return np.where(conflict, np.cos(0.5 * np.pi * clip(t_c / tau, 0.0, 1.0)), 0.0)
+    """λ1 = cos(π/2 · clip(t_c/τ, 0, 1)) when a conflict is predicted, else 0 (seed 000 eq. λ1)."""
+    return compiled.conflict_coefficient(t_c, tau, conflict)
 
 
 def uav_conflicts(
@@ -109,24 +95,11 @@ def uav_conflicts(
        the time to the closest point of approach t_c = −(r·w)/‖w‖² (w = −V_ij) is below τ.
        (Seed 000 writes t_c = d_c/‖V_ij‖ with d_c the distance to the closest point of approach;
        that is the same time.)
+    With r = ξ_j − ξ_i: t_c = max(0, r·V/‖V‖²), d_cpa = √(‖r‖² − (r·V)²/‖V‖²) (0 and ‖r‖ for
+    V = 0), and α < α0 ⇔ approaching (r·V > 0) with d_cpa < 2 L_safe.
     Returns ``(conflict (N, K), t_c (N, K), d_cpa (N, K))``.
     """
-    if _jit.ENABLED:
-        return compiled.uav_conflicts(rel_position, own_velocity, nb_velocity, valid, safe_distance, tau)
-    r = rel_position
-    v_rel = own_velocity[:, None, :] - nb_velocity  # V_ij
-    dist = np.sqrt((r * r).sum(axis=-1))
-    vv = (v_rel * v_rel).sum(axis=-1)
-    rv = (r * v_rel).sum(axis=-1)
-    t_star = np.where(vv > _TINY, rv / np.maximum(vv, _TINY), 0.0)
-    t_c = np.maximum(t_star, 0.0)
-    d_cpa = np.sqrt(np.maximum((r * r).sum(axis=-1) - np.where(vv > _TINY, rv**2 / np.maximum(vv, _TINY), 0.0), 0.0))
-    reach = 2.0 * safe_distance
-    in_cone = (rv > 0.0) & (d_cpa < reach)  # α < α0  ⇔  approaching and miss distance < 2 L_safe
-    near = dist <= reach
-    conflict = valid & (near | (in_cone & (t_c < tau)))
-    t_c = np.where(near, 0.0, t_c)
-    return conflict, t_c, d_cpa
+    return compiled.uav_conflicts(rel_position, own_velocity, nb_velocity, valid, safe_distance, tau)
 
 
 def obstacle_conflicts(
@@ -136,14 +109,9 @@ def obstacle_conflicts(
 
     ``clearance_along_path (N, S, M)`` at sample ``times (S,)`` (times[0] = 0, the present).
     Conflict if d_obs ≤ L_safe^obs now (t_c = 0) or at a sampled future time (t_c = the first).
-    Returns ``(conflict (N, M), t_c (N, M))``.
+    Returns ``(conflict (N, M), t_c (N, M))`` (t_c inf: no conflict).
     """
-    if _jit.ENABLED:
-        return compiled.obstacle_conflicts(clearance_along_path, times, safe_distance)
-    hit = clearance_along_path <= safe_distance
-    conflict = hit.any(axis=1)
-    t_c = np.where(conflict, times[np.argmax(hit, axis=1)], np.inf)
-    return conflict, t_c
+    return compiled.obstacle_conflicts(clearance_along_path, times, safe_distance)
 
 
 def regulating_force(
@@ -152,18 +120,10 @@ def regulating_force(
     """F_ct = ‖F¹_rep‖ n⊥ when π − θ_F ≤ ε (seed 000 §2.3.3), else 0.
 
     θ_F is the angle between the total away-from-obstacle repulsion F¹_rep and F_att; n⊥ is the
-    horizontal unit vector perpendicular to F¹_rep on the ``side`` (+1 left, −1 right of it).
+    horizontal unit vector perpendicular to F¹_rep on the ``side`` (+1 left, −1 right of it):
+    n⊥ = (−u_y, u_x, 0)/‖·‖ of u = F¹_rep/‖F¹_rep‖, +y for a vertical F¹_rep.
     """
-    if _jit.ENABLED:
-        return compiled.regulating_force(f_rep1, f_att, float(np.cos(np.pi - epsilon)), side)
-    u_rep, n_rep = unit(f_rep1)
-    u_att, n_att = unit(f_att)
-    cos_theta = (u_rep * u_att).sum(axis=-1)
-    opposed = (n_rep > _TINY) & (n_att > _TINY) & (cos_theta <= np.cos(np.pi - epsilon))
-    perp = stack_last(-u_rep[..., 1], u_rep[..., 0], np.zeros_like(u_rep[..., 0]))
-    perp, n_perp = unit(perp)
-    perp = np.where((n_perp > _TINY)[..., None], perp, np.array([0.0, 1.0, 0.0]))
-    return np.where(opposed[..., None], (n_rep * side)[..., None] * perp, 0.0)
+    return compiled.regulating_force(f_rep1, f_att, float(np.cos(np.pi - epsilon)), side)
 
 
 def virtual_target_scan(
@@ -186,32 +146,6 @@ def virtual_target_scan(
     found = ok.any(axis=1)
     pick = np.where(found, np.argmax(ok, axis=1), np.argmax(clear, axis=1))
     return pts[np.arange(pts.shape[0]), pick], found
-
-
-def _heading_error(force: np.ndarray, heading: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Unit force, its norm and the heading error to it in [−π, π) (0 for a vertical/zero force)."""
-    u, mag = unit(force)
-    horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
-    phi_d = np.where(horiz > _TINY, _libm.arctan2(u[..., 1], u[..., 0]), heading)
-    err = np.mod(phi_d - heading + np.pi, 2 * np.pi) - np.pi
-    return u, mag, err
-
-
-def _keep_turn_side(err: np.ndarray, turn_side: np.ndarray) -> np.ndarray:
-    """Heading error with a turn on the spot kept on its side, and ``turn_side`` updated.
-
-    A UAV whose force points more than 90° off its heading slows to v_min and turns toward it.
-    When the force lies near the tail, or when the force itself depends on the heading
-    (obstacle conflicts are predicted along it), the shortest turn can flip side from step to
-    step and the UAV rocks in place for ever.  So the side a turn on the spot starts on (±1 in
-    ``turn_side``, 0 = none) is kept, going the long way round if need be, until the force is
-    within 90° of the heading again (ours; no seed gives a rule).
-    """
-    behind = np.abs(err) > 0.5 * np.pi
-    against = behind & (turn_side != 0) & (np.sign(err) != turn_side)
-    err = np.where(against, err + turn_side * 2.0 * np.pi, err)
-    turn_side[...] = np.where(behind, np.sign(err), 0.0)
-    return err
 
 
 def force_to_action(
@@ -237,7 +171,9 @@ def force_to_action(
     error: it slows to turn toward a force behind it, and a vanishing force stalls it.
     ``turn_side`` (optional, ``(N,)`` floats, read and updated in place — the caller keeps it
     between steps, zeros at the start): a turn on the spot keeps its side until the force is
-    within 90° of the heading (see ``_keep_turn_side``).  With ``speed`` (the airspeed now, ``(N,)``)
+    within 90° of the heading, going the long way round if need be (ours: when the force lies
+    near the tail, or depends on the heading as predicted conflicts do, the shortest turn can
+    flip side every step and the UAV rocks in place for ever).  With ``speed`` (the airspeed now, ``(N,)``)
     and ``speed_gain`` < 1 the speed command goes that fraction of the way from the present
     speed to v (a first-order speed loop, ours).  ``response_time`` and ``speed_gain`` are a
     number or one per agent ``(N,)``.
@@ -249,22 +185,8 @@ def force_to_action(
     else:
         now = speed
         gain = np.ascontiguousarray(np.broadcast_to(np.asarray(speed_gain, dtype=float), (n,)))
-    if _jit.ENABLED:
-        keep = turn_side is not None
-        return compiled.force_to_action(force, heading, gamma, turn_side if keep else _NO_TURN, keep, low, high,
-                                        float(gamma_bounds[0]), float(gamma_bounds[1]), response,
-                                        force_saturation, now, gain)
-    u, mag, err = _heading_error(force, heading)
-    if turn_side is not None:
-        err = _keep_turn_side(err, turn_side)
-    horiz = np.sqrt(u[..., 0] ** 2 + u[..., 1] ** 2)
-    gamma_d = clip(_libm.arctan2(u[..., 2], np.maximum(horiz, _TINY)), *gamma_bounds)
-    gamma_d = np.where(mag > _TINY, gamma_d, 0.0)
-    omega = clip(err / response, low[1], high[1])
-    mu = clip((gamma_d - gamma) / response, low[2], high[2])
-    v = clip(high[0] * np.minimum(1.0, mag / force_saturation) * np.maximum(np.cos(err), 0.0), low[0], high[0])
-    v = np.where(gain < 1.0, clip(now + (v - now) * gain, low[0], high[0]), v)
-    zeta = stack_last(v, omega, mu)
-    span = np.where(high > low, high - low, 1.0)
-    return clip(2.0 * (zeta - low) / span - 1.0, -1.0, 1.0)
+    keep = turn_side is not None
+    return compiled.force_to_action(force, heading, gamma, turn_side if keep else _NO_TURN, keep, low, high,
+                                    float(gamma_bounds[0]), float(gamma_bounds[1]), response, force_saturation,
+                                    now, gain)
 

@@ -125,12 +125,6 @@ def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray,
     """
     if uav_safe_distance is None:
         uav_safe_distance = c.safe_distance
-    if _jit.ENABLED:
-        return Conflicts(*compiled.detect(
-            p.heading, p.gamma, p.velocity, p.speed, p.goal_distance, p.nb_position, p.nb_velocity, p.nb_valid,
-            times, c.prediction_speed, c.safe_distance, uav_safe_distance, c.tau, c.d1_obstacle, c.d1_uav,
-            p.obstacles.kernel_tables(),
-        ))
     speed_now = np.maximum(p.speed, 1e-6)
     v_pred = predicted_velocity(p, c.prediction_speed)
     path = v_pred[:, None, :] * times[None, :, None]  # (N, S, 3) relative
@@ -155,8 +149,6 @@ def detect(p: Perception, c: NegotiatedApfParams, times: np.ndarray,
 def criticality(p: Perception, uav_conflict: np.ndarray) -> np.ndarray:
     """E_i = Σ_j R_ij over the neighbors in conflict, R_ij = ‖ξ_i − ξ_j‖ − (ξ_i − ξ_j)·(v_i − v_j)
     when they close in, else 0 (seed 000 §2.3.5): ``(N,)``."""
-    if _jit.ENABLED:
-        return compiled.criticality(p.nb_position, p.velocity, p.nb_velocity, uav_conflict)
     d = -p.nb_position  # ξ_i − ξ_j
     v_rel = p.velocity[:, None, :] - p.nb_velocity
     dv = (d * v_rel).sum(axis=-1)
@@ -173,9 +165,6 @@ def announced_plans(p: Perception, v_max: float, safe_distance: float, tau: floa
     with the neighbor flying that plan (its climb rate unchanged) instead of its present
     velocity: ``plan_clear`` where the planned paths keep 2 L_safe apart within τ.
     """
-    if _jit.ENABLED:
-        return compiled.announced_plans(p.nb_position, p.velocity, p.nb_velocity, p.nb_valid, p.nb_message, v_max,
-                                        safe_distance, tau)
     has_plan = p.nb_valid & (p.nb_message[..., 3] >= 0.0)
     speed = p.nb_message[..., 3] * v_max
     angle = p.nb_message[..., 1] * np.pi
@@ -200,9 +189,6 @@ def negotiation(
     tanh(E_i / criticality_scale).
     """
     nb_age = p.nb_age
-    if _jit.ENABLED:
-        return compiled.negotiation(uav_conflict, uav_tc, e_msg, p.nb_message, nb_age, token, high_warning_time, dt,
-                                    plan_clear)
     high = uav_conflict & (uav_tc <= high_warning_time)
     low = uav_conflict & ~high
     nb_e, nb_token = p.nb_message[..., 0], p.nb_message[..., 2]
@@ -267,6 +253,10 @@ class NegotiatedApf(Controller):
                    "safe_uav": self.params.safe_distance}  # UAV conflicts and plans keep L_safe itself
         self.kernel_params = compiled.NegotiatedParams(
             **{k: float(derived[k] if k in derived else getattr(c, k)) for k in names})
+        self._kernel_params = tuple(self.kernel_params)  # as the kernel takes it (a plain tuple)
+        lay = self.layout
+        self._slots = tuple(compiled.ObservationSlots(lay.neighbor_slice.start, lay.n_neighbors,
+                                                      lay.obstacle_slice.start, lay.n_obstacles, lay.message_size))
 
     # -- memory ---------------------------------------------------------------------------------
     def reset(self, seed: int | None = None) -> None:
@@ -322,8 +312,8 @@ class NegotiatedApf(Controller):
             return self._finish(p, rows, *self._plan(p, rows))
         memory = compiled.NegotiatedMemory(**self.memory.arrays)
         obs = np.ascontiguousarray(observations, dtype=np.float64)
-        done, out = compiled.act(obs, self._slots, self._path_times, rows, memory, self._stall_window,
-                                 self.kernel_params, self._command_settings())
+        done, out = compiled.act(obs, self._slots, self._path_times, rows, tuple(memory), self._stall_window,
+                                 self._kernel_params, self._command_settings())
         if done:
             return out
         # an agent is trapped and scans for a virtual target (numpy): the plan again, then the rest
@@ -337,15 +327,10 @@ class NegotiatedApf(Controller):
         return self._finish(p, rows, Conflicts(*planned.found), planned.e_msg, planned.token, planned.resolve,
                             planned.intent, planned.vt_active, planned.vt_rel, planned.trap)
 
-    @property
-    def _slots(self) -> compiled.ObservationSlots:
-        lay = self.layout
-        return compiled.ObservationSlots(lay.neighbor_slice.start, lay.n_neighbors, lay.obstacle_slice.start,
-                                         lay.n_obstacles, lay.message_size)
-
-    def _command_settings(self) -> compiled.CommandSettings:
-        return compiled.CommandSettings(self.low, self.high, float(self.gamma_bounds[0]), float(self.gamma_bounds[1]),
-                                        self.dt, self.response_time, self.speed_gain, self.action_size)
+    def _command_settings(self) -> tuple:
+        """A ``compiled_negotiated.CommandSettings``'s fields as the kernel takes them (a plain tuple)."""
+        return (self.low, self.high, float(self.gamma_bounds[0]), float(self.gamma_bounds[1]), self.dt,
+                self.response_time, self.speed_gain, self.action_size)
 
     def _plan(self, p: Perception, rows: np.ndarray) -> tuple:
         """Steps 1–4, the release of reached virtual targets and the trap test (numpy; the kernel
@@ -387,26 +372,13 @@ class NegotiatedApf(Controller):
         m["target"][rows] = np.where(vt_active[:, None], p.position + vt_rel, 0.0)
         target = np.where(vt_active[:, None], vt_rel, p.goal)
         turn = m["turn"][rows]  # the side of a turn on the spot, updated for the next step
-        c = self.planning
-        if _jit.ENABLED:
-            total = compiled.forces(
-                target, found.clearance, found.closest, found.obstacle, found.obstacle_time, found.gain_obstacle,
-                p.nb_position, p.nb_valid, found.uav_time, resolve, found.gain_uav, c.k_rep, c.k_att,
-                c.length_scale, c.tau, c.influence_obstacle, c.influence_uav, c.goal_exponent,
-                self._regulating_cos, c.regulating_side,
-            )
-            response, gain = self._command_loops(found)
-            out = compiled.action(total, p.heading, p.gamma, turn, self.low, self.high, float(self.gamma_bounds[0]),
-                                  float(self.gamma_bounds[1]), response, c.force_saturation, p.speed, gain, e_msg,
-                                  intent, token, self.action_size)
-        else:
-            out = np.zeros((target.shape[0], self.action_size), dtype=np.float32)
-            command, course = self._command(p, target, found, resolve, turn)
-            out[:, :3] = command
-            out[:, 3] = e_msg
-            out[:, 4] = np.where(intent, course / np.pi, 0.0)
-            out[:, 5] = token
-            out[:, 6] = np.where(intent, (command[:, 0] + 1.0) * 0.5, -1.0)
+        out = np.zeros((target.shape[0], self.action_size), dtype=np.float32)
+        command, course = self._command(p, target, found, resolve, turn)
+        out[:, :3] = command
+        out[:, 3] = e_msg
+        out[:, 4] = np.where(intent, course / np.pi, 0.0)
+        out[:, 5] = token
+        out[:, 6] = np.where(intent, (command[:, 0] + 1.0) * 0.5, -1.0)
         m["turn"][rows] = turn
         return out
 
@@ -415,9 +387,6 @@ class NegotiatedApf(Controller):
         for an agent in a UAV conflict (``direct_in_uav_conflict``, ours): the negotiation assumes
         that the UAV resolving a conflict turns at once, and with the loops' lag the resolver of a
         crossing swerved 120–240 m instead of 10–15 m (docs/controllers/negotiated_apf.md)."""
-        if _jit.ENABLED:
-            return compiled.command_loops(found.uav, self.response_time, self.speed_gain, self.dt,
-                                          self.params.direct_in_uav_conflict)
         direct = found.uav.any(axis=1) & (self.params.direct_in_uav_conflict > 0.0)
         return np.where(direct, self.dt, self.response_time), np.where(direct, 1.0, self.speed_gain)
 

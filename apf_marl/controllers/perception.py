@@ -101,7 +101,7 @@ class SlotGeometry:
         if not self.any:
             return np.full(points.shape[:2] + self.valid.shape[1:], np.inf)
         if _jit.ENABLED:
-            return compiled.slot_distance(points, self.kernel_tables())
+            return compiled.slot_distance(points, tuple(self.kernel_tables()))
         rel = points[:, :, None, :] - self.center[:, None, :, :]  # (N, S, M, 3)
         d = cylinder_distance_rel(rel, self.cyl_radius[:, None], self.half_height[:, None])
         if self.has_box:
@@ -117,7 +117,7 @@ class SlotGeometry:
         if not self.any:
             return np.full(self.valid.shape, np.inf), np.zeros(self.valid.shape + (3,))
         if _jit.ENABLED:
-            return compiled.slot_closest(self.kernel_tables())
+            return compiled.slot_closest(tuple(self.kernel_tables()))
         rel = -self.center  # the agent sits at the origin
         d, q = cylinder_closest_rel(rel, self.cyl_radius, self.half_height)
         if self.has_box:

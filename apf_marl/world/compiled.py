@@ -5,6 +5,11 @@ same order, the same libm calls — so its results are bit-identical to the refe
 (``tests/test_compiled.py``).  A change to a reference must be made here too; the tests fail
 until it is.  On a few UAVs numpy spends most of a step dispatching tiny array operations; a
 loop over UAV–obstacle pairs costs a fraction of that.
+
+Kernels take named tuples (:class:`ObstacleGeometry`, :class:`UavState`, ...).  Python passes
+them as plain tuples, ``tuple(x)``, and the kernel names them again on entry (``UavState(*uav)``,
+free in compiled code): numba types an exact tuple in its C dispatcher but a named one in Python,
+which costs ~4 µs a world step.
 """
 
 from __future__ import annotations
@@ -238,7 +243,7 @@ def box_distance(rx, ry, rz, hx, hy, hz, cos_yaw, sin_yaw):
     return outside + minimum(maximum(maximum(q0, q1), q2), 0.0)
 
 
-@njit
+@njit(inline=True)
 def _obstacle_distance(px, py, pz, o, g):
     """:meth:`apf_marl.world.obstacles.ObstacleField.pair_distance` of one point–obstacle pair
     (``g``: :class:`ObstacleGeometry`)."""
@@ -264,6 +269,7 @@ def _obstacle_distance(px, py, pz, o, g):
 @njit
 def clearance_within(points, horizon, g):
     """:meth:`apf_marl.world.obstacles.ObstacleField.clearance_within` (``g``: :class:`ObstacleGeometry`)."""
+    g = ObstacleGeometry(*g)  # named again: Python passes the plain tuple (see the module doc)
     center, bound_radius = g.center, g.bound_radius
     n_pts, n = points.shape[0], center.shape[0]
     out = np.empty((n_pts, n))
@@ -584,6 +590,7 @@ def events(idx, a, b, clearance, shift, l_obs, moving, distance, ctx, g):
     """:meth:`apf_marl.world.world.World._detect` whole: ``(reached, obstacle_hit, uav_hit,
     out_of_bounds)`` over all UAVs, from :func:`bounds_and_obstacles`, the goal entry
     (:func:`first_entry`) and :func:`swept_uavs`, combined as the reference does."""
+    ctx, g = StepContext(*ctx), ObstacleGeometry(*g)  # named again: Python passes plain tuples
     goal, goal_radius = ctx.goal, ctx.goal_radius
     n = goal.shape[0]
     length, near, s_fail, hit_obs, out = bounds_and_obstacles(idx, a, b, clearance, shift, l_obs, moving, ctx, g)
@@ -636,7 +643,12 @@ def step(idx, action, uav, limits, motion, ctx, g):
     """:meth:`apf_marl.world.world.World.step` up to the broadcast, in place (``uav``:
     :class:`UavState`, the obstacle centres in ``g`` and ``motion``'s velocities and descriptor):
     :func:`fly`, :func:`advance`, :func:`clearance_within`, :func:`pairwise_distance`,
-    :func:`events` and :func:`ground_velocity`.  Returns a :class:`StepResult`."""
+    :func:`events` and :func:`ground_velocity`.  Returns the fields of a :class:`StepResult`, in
+    its order, as a plain tuple: numba boxes a returned named tuple through pickle (~4 µs a
+    step), so the caller names them (``StepResult._make``)."""
+    # named again: Python passes plain tuples (see the module doc)
+    uav, limits, motion = UavState(*uav), FlightLimits(*limits), ObstacleMotion(*motion)
+    ctx, g = StepContext(*ctx), ObstacleGeometry(*g)
     a, b = fly(idx, action, uav.position, uav.speed, uav.heading, uav.gamma, uav.command, uav.message, limits.low,
                limits.high, limits.max_acceleration, limits.gamma_min, limits.gamma_max, ctx.wind, ctx.dt)
     center = g.center
@@ -663,8 +675,8 @@ def step(idx, action, uav, limits, motion, ctx, g):
     for r in range(idx.shape[0]):
         if ended[idx[r]]:
             uav.active[idx[r]] = False
-    return StepResult(clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, failed, ended,
-                      ground_velocity(uav.speed, uav.heading, uav.gamma, ctx.wind))
+    return (clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, failed, ended,
+            ground_velocity(uav.speed, uav.heading, uav.gamma, ctx.wind))
 
 
 @njit

@@ -39,6 +39,7 @@ class UavLimits:
         low.flags.writeable = high.flags.writeable = False
         object.__setattr__(self, "_low", low)
         object.__setattr__(self, "_high", high)
+        object.__setattr__(self, "_kernel", compiled.FlightLimits(low, high, *self.kernel_bounds()))
 
     def low(self) -> np.ndarray:
         """[v_min, ω_min, μ_min] (read-only)."""
@@ -54,8 +55,8 @@ class UavLimits:
         return a_max, float(self.flight_path_angle[0]), float(self.flight_path_angle[1])
 
     def kernel(self) -> compiled.FlightLimits:
-        """These limits as the compiled step takes them."""
-        return compiled.FlightLimits(self.low(), self.high(), *self.kernel_bounds())
+        """These limits as the compiled step takes them (built once: the limits are frozen)."""
+        return self._kernel
 
 
 def command_from_action(action: np.ndarray, limits: UavLimits) -> np.ndarray:

@@ -274,7 +274,7 @@ class ObstacleField:
         The cheap sphere test keeps the exact query to the few nearby point–obstacle pairs.
         """
         if _jit.ENABLED:
-            return compiled.clearance_within(points, float(horizon), self.geometry)
+            return compiled.clearance_within(points, float(horizon), tuple(self.geometry))
         rel = points[:, None, :] - self.center[None, :, :]
         bound = np.sqrt((rel * rel).sum(axis=-1)) - self._bound_radius
         near_p, near_o = np.nonzero(bound <= horizon)
@@ -285,15 +285,23 @@ class ObstacleField:
     @property
     def geometry(self) -> compiled.ObstacleGeometry:
         """The field as the compiled distance kernels read it (the centres are this field's own
-        array, so a moving field's kernels update them in place)."""
-        return compiled.ObstacleGeometry(
-            self.center, self._bound_radius, self._cyl_slot, self._cyl_radius, self._cyl_half_h, self._box_slot,
-            self._box_gather, self._box_offset, self._box_half, self._box_cos, self._box_sin)
+        array, so a moving field's kernels update them in place).  Built once and kept while the
+        centre array is the same object (the numpy path's ``advance`` replaces it)."""
+        g = self.__dict__.get("_geometry")
+        if g is None or g.center is not self.center:
+            g = self._geometry = compiled.ObstacleGeometry(
+                self.center, self._bound_radius, self._cyl_slot, self._cyl_radius, self._cyl_half_h, self._box_slot,
+                self._box_gather, self._box_offset, self._box_half, self._box_cos, self._box_sin)
+        return g
 
     @property
     def motion(self) -> compiled.ObstacleMotion:
-        """What the compiled step moves (:func:`apf_marl.world.compiled.advance`)."""
-        return compiled.ObstacleMotion(self.moving, self.velocity, self.half_extent, self.descriptor)
+        """What the compiled step moves (:func:`apf_marl.world.compiled.advance`), kept while the
+        velocity and descriptor arrays are the same objects."""
+        m = self.__dict__.get("_motion")
+        if m is None or m.velocity is not self.velocity or m.descriptor is not self.descriptor:
+            m = self._motion = compiled.ObstacleMotion(self.moving, self.velocity, self.half_extent, self.descriptor)
+        return m
 
     def describe(self, i: int) -> str:
         return f"{KIND_NAMES[self.kind[i]]} #{i}"

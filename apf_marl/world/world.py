@@ -161,10 +161,11 @@ class World:
         idx = np.flatnonzero(self.active)
         if _jit.ENABLED:  # the whole step up to the broadcast in one kernel
             field = self.obstacles
-            uav = compiled.UavState(self.position, self.speed, self.heading, self.gamma, self.command, self.message,
-                                    self.active)
-            out = compiled.step(idx, action, uav, self.limits.kernel(), field.motion, self._step_context(),
-                                field.geometry)
+            uav = (self.position, self.speed, self.heading, self.gamma, self.command, self.message, self.active)
+            # plain tuples in the named tuples' field order (UavState, FlightLimits, ...; world/compiled.py)
+            out = compiled.StepResult._make(compiled.step(
+                idx, action, uav, tuple(self.limits.kernel()), tuple(field.motion), self._step_context(),
+                tuple(field.geometry)))
             self.clearance, self.distance, self.velocity = out.clearance, out.distance, out.velocity
             self.steps += 1
             self.time = self.steps * self.dt
@@ -192,9 +193,10 @@ class World:
         self._broadcast()
         return events
 
-    def _step_context(self) -> compiled.StepContext:
-        return compiled.StepContext(self.dt, self.wind, self.bounds_min, self.bounds_max, self.goal,
-                                    self.goal_radius, self.radius, self.clearance_horizon)
+    def _step_context(self) -> tuple:
+        """A :class:`~apf_marl.world.compiled.StepContext`'s fields as the kernels take them (a plain tuple)."""
+        return (self.dt, self.wind, self.bounds_min, self.bounds_max, self.goal, self.goal_radius, self.radius,
+                self.clearance_horizon)
 
     def _detect(
         self, idx: np.ndarray, a: np.ndarray, b: np.ndarray, obstacle_start: np.ndarray | None
@@ -203,7 +205,7 @@ class World:
         if _jit.ENABLED:
             shift, l_obs = self._obstacle_shift(obstacle_start)
             return StepEvents(*compiled.events(idx, a, b, self.clearance, shift, l_obs, obstacle_start is not None,
-                                               self.distance, self._step_context(), self.obstacles.geometry))
+                                               self.distance, self._step_context(), tuple(self.obstacles.geometry)))
         n = self.n
         s_goal = np.full(n, NO_EVENT)
         hit_uav = np.full(n, -1)

@@ -267,3 +267,23 @@ def test_the_first_50_development_fields_of_v1_are_unchanged():
         env.reset(seed=episode_seed(0, k))
         digest.update(json.dumps([a.model_dump() for a in env.field_agents] + [o.model_dump() for o in env.field_obstacles]).encode())
     assert digest.hexdigest()[:24] == "37d4b462e143144b9db91dd7"
+
+
+def test_every_generator_module_is_in_the_scenario_union():
+    """A generator is one module of scenarios/generators/: each module's specs validate as the
+    scenario's ``generator`` with their own ``type``, and the type names are unique."""
+    import importlib
+    import pkgutil
+
+    from apf_marl.scenarios import generators
+
+    modules = [m.name for m in pkgutil.iter_modules(generators.__path__) if not m.name.startswith("_")]
+    listed = [c for m in modules for c in importlib.import_module(f"{generators.__name__}.{m}").GENERATORS]
+    assert set(listed) == set(generators.GENERATOR_SPECS) and len(listed) == len(generators.GENERATOR_SPECS)
+    names = [generators.type_name(c) for c in listed]
+    assert len(set(names)) == len(names) and set(names) == set(generators.GENERATORS)
+    base = {k: v for k, v in apf_marl.scenarios.dump(apf_marl.scenarios.load("monte_carlo_5km")).items()
+            if k != "generator"}
+    for name, cls in zip(names, listed):
+        s = apf_marl.scenarios.validate({**base, "generator": {"type": name}})
+        assert type(s.generator) is cls

@@ -16,9 +16,12 @@ import yaml
 from pydantic import ValidationError
 
 from apf_marl.scenarios.build import build_obstacles, check_missions
-from apf_marl.scenarios.errors import ScenarioError, format_validation_error
-from apf_marl.scenarios.generators import generate_field
-from apf_marl.scenarios.spec import Scenario
+from apf_marl.scenarios.errors import ScenarioError, format_validation_error, read_unions
+from apf_marl.scenarios.generators import GENERATOR_SPECS, generate_field
+from apf_marl.scenarios.spec import Scenario, bind_generators
+
+bind_generators(GENERATOR_SPECS)  # Scenario.generator: the union of every generator module's spec
+read_unions(Scenario)  # the obstacle and generator tags, for the error messages
 
 __all__ = [
     "Scenario",

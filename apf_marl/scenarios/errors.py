@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import typing
 from typing import Any
 
 from pydantic import BaseModel, ValidationError
@@ -13,18 +14,23 @@ class ScenarioError(ValueError):
     """A scenario file, dict or override is invalid.  The message names the field."""
 
 
-def _tagged() -> dict[str, dict[str, type[BaseModel]]]:
-    """The discriminated unions: their field name → tag → model (pydantic puts the tag in ``loc``)."""
-    from apf_marl.scenarios import spec
+_UNIONS: dict[str, dict[str, type[BaseModel]]] = {}
 
-    return {
-        "obstacles": {"cylinder": spec.CylinderSpec, "box": spec.BoxSpec, "u_shape": spec.UShapeSpec},
-        "generator": {
-            "monte_carlo_5km_v1": spec.MonteCarlo5kmV1,
-            "monte_carlo_5km_v2": spec.MonteCarlo5kmV2,
-            "monte_carlo_5km_swarm_v1": spec.MonteCarlo5kmSwarmV1,
-        },
-    }
+
+def _tagged() -> dict[str, dict[str, type[BaseModel]]]:
+    """The discriminated unions of the scenario model: field name → tag → model (pydantic puts the
+    tag in ``loc``), read off the model (:func:`read_unions`)."""
+    return _UNIONS
+
+
+def read_unions(model: type[BaseModel]) -> None:
+    """Record the fields of ``model`` whose annotation holds several models told apart by a
+    ``type`` literal (the obstacles and the generators), for the error messages."""
+    for name, field in model.model_fields.items():
+        members = [m for m in _models_in(field.annotation) if "type" in m.model_fields]
+        tags = {typing.get_args(m.model_fields["type"].annotation)[0]: m for m in members}
+        if len(tags) > 1:
+            _UNIONS[name] = tags
 
 
 def _is_tag(loc: tuple[Any, ...], k: int) -> bool:
@@ -66,6 +72,12 @@ def _allowed_keys(model: type[BaseModel], loc: tuple[Any, ...]) -> list[str] | N
     if isinstance(current, type) and issubclass(current, BaseModel):
         return list(current.model_fields)
     return None
+
+
+def _models_in(annotation: Any) -> list[type[BaseModel]]:
+    if isinstance(annotation, type) and issubclass(annotation, BaseModel):
+        return [annotation]
+    return [m for arg in getattr(annotation, "__args__", ()) or () for m in _models_in(arg)]
 
 
 def _model_in(annotation: Any) -> type[BaseModel] | None:

@@ -8,7 +8,7 @@ the field.  Units are SI; angles in radians; world frame x east, y north, z up.
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal, Union
+from typing import Annotated, Any, Literal, Union
 
 from pydantic import AfterValidator, BaseModel, ConfigDict, Field, model_validator
 
@@ -17,10 +17,11 @@ __all__ = [
     "BoundsSpec",
     "BoxSpec",
     "CylinderSpec",
-    "GeneratorSpec",
-    "MonteCarlo5kmSwarmV1",
-    "MonteCarlo5kmV1",
-    "MonteCarlo5kmV2",
+    "Interval",
+    "NonNegative",
+    "Positive",
+    "Spec",
+    "bind_generators",
     "LinkSpec",
     "ObservationSpec",
     "ObstacleSpec",
@@ -48,11 +49,11 @@ Positive = Annotated[float, Field(gt=0)]
 NonNegative = Annotated[float, Field(ge=0)]
 
 
-class _Spec(BaseModel):
+class Spec(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True, allow_inf_nan=False, frozen=True)
 
 
-class BoundsSpec(_Spec):
+class BoundsSpec(Spec):
     """Axis-aligned world box; leaving it is a failure event."""
 
     min: Vec3
@@ -66,7 +67,7 @@ class BoundsSpec(_Spec):
         return self
 
 
-class UavSpec(_Spec):
+class UavSpec(Spec):
     """One UAV type: control bounds (seed 000 §1) and geometry."""
 
     speed: Interval = [0.0, 20.0]
@@ -106,7 +107,7 @@ class UavSpec(_Spec):
         return self
 
 
-class AgentSpec(_Spec):
+class AgentSpec(Spec):
     """One UAV's mission."""
 
     start: Vec3
@@ -119,7 +120,7 @@ class AgentSpec(_Spec):
     """Agent id; null: ``uav_<index>``."""
 
 
-class _ObstacleBase(_Spec):
+class _ObstacleBase(Spec):
     velocity: Vec3 = [0.0, 0.0, 0.0]
     """Constant velocity, m/s, reflected at the world bounds."""
 
@@ -180,7 +181,7 @@ class UShapeSpec(_ObstacleBase):
 ObstacleSpec = Annotated[Union[CylinderSpec, BoxSpec, UShapeSpec], Field(discriminator="type")]
 
 
-class LinkSpec(_Spec):
+class LinkSpec(Spec):
     """Inter-UAV data link (seed 000 §2.1)."""
 
     delay: NonNegative = 0.1
@@ -201,13 +202,13 @@ class LinkSpec(_Spec):
         return self
 
 
-class WindSpec(_Spec):
+class WindSpec(Spec):
     """Constant wind added to every UAV's ground velocity."""
 
     velocity: Vec3 = [0.0, 0.0, 0.0]
 
 
-class ObservationSpec(_Spec):
+class ObservationSpec(Spec):
     """Observation slot counts."""
 
     neighbors: Annotated[int, Field(ge=0)] | None = None
@@ -216,7 +217,7 @@ class ObservationSpec(_Spec):
     """M nearest sensed obstacles reported."""
 
 
-class RewardSpec(_Spec):
+class RewardSpec(Spec):
     """Per-step reward weights (see docs/env.md)."""
 
     progress: float = 1.0
@@ -231,64 +232,19 @@ class RewardSpec(_Spec):
     """Times the mean square of the normalised turn and climb commands."""
 
 
-class _FieldGeneratorBase(_Spec):
-    """The random 5 km field of seed 000 §3.5: cylinders and one large U-shape."""
-
-    n_cylinders: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [
-        20,
-        40,
-    ]
-    cylinder_radius: Interval = [50.0, 150.0]
-    cylinder_top: Interval = [200.0, 400.0]
-    u_width: Interval = [800.0, 1200.0]
-    u_depth: Interval = [500.0, 900.0]
-    u_thickness: Positive = 40.0
-    u_top: Positive = 400.0
-    u_region: Interval = [1500.0, 3500.0]
-    start_region: Interval = [200.0, 600.0]
-    goal_region: Interval = [4400.0, 4800.0]
-    altitude: Interval = [80.0, 120.0]
-    clearance: Positive = 150.0
-    """Minimum clearance of start and goal from every obstacle, and between obstacles, m."""
+GeneratorSpec: Any  # declared only: bound by bind_generators, so Scenario waits for it
+"""A random-field generator drawing agents and obstacles at every reset: the union, on ``type``,
+of every generator's spec (``apf_marl.scenarios.generators``; bound by :func:`bind_generators`)."""
 
 
-class MonteCarlo5kmV1(_FieldGeneratorBase):
-    """Frozen: one UAV corner to corner (docs/scenarios.md)."""
-
-    type: Literal["monte_carlo_5km_v1"]
-
-
-class MonteCarlo5kmV2(_FieldGeneratorBase):
-    """Frozen: v1's field with three category axes drawn per field (docs/scenarios.md)."""
-
-    type: Literal["monte_carlo_5km_v2"]
-    n_cylinders_sparse: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [10, 20]
-    n_cylinders_dense: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [40, 60]
-    goal_near_clearance: Interval = [20.0, 60.0]
-    """Surface distance of the cylinder placed behind a ``near`` goal, m."""
+def bind_generators(specs: tuple[type, ...]) -> None:
+    """Make ``Scenario.generator`` the discriminated union of ``specs`` (called once, by
+    ``apf_marl.scenarios``, after the generator modules are imported: they build on this module)."""
+    globals()["GeneratorSpec"] = Annotated[Union[specs], Field(discriminator="type")]
+    Scenario.model_rebuild(force=True)
 
 
-class MonteCarlo5kmSwarmV1(_FieldGeneratorBase):
-    """Frozen: ``n_uavs`` UAVs whose straight paths cross near the field's centre."""
-
-    type: Literal["monte_carlo_5km_swarm_v1"]
-    n_uavs: Annotated[int, Field(ge=1, le=256)] = 8
-    """Number of UAVs."""
-    crossing_region: Interval = [2200.0, 2800.0]
-    """x and y of the common crossing point, m."""
-    crossing_spread: NonNegative = 200.0
-    """Each UAV's line passes within this distance of the crossing point, m."""
-    leg_length: Interval = [1700.0, 2100.0]
-    """Distance from start (and goal) to the UAV's crossing point, m."""
-    min_start_separation: Positive = 100.0
-    """Starts (and goals) at least this far apart, m."""
-
-
-GeneratorSpec = Annotated[Union[MonteCarlo5kmV1, MonteCarlo5kmV2, MonteCarlo5kmSwarmV1], Field(discriminator="type")]
-"""A random-field generator drawing agents and obstacles at every reset (its ``type`` names it)."""
-
-
-class Scenario(_Spec):
+class Scenario(Spec):
     """A complete scenario: world, UAV type, missions, link, wind and env settings."""
 
     name: str
@@ -303,7 +259,7 @@ class Scenario(_Spec):
     wind: WindSpec = WindSpec()
     observation: ObservationSpec = ObservationSpec()
     rewards: RewardSpec = RewardSpec()
-    generator: GeneratorSpec | None = None
+    generator: GeneratorSpec | None = None  # noqa: F821 (bound by bind_generators)
 
     @model_validator(mode="after")
     def _check(self) -> "Scenario":

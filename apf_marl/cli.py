@@ -47,12 +47,19 @@ def _non_negative_int(text: str) -> int:
     return value
 
 
+def _controller_names() -> list[str]:
+    from apf_marl import controllers
+
+    return list(controllers.BASELINES)
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(prog="apf-marl", description="3D UAV collision-avoidance benchmark")
     sub = p.add_subparsers(dest="command", required=True)
     ev = sub.add_parser("eval", help="score controllers on a scenario's fields")
     ev.add_argument("--controllers", required=True,
-                    help="comma-separated controller names; NAME[key=value,...] overrides parameters (ablations)")
+                    help=f"comma-separated: {', '.join(_controller_names())}, ppo:PATH or residual:PATH; "
+                         "NAME[key=value,...] overrides parameters (ablations)")
     ev.add_argument("--scenario", required=True, help="a bundled scenario name or a scenario file")
     ev.add_argument("--episodes", type=_positive_int, default=20)
     seed = ev.add_mutually_exclusive_group()

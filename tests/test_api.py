@@ -13,7 +13,8 @@ from pettingzoo.test import api_test, parallel_api_test, render_test
 from pettingzoo.utils.conversions import parallel_to_aec
 
 import apf_marl
-from apf_marl import scenarios
+from apf_marl import controllers, scenarios
+from apf_marl.environment.parallel import EVENT_CODES
 from conftest import constant_action, scenario
 
 LOSSY = {"delay": 0.25, "drop": 0.3}
@@ -248,14 +249,81 @@ def test_bad_actions_are_refused(bad, match):
         env.step(bad(env))
 
 
-def test_action_for_finished_agent_is_refused():
-    env = apf_marl.parallel_env(scenario(agents=[{"start": [0.0, 0.0, 100.0], "goal": [11.0, 0.0, 100.0]},
-                                                 {"start": [0.0, 300.0, 100.0], "goal": [900.0, 300.0, 100.0]}]))
-    env.reset(seed=0)
-    _, _, term, _, infos = env.step({a: constant_action(env, a) for a in env.agents})
-    assert term["uav_0"] and infos["uav_0"]["event"] == "goal"
+TWO_AGENTS = [{"start": [0.0, 0.0, 100.0], "goal": [11.0, 0.0, 100.0]},
+              {"start": [0.0, 300.0, 100.0], "goal": [900.0, 300.0, 100.0]}]
+
+
+def test_actions_for_finished_agents_are_ignored_unless_strict():
+    """As stock PettingZoo envs (TorchRL sends an action for every agent): a finished agent's
+    action changes nothing; ``strict_actions=True`` refuses it; an unknown name always raises."""
+    runs = []
+    for give_finished in (False, True):
+        env = apf_marl.parallel_env(scenario(agents=TWO_AGENTS))
+        env.reset(seed=0)
+        _, _, term, _, infos = env.step({a: constant_action(env, a) for a in env.agents})
+        assert term["uav_0"] and infos["uav_0"]["event"] == "goal" and env.agents == ["uav_1"]
+        agents = env.possible_agents if give_finished else env.agents
+        obs, *_ = env.step({a: constant_action(env, a, w=0.3) for a in agents})
+        assert list(obs) == ["uav_1"]
+        runs.append(obs["uav_1"])
+    np.testing.assert_array_equal(runs[0], runs[1])
+    strict = apf_marl.parallel_env(scenario(agents=TWO_AGENTS), strict_actions=True)
+    strict.reset(seed=0)
+    strict.step({a: constant_action(strict, a) for a in strict.agents})
     with pytest.raises(ValueError, match=r"unknown or finished agents \['uav_0'\]"):
-        env.step({a: constant_action(env, a) for a in env.possible_agents})
+        strict.step({a: constant_action(strict, a) for a in strict.possible_agents})
+
+
+def test_an_agent_ending_at_the_time_limit_is_truncated_too():
+    """RLlib ends an episode when all agents are terminated or all truncated: an agent that
+    reaches its goal on the last step is terminated and truncated, so the episode ends."""
+    env = apf_marl.parallel_env(scenario(agents=TWO_AGENTS), max_steps=1)
+    env.reset(seed=0)
+    _, _, term, trunc, _ = env.step({a: constant_action(env, a) for a in env.agents})
+    assert term == {"uav_0": True, "uav_1": False} and trunc == {"uav_0": True, "uav_1": True}
+    assert env.agents == []
+
+
+def test_reset_infos_have_the_step_infos_keys_and_numeric_codes():
+    env = apf_marl.parallel_env(scenario(agents=TWO_AGENTS))
+    _, reset_infos = env.reset(seed=0)
+    _, _, _, _, infos = env.step({a: constant_action(env, a) for a in env.agents})
+    for a in env.possible_agents:
+        assert reset_infos[a].keys() == infos[a].keys()
+        assert reset_infos[a]["event_code"] == 0 and reset_infos[a]["collided_with_id"] == -1
+        assert reset_infos[a]["min_separation"] == pytest.approx(300.0)
+    assert infos["uav_0"]["event"] == "goal" and infos["uav_0"]["event_code"] == EVENT_CODES["goal"]
+    assert all(isinstance(v, (bool, int, float)) for k, v in infos["uav_1"].items() if k not in ("event", "collided_with"))
+
+
+def test_max_cycles_is_max_steps():
+    """PettingZoo's name (its max_cycles_test, BenchMARL's max_steps) for the time limit."""
+    from pettingzoo.test import max_cycles_test
+
+    assert apf_marl.parallel_env("ring_swap_6uav", max_cycles=10).scenario.max_steps == 10
+    with pytest.raises(ValueError, match="disagree"):
+        apf_marl.parallel_env(max_cycles=10, max_steps=20)
+    max_cycles_test(apf_marl)
+
+
+def test_env_pickles_and_copies_after_render():
+    pytest.importorskip("matplotlib")
+    env = apf_marl.parallel_env("crossing_3uav", render_mode="rgb_array")
+    env.reset(seed=0)
+    env.render()
+    for clone in (pickle.loads(pickle.dumps(env)), copy.deepcopy(env)):
+        assert clone.agents == env.agents and clone.render().shape == env.render().shape
+
+
+def test_controllers_fly_the_gymnasium_env_through_sb3_evaluate_policy():
+    gym = pytest.importorskip("gymnasium")
+    evaluation = pytest.importorskip("stable_baselines3.common.evaluation")
+    env = gym.make("apf_marl/SingleUav-v0", scenario="single_uav_open")
+    ctrl = controllers.make("negotiated_apf", env)
+    rewards, _ = evaluation.evaluate_policy(ctrl, env, n_eval_episodes=1, warn=False, return_episode_rewards=True)
+    assert rewards[0] > 50.0  # reaches the goal (goal bonus 100)
+    with pytest.raises(ValueError, match="needs an apf_marl env"):
+        controllers.make("t_apf", gym.make("CartPole-v1"))
 
 
 def test_decode_names_every_slot():

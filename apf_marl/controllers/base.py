@@ -39,6 +39,10 @@ class Controller:
         elif params:
             raise ControllerError(f"{self.name}: takes no parameters, got {sorted(params)}")
         if env is not None:
+            if not hasattr(env, "layout"):  # a wrapped env (gymnasium.make, PettingZoo or SuperSuit wrappers)
+                env = getattr(env, "unwrapped", env)
+            if not (hasattr(env, "scenario") and hasattr(env, "layout")):
+                raise ValueError(f"a controller needs an apf_marl env (or one wrapping it), got {type(env).__name__}")
             scenario, layout = env.scenario, env.layout
         if scenario is None or layout is None:
             raise ValueError("a controller needs an env, or both scenario= and layout=")

@@ -19,7 +19,10 @@ from apf_marl.environment.rewards import step_rewards
 from apf_marl.scenarios.spec import AgentSpec, Scenario
 from apf_marl.world import DataLink, UavLimits, World
 
-__all__ = ["UavSwarmEnv"]
+__all__ = ["EVENT_CODES", "UavSwarmEnv"]
+
+EVENT_CODES = {None: 0, "goal": 1, "obstacle": 2, "uav": 3, "out_of_bounds": 4}
+"""``info["event_code"]``: the event as an integer, for frameworks that keep numeric infos only."""
 
 
 class UavSwarmEnv(ParallelEnv):
@@ -34,8 +37,9 @@ class UavSwarmEnv(ParallelEnv):
     ## Action Space
     ``Box(-1, 1, (3 + m,), float32)``: the normalised ζ command (−1 → lower bound, +1 → upper
     bound of v, ω, μ), then m = ``link.message_size`` message values broadcast with the UAV's
-    next packet.  Values outside [-1, 1] are clipped; a wrong shape, a NaN or inf, or an action
-    for an unknown or finished agent raises ``ValueError``.
+    next packet.  Values outside [-1, 1] are clipped; actions for agents that have finished are
+    ignored (as stock PettingZoo envs do; ``strict_actions=True`` refuses them); a wrong shape, a
+    NaN or inf, an unknown agent name or a missing live agent raises ``ValueError``.
 
     ## Observation Space
     One float32 ``Box`` vector per agent; the layout is documented in
@@ -51,15 +55,22 @@ class UavSwarmEnv(ParallelEnv):
 
     ## Episode End
     An agent terminates when it reaches its goal, collides (obstacle or UAV) or leaves the
-    bounds; it is then removed from ``agents``.  All remaining agents are truncated after
-    ``max_steps`` steps.  ``infos[agent]`` carries ``event`` (``"goal"``, ``"obstacle"``,
-    ``"uav"``, ``"out_of_bounds"`` or ``None``), ``collided_with`` (an obstacle id or agent
-    name), ``goal_reached``, ``distance_to_goal`` and ``min_separation``.
+    bounds; it is then removed from ``agents``.  Every agent still flying at the start of step
+    ``max_steps`` is truncated at its end; one that also reached its goal or failed on that step
+    is terminated as well (terminated wins for bootstrapping), so that a framework that ends the
+    episode when all agents are truncated (RLlib) sees it end.  ``infos[agent]`` (at reset too,
+    with the same keys) carries ``event`` (``"goal"``, ``"obstacle"``, ``"uav"``,
+    ``"out_of_bounds"`` or ``None``) and its ``event_code`` (:data:`EVENT_CODES`),
+    ``collided_with`` (an obstacle id or agent name, or ``None``) and ``collided_with_id`` (the
+    obstacle id or agent index, −1), ``goal_reached``, ``distance_to_goal`` and
+    ``min_separation`` (m; inf for a UAV alone).
 
     ## Arguments
     ``scenario``: a bundled name (``apf_marl.scenarios.names()``), a YAML path, a dict or a
     :class:`~apf_marl.scenarios.Scenario`; ``render_mode``: ``None``, ``"rgb_array"`` or
-    ``"human"``; ``**overrides`` patch the scenario (e.g. ``link={"drop": 0.2}``).
+    ``"human"``; ``strict_actions``: refuse actions for finished agents; ``max_cycles``:
+    PettingZoo's name for ``max_steps``; ``**overrides`` patch the scenario (e.g.
+    ``link={"drop": 0.2}``).
 
     ## Version History
     * v0: initial release.
@@ -76,6 +87,8 @@ class UavSwarmEnv(ParallelEnv):
         self,
         scenario: str | dict[str, Any] | Scenario = "crossing_3uav",
         render_mode: str | None = None,
+        strict_actions: bool = False,
+        max_cycles: int | None = None,
         **overrides: Any,
     ) -> None:
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
@@ -83,8 +96,14 @@ class UavSwarmEnv(ParallelEnv):
                 f"render_mode {render_mode!r} is not supported; allowed: None, "
                 + ", ".join(repr(m) for m in self.metadata["render_modes"])
             )
+        if max_cycles is not None:
+            if "max_steps" in overrides and overrides["max_steps"] != max_cycles:
+                raise ValueError(f"max_cycles={max_cycles!r} and max_steps={overrides['max_steps']!r} disagree; "
+                                 "give one (max_cycles is PettingZoo's name for max_steps)")
+            overrides["max_steps"] = max_cycles
         self.scenario = scenarios.load(scenario, **overrides)
         self.render_mode = render_mode
+        self.strict_actions = bool(strict_actions)
         s = self.scenario
         self.possible_agents = s.agent_names
         n = len(self.possible_agents)
@@ -151,7 +170,9 @@ class UavSwarmEnv(ParallelEnv):
         self._goal_distance = np.sqrt((to_goal * to_goal).sum(axis=1))
         obs = self.layout.encode(self.world, s.uav.sensing_range)
         observations = {a: obs[i] for i, a in enumerate(self.agents)}
-        infos = {a: {} for a in self.agents}
+        separation = self.world.distance.min(axis=1).tolist()
+        infos = {a: self._info((None, None), self._goal_distance[i], separation[i])
+                 for i, a in enumerate(self.agents)}
         if self.render_mode == "human":
             self.render()
         return observations, infos
@@ -194,11 +215,14 @@ class UavSwarmEnv(ParallelEnv):
             raise ValueError("step() called after every agent finished; call reset()")
         live = self._live if len(self._live) == len(self.agents) else set(self.agents)
         self._live = live
-        unknown = [a for a in actions if a not in live]
-        if unknown:
-            raise ValueError(
-                f"actions for unknown or finished agents {unknown}; live agents: {self.agents}"
-            )
+        extra = [a for a in actions if a not in live]
+        if extra:
+            unknown = [a for a in extra if a not in self._index]
+            if unknown or self.strict_actions:
+                raise ValueError(
+                    f"actions for unknown or finished agents {unknown or extra}; live agents: {self.agents}"
+                )
+            actions = {a: actions[a] for a in self.agents if a in actions}  # finished agents: ignored
         missing = [a for a in self.agents if a not in actions]
         if missing:
             raise ValueError(f"no action for live agents {missing}")
@@ -266,15 +290,8 @@ class UavSwarmEnv(ParallelEnv):
             observations[a] = obs[i]
             rew[a] = reward_list[i]
             term[a] = ended[i]
-            trunc[a] = truncate and not ended[i]
-            event, other = event_names[i]
-            infos[a] = {
-                "event": event,
-                "collided_with": other,
-                "goal_reached": event == "goal",
-                "distance_to_goal": d_list[i],
-                "min_separation": sep_list[i],
-            }
+            trunc[a] = truncate  # at the time limit every agent of the step is truncated (see Episode End)
+            infos[a] = self._info(event_names[i], d_list[i], sep_list[i])
         self.agents = [a for a in self.agents if not (term[a] or trunc[a])]
         self._live = set(self.agents)
         if self.render_mode is not None:
@@ -282,6 +299,18 @@ class UavSwarmEnv(ParallelEnv):
             if self.render_mode == "human":
                 self.render()
         return observations, rew, term, trunc, infos
+
+    def _info(self, event: tuple[str | None, Any], distance_to_goal: float, min_separation: float) -> dict[str, Any]:
+        name, other = event
+        return {
+            "event": name,
+            "event_code": EVENT_CODES[name],
+            "collided_with": other,
+            "collided_with_id": -1 if other is None else (other if name == "obstacle" else self._index[other]),
+            "goal_reached": name == "goal",
+            "distance_to_goal": float(distance_to_goal),
+            "min_separation": float(min_separation),
+        }
 
     def _event_names(self, events: Any) -> list[tuple[str | None, Any]]:
         """Per UAV: (event name or None, the obstacle id or agent name it collided with)."""
@@ -319,6 +348,13 @@ class UavSwarmEnv(ParallelEnv):
         if self._renderer is not None:
             self._renderer.close()
             self._renderer = None
+
+    def __getstate__(self) -> dict[str, Any]:
+        """Pickling and deep copies leave the renderer (a matplotlib figure) behind; the copy
+        draws a new one on its next ``render()``."""
+        state = self.__dict__.copy()
+        state["_renderer"] = None
+        return state
 
     @property
     def np_random(self) -> np.random.Generator:

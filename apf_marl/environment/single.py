@@ -57,6 +57,11 @@ class SingleUavEnv(gym.Env):
     def world(self):
         return self._env.world
 
+    @property
+    def layout(self):
+        """The observation layout (what a controller reads)."""
+        return self._env.layout
+
     def decode(self, observation: np.ndarray) -> dict[str, Any]:
         return self._env.decode(observation)
 

@@ -100,7 +100,11 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seconds", type=float, default=3.0, help="measuring time per row")
     parser.add_argument("--profile", type=int, default=0, help="profile apf-marl at this N instead")
+    parser.add_argument("--no-reference", action="store_true", help="measure apf-marl alone, without mpe2")
     args = parser.parse_args()
+    if not args.no_reference and mpe_env(3) is None:
+        parser.error("the reference, mpe2's simple_spread, is not installed: pip install 'apf-marl[bench]' "
+                     "(or pass --no-reference to measure apf-marl alone)")
     if args.profile:
         import cProfile
         import pstats
@@ -112,14 +116,11 @@ def main() -> None:
     rows: list[tuple[str, int, float, float]] = []
     makers: list[tuple[str, Callable[[int], Any], tuple[int, ...]]] = [
         ("apf-marl (30 obstacles)", apf_env, (3, 30, 300)),
-        ("mpe2 simple_spread", mpe_env, (3, 30)),
+        *([] if args.no_reference else [("mpe2 simple_spread", mpe_env, (3, 30))]),
     ]
     for label, make, sizes in makers:
         for n in sizes:
             env = make(n)
-            if env is None:
-                print(f"{label}: not installed, skipped")
-                break
             eps, aps = _measure(env, args.seconds)
             rows.append((label, n, eps, aps))
     mpe = {n: eps for label, n, eps, _ in rows if label.startswith("mpe2")}

@@ -35,8 +35,6 @@ def test_parallel_api(name):
 def test_aec_api(name):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        # the stock checker warns about infinite observation bounds (positions are unbounded)
-        warnings.filterwarnings("ignore", message="Agent's m.* observation space value is")
         api_test(apf_marl.env(name, max_steps=200), num_cycles=200)
 
 
@@ -345,3 +343,64 @@ def test_rewards_follow_the_weights():
     env.reset(seed=0)
     _, rew, *_ = env.step({"uav_0": constant_action(env, "uav_0", v=1.0)})
     assert rew["uav_0"] == pytest.approx(2.0)  # full speed straight at the goal: progress 1
+
+
+@pytest.mark.parametrize("name", ["crossing_3uav", "ring_swap_6uav", "complex_u_clutter", "monte_carlo_5km_swarm"])
+def test_observations_stay_inside_finite_bounds(name):
+    """Every bound is finite (SuperSuit's normalize_obs and the checkers need it) and random
+    flying with wind and moving obstacles keeps every observation inside its space."""
+    env = apf_marl.parallel_env(name, wind={"velocity": [6.0, -4.0, 0.5]}, max_steps=400)
+    space = env.observation_space(env.possible_agents[0])
+    assert np.isfinite(space.low).all() and np.isfinite(space.high).all() and (space.low < space.high).all()
+    rng = np.random.default_rng(0)
+    for seed in (0, 1):
+        obs, _ = env.reset(seed=seed)
+        for _ in range(400):
+            assert all(space.contains(o) for o in obs.values())
+            if not env.agents:
+                break
+            obs, *_ = env.step({a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents})
+
+
+def test_observations_outside_the_bounds_are_clipped():
+    """A pathological obstacle (larger than twice the field's diagonal) is clipped into the space."""
+    spec = scenario(obstacles=[{"type": "box", "center": [500.0, 500.0, 100.0], "size": [9000.0, 10.0, 10.0],
+                                "yaw": 0.0}], uav={"sensing_range": 20000.0})
+    env = apf_marl.parallel_env(spec)
+    obs, _ = env.reset(seed=0)
+    space = env.observation_space("uav_0")
+    assert space.contains(obs["uav_0"])
+    assert env.decode(obs["uav_0"])["obstacles"]["size"][0, 0] == space.high[env.layout.obstacle_slice][6]
+
+
+def test_supersuit_normalize_obs_runs_over_the_finite_bounds():
+    ss = pytest.importorskip("supersuit")
+    env = ss.normalize_obs_v0(apf_marl.parallel_env("ring_swap_6uav"))
+    obs, _ = env.reset(seed=0)
+    for _ in range(20):
+        assert all(np.isfinite(o).all() and o.min() >= 0.0 and o.max() <= 1.0 for o in obs.values())
+        obs, *_ = env.step({a: np.zeros(env.action_space(a).shape, dtype=np.float32) for a in env.agents})
+
+
+@pytest.mark.parametrize("name", ["crossing_3uav", "complex_u_clutter", "monte_carlo_5km_v2", "monte_carlo_5km_swarm"])
+def test_global_state_is_fixed_size_inside_its_space_and_decodes(name):
+    """``state()`` for centralised critics: every UAV and obstacle, ended UAVs zeroed, the generated
+    fields' obstacles within the generator's ``max_obstacles``, always inside ``state_space``."""
+    env = apf_marl.parallel_env(name, max_steps=200)
+    space = env.state_space
+    assert np.isfinite(space.low).all() and np.isfinite(space.high).all()
+    rng = np.random.default_rng(0)
+    for seed in range(4):
+        env.reset(seed=seed)
+        state = env.state()
+        assert state.shape == space.shape and space.contains(state)
+        named = env.decode_state(state)
+        np.testing.assert_allclose(named["position"], env.world.position, rtol=1e-6)
+        assert named["obstacles"]["valid"].sum() == env.world.obstacles.n
+        while env.agents:
+            env.step({a: rng.uniform(-1, 1, env.action_space(a).shape).astype(np.float32) for a in env.agents})
+            state = env.state()
+            assert space.contains(state)
+            named = env.decode_state(state)
+            assert (named["active"] == env.world.active).all()
+            assert not named["position"][~env.world.active].any()

@@ -19,7 +19,6 @@ def test_gymnasium_check_env_via_make(scenario):
     env = gym.make("apf_marl/SingleUav-v0", scenario=scenario, max_steps=200)
     with warnings.catch_warnings():
         warnings.simplefilter("error")
-        warnings.filterwarnings("ignore", message=".*Box observation space (minimum|maximum) value is")  # unbounded positions
         check_env(env.unwrapped, skip_render_check=True)
     check_environments_match(env, gym.make("apf_marl/SingleUav-v0", scenario=scenario, max_steps=200),
                              num_steps=300, seed=3, skip_rew=False, info_comparison="equivalence")

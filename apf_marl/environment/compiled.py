@@ -24,8 +24,9 @@ __all__ = ["observations", "step_outcome"]
 
 @njit
 def observations(position, velocity, speed, heading, gamma, goal, k, ring, last_step, latest, history, now_step,
-                 max_age_steps, dt, m, has_obstacles, clearance, sensing_range, descriptor):
-    """``(N, size)`` float32 observations, as :meth:`ObservationLayout.encode` builds them."""
+                 max_age_steps, dt, m, has_obstacles, clearance, sensing_range, descriptor, low, high):
+    """``(N, size)`` float32 observations, as :meth:`ObservationLayout.encode` builds them,
+    clipped into ``[low, high]`` (float32 ``(size,)``; empty: no clip) as ``np.clip`` does."""
     n = position.shape[0]
     payload = ring.shape[2] + 2
     size = NEIGHBORS_START + k * payload + m * OBSTACLE_SLOT_SIZE
@@ -51,6 +52,14 @@ def observations(position, velocity, speed, heading, gamma, goal, k, ring, last_
             for s in range(m):
                 for f in range(OBSTACLE_SLOT_SIZE):
                     out[i, start + s * OBSTACLE_SLOT_SIZE + f] = block[i, s, f]
+    if low.shape[0]:
+        for i in range(n):
+            for f in range(size):
+                v = out[i, f]  # float32 against float32 bounds, nan kept: np.clip's result
+                if v < low[f]:
+                    out[i, f] = low[f]
+                elif v > high[f]:
+                    out[i, f] = high[f]
     return out
 
 

@@ -30,9 +30,46 @@ from apf_marl.environment import compiled as compiled_env
 from apf_marl.world.link import smallest
 from apf_marl.world.world import World
 
-__all__ = ["ObservationLayout", "decode", "fields", "split"]
+__all__ = ["ObservationLayout", "ObservationRanges", "decode", "fields", "split"]
 
 OWN_FIELDS, GOAL_FIELDS, OBSTACLE_FIELDS = S.OWN_FIELDS, S.GOAL_FIELDS, S.OBSTACLE_FIELDS
+
+
+@dataclass(frozen=True)
+class ObservationRanges:
+    """Finite bounds of every slot, from a scenario (docs/observation.md, "Bounds").
+
+    A UAV's observation can leave its field by one step at most (the step that ends it), so
+    positions get a margin of ``reach`` = (v_max + ‖wind‖)·dt + radius; velocities are bounded by
+    v_max + ‖wind‖; obstacle slots by twice the field's diagonal E (centre offsets, sizes) and the
+    sensing range (clearance in [−E, sensing range]).  Observations are clipped into these bounds;
+    only a pathological scenario (an obstacle larger than 2E, or centred far outside the field)
+    has values that the clip changes."""
+
+    position_low: tuple[float, float, float]
+    position_high: tuple[float, float, float]
+    offset: tuple[float, float, float]  # |goal − position| and |neighbor − position| per axis
+    velocity: float  # |ground velocity| per axis (own and neighbors)
+    speed: tuple[float, float]
+    max_age: float
+    obstacle_extent: float  # |obstacle centre − position| per axis, sizes and thickness
+    obstacle_speed: float
+    sensing_range: float
+
+    @classmethod
+    def from_scenario(cls, s: Any) -> "ObservationRanges":
+        lo, hi = np.asarray(s.bounds.min, dtype=float), np.asarray(s.bounds.max, dtype=float)
+        extent = hi - lo
+        diagonal = float(np.sqrt((extent * extent).sum()))
+        velocity = float(s.uav.speed[1]) + float(np.sqrt(np.square(s.wind.velocity).sum()))
+        reach = velocity * s.dt + float(s.uav.radius)
+        speeds = [float(np.sqrt(np.square(o.velocity).sum())) for o in s.obstacles]
+        return cls(
+            position_low=tuple((lo - reach).tolist()), position_high=tuple((hi + reach).tolist()),
+            offset=tuple((extent + 2.0 * reach).tolist()), velocity=velocity, speed=tuple(map(float, s.uav.speed)),
+            max_age=float(s.link.max_age), obstacle_extent=2.0 * diagonal,
+            obstacle_speed=max(speeds + [float(s.uav.speed[1])]), sensing_range=float(s.uav.sensing_range),
+        )
 
 
 @dataclass(frozen=True)
@@ -44,6 +81,8 @@ class ObservationLayout:
     n_obstacles: int
     message_size: int
     gamma_bounds: tuple[float, float] = (-np.pi / 2, np.pi / 2)
+    ranges: ObservationRanges | None = None
+    """Finite bounds (and the clip into them) from the scenario; ``None``: unbounded slots, no clip."""
 
     @cached_property
     def neighbor_size(self) -> int:
@@ -85,6 +124,8 @@ class ObservationLayout:
 
     @cached_property
     def _bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        if self.ranges is not None:
+            return self._finite_bounds(self.ranges)
         inf = np.inf
         lo, hi = [], []
         own_lo = [-inf] * 6 + [0.0, -np.pi, self.gamma_bounds[0]]
@@ -98,6 +139,24 @@ class ObservationLayout:
         hi += ([1.0] * 3 + [inf] * 6 + [inf, np.pi] + [inf] * 4 + [1.0]) * self.n_obstacles
         return np.array(lo, dtype=np.float32), np.array(hi, dtype=np.float32)
 
+    def _finite_bounds(self, r: ObservationRanges) -> tuple[np.ndarray, np.ndarray]:
+        """The bounds of :class:`ObservationRanges`, slot by slot (the order of :mod:`apf_marl.slots`)."""
+        v, pi = r.velocity, np.pi
+        g0, g1 = self.gamma_bounds
+        own_lo = [*r.position_low, -v, -v, -v, r.speed[0], -pi, g0]
+        own_hi = [*r.position_high, v, v, v, r.speed[1], pi, g1]
+        offset = list(r.offset)
+        goal_lo, goal_hi = [-x for x in offset] + [0.0], offset + [float(np.sqrt(np.square(offset).sum()))]
+        m = self.message_size
+        nb_lo = [-x for x in offset] + [-v] * 3 + [-1.0] * m + [0.0, 0.0]
+        nb_hi = offset + [v] * 3 + [1.0] * m + [r.max_age, 1.0]
+        e, w = r.obstacle_extent, r.obstacle_speed
+        ob_lo = [0.0] * 3 + [-e] * 3 + [0.0] * 4 + [-pi] + [-w] * 3 + [-e, 0.0]
+        ob_hi = [1.0] * 3 + [e] * 3 + [e] * 4 + [pi] + [w] * 3 + [r.sensing_range, 1.0]
+        lo = own_lo + goal_lo + nb_lo * self.n_neighbors + ob_lo * self.n_obstacles
+        hi = own_hi + goal_hi + nb_hi * self.n_neighbors + ob_hi * self.n_obstacles
+        return np.array(lo, dtype=np.float32), np.array(hi, dtype=np.float32)
+
     def space(self) -> spaces.Box:
         lo, hi = self._bounds
         return spaces.Box(lo, hi, dtype=np.float32)
@@ -106,12 +165,13 @@ class ObservationLayout:
         """``(N, size)`` float32 observations of every UAV of ``world`` (ended ones included)."""
         n, K, M = world.n, self.n_neighbors, self.n_obstacles
         pos = world.position
+        low, high = self._clip_bounds
         if _jit.ENABLED:
             link, obs = world.link, world.obstacles
             return compiled_env.observations(
                 pos, world.velocity, world.speed, world.heading, world.gamma, world.goal, K, link._ring,
                 link.last_step, link.latest, link.history, world.steps, link.max_age_steps, link.dt, M,
-                obs.n > 0, world.clearance, float(sensing_range), obs.descriptor,
+                obs.n > 0, world.clearance, float(sensing_range), obs.descriptor, low, high,
             )
         to_goal = world.goal - pos
         parts = [
@@ -138,7 +198,15 @@ class ObservationLayout:
                 parts.append(block.reshape(n, -1))
             else:
                 parts.append(np.zeros((n, M * S.OBSTACLE_SLOT_SIZE)))
-        return np.concatenate(parts, axis=1, dtype=np.float32)
+        out = np.concatenate(parts, axis=1, dtype=np.float32)
+        return np.clip(out, low, high, out=out) if low.size else out
+
+    @cached_property
+    def _clip_bounds(self) -> tuple[np.ndarray, np.ndarray]:
+        """The float32 bounds :meth:`encode` clips into (empty without :attr:`ranges`)."""
+        if self.ranges is None:
+            return np.zeros(0, dtype=np.float32), np.zeros(0, dtype=np.float32)
+        return self._bounds
 
 
 def decode(obs: np.ndarray, layout: ObservationLayout) -> dict[str, Any]:

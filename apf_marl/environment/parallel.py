@@ -14,8 +14,9 @@ from pettingzoo import ParallelEnv
 
 from apf_marl import _jit, scenarios
 from apf_marl.environment import compiled as compiled_env
-from apf_marl.environment.observation import ObservationLayout, decode
+from apf_marl.environment.observation import ObservationLayout, ObservationRanges, decode
 from apf_marl.environment.rewards import step_rewards
+from apf_marl.environment.state import StateLayout
 from apf_marl.scenarios.spec import AgentSpec, Scenario
 from apf_marl.world import DataLink, UavLimits, World
 
@@ -68,7 +69,9 @@ class UavSwarmEnv(ParallelEnv):
     ## Arguments
     ``scenario``: a bundled name (``apf_marl.scenarios.names()``), a YAML path, a dict or a
     :class:`~apf_marl.scenarios.Scenario`; ``render_mode``: ``None``, ``"rgb_array"`` or
-    ``"human"``; ``strict_actions``: refuse actions for finished agents; ``max_cycles``:
+    ``"human"``; ``strict_actions``: refuse actions for finished agents; ``numeric_infos``:
+    infos without the two fields that are strings or ``None`` (``event``, ``collided_with``), for
+    frameworks that turn every info into a tensor (TorchRL, BenchMARL); ``max_cycles``:
     PettingZoo's name for ``max_steps``; ``**overrides`` patch the scenario (e.g.
     ``link={"drop": 0.2}``).
 
@@ -88,6 +91,7 @@ class UavSwarmEnv(ParallelEnv):
         scenario: str | dict[str, Any] | Scenario = "crossing_3uav",
         render_mode: str | None = None,
         strict_actions: bool = False,
+        numeric_infos: bool = False,
         max_cycles: int | None = None,
         **overrides: Any,
     ) -> None:
@@ -104,6 +108,7 @@ class UavSwarmEnv(ParallelEnv):
         self.scenario = scenarios.load(scenario, **overrides)
         self.render_mode = render_mode
         self.strict_actions = bool(strict_actions)
+        self.numeric_infos = bool(numeric_infos)
         s = self.scenario
         self.possible_agents = s.agent_names
         n = len(self.possible_agents)
@@ -113,9 +118,13 @@ class UavSwarmEnv(ParallelEnv):
             n_obstacles=s.observation.obstacles,
             message_size=s.link.message_size,
             gamma_bounds=tuple(s.uav.flight_path_angle),
+            ranges=ObservationRanges.from_scenario(s),
         )
         obs_space = self.layout.space()
         act_space = spaces.Box(-1.0, 1.0, (3 + s.link.message_size,), np.float32)
+        self.state_layout = StateLayout.from_scenario(s)
+        self.state_space = self.state_layout.space()
+        """The global state's space (:meth:`state`; docs/env.md)."""
         self.observation_spaces = {a: obs_space for a in self.possible_agents}
         self.action_spaces = {a: act_space for a in self.possible_agents}
         self.limits = UavLimits(
@@ -139,6 +148,17 @@ class UavSwarmEnv(ParallelEnv):
 
     def action_space(self, agent: str) -> spaces.Box:
         return self.action_spaces[agent]
+
+    def state(self) -> np.ndarray:
+        """The global state (every UAV and obstacle; :mod:`apf_marl.environment.state`), for
+        centralised critics; ``decode_state`` names its slots."""
+        if self.world is None:
+            raise ValueError("state() called before reset()")
+        return self.state_layout.encode(self.world)
+
+    def decode_state(self, state: np.ndarray) -> dict[str, Any]:
+        """Named fields of a :meth:`state` (one or a batch)."""
+        return self.state_layout.decode(state)
 
     def decode(self, observation: np.ndarray) -> dict[str, Any]:
         """Named fields of an observation of this env (see :func:`apf_marl.environment.observation.decode`)."""
@@ -302,15 +322,15 @@ class UavSwarmEnv(ParallelEnv):
 
     def _info(self, event: tuple[str | None, Any], distance_to_goal: float, min_separation: float) -> dict[str, Any]:
         name, other = event
-        return {
-            "event": name,
+        info: dict[str, Any] = {} if self.numeric_infos else {"event": name, "collided_with": other}
+        info.update({
             "event_code": EVENT_CODES[name],
-            "collided_with": other,
             "collided_with_id": -1 if other is None else (other if name == "obstacle" else self._index[other]),
             "goal_reached": name == "goal",
             "distance_to_goal": float(distance_to_goal),
             "min_separation": float(min_separation),
-        }
+        })
+        return info
 
     def _event_names(self, events: Any) -> list[tuple[str | None, Any]]:
         """Per UAV: (event name or None, the obstacle id or agent name it collided with)."""

@@ -112,8 +112,8 @@ class AgentSpec(Spec):
 
     start: Vec3
     goal: Vec3
-    heading: float | None = None
-    """Initial heading φ, rad; null: pointing at the goal."""
+    heading: Annotated[float, Field(ge=-math.pi, le=math.pi)] | None = None
+    """Initial heading φ, rad, in [−π, π]; null: pointing at the goal."""
     speed: NonNegative | None = None
     """Initial airspeed, m/s; null: v_max."""
     name: str | None = None

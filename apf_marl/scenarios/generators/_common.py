@@ -45,6 +45,11 @@ class FiveKmField(Spec):
     clearance: Positive = 150.0
     """Minimum clearance of start and goal from every obstacle, and between obstacles, m."""
 
+    @property
+    def max_obstacles(self) -> int:
+        """The most obstacles a field can hold: the cylinders and one U-shape."""
+        return self.n_cylinders[1] + 1
+
 
 
 def _uniform(rng: np.random.Generator, interval: list[float]) -> float:

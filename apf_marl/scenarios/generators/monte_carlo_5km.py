@@ -39,6 +39,12 @@ class MonteCarlo5kmV2(FiveKmField):
     goal_near_clearance: Interval = [20.0, 60.0]
     """Surface distance of the cylinder placed behind a ``near`` goal, m."""
 
+    @property
+    def max_obstacles(self) -> int:
+        """The most obstacles a field can hold: the denser draw's cylinders, the cylinder behind a
+        ``near`` goal and one U-shape."""
+        return max(self.n_cylinders_sparse[1], self.n_cylinders_dense[1]) + 2
+
 
 def _monte_carlo_5km_v1(scenario: Scenario, g: MonteCarlo5kmV1, rng: np.random.Generator) -> GeneratedField:
     """Seed 000 §3.5: one UAV crossing a 5 km field of random cylinders and one large U-shape.

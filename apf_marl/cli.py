@@ -90,10 +90,13 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
     tr.add_argument("--no-progress", action="store_true")
     sub.add_parser("scenarios", help="list the bundled scenarios")
-    rd = sub.add_parser("render", help="record a replay as a GIF")
+    rd = sub.add_parser("render", help="record a replay: a GIF, or an interactive 3D HTML page")
     rd.add_argument("--scenario", required=True)
-    rd.add_argument("--controller", required=True)
+    rd.add_argument("--controller", required=True,
+                    help="a controller spec; with --format html a comma-separated list, flown on the same field")
     rd.add_argument("--out", required=True)
+    rd.add_argument("--format", choices=["gif", "html"], default=None,
+                    help="gif (matplotlib frames) or html (plotly, one self-contained file); default: from --out")
     rd.add_argument("--seed", type=_non_negative_int, default=0)
     rd.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
                     help="override a scenario value: dotted key, YAML value; repeatable")
@@ -269,15 +272,27 @@ def _write_summary(out: Path, summary: list[dict[str, Any]]) -> None:
 
 def _render(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     import apf_marl
-    from apf_marl import policies
+    from apf_marl import controllers, policies
     from apf_marl.controllers import ControllerError
 
     scenario = _load_scenario(parser, args.scenario, args.overrides)
-    try:
-        policies.validate(args.controller)
-    except ControllerError as e:
-        parser.error(f"--controller: {e}")
+    fmt = args.format or ("html" if args.out.endswith(".html") else "gif")
+    names = controllers.split_list(args.controller) if fmt == "html" else [args.controller]
+    for name in names:
+        try:
+            policies.validate(name)
+        except ControllerError as e:
+            parser.error(f"--controller: {e}")
     out = _check_out(parser, args.out, is_dir=False)
+    if fmt == "html":
+        try:
+            from apf_marl.replay import html_replay
+            import plotly  # noqa: F401
+        except ImportError:
+            parser.error("render --format html needs plotly: pip install 'apf-marl[viz]'")
+        html_replay(scenario, names, seed=args.seed, out=out, max_steps=args.max_steps)
+        print(f"3D replay of {', '.join(names)} on seed {args.seed} written to {out}")
+        return 0
     try:
         import imageio.v2 as imageio
     except ImportError:

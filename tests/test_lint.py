@@ -20,6 +20,6 @@ def test_ruff_finds_nothing():
     ruff = shutil.which("ruff", path=str(Path(sys.executable).parent)) or shutil.which("ruff")
     if ruff is None:
         pytest.skip("ruff is in the dev extra")
-    res = subprocess.run([ruff, "check", "apf_marl", "tests", "benchmarks"], cwd=ROOT,
+    res = subprocess.run([ruff, "check", "apf_marl", "tests", "benchmarks", "examples"], cwd=ROOT,
                          capture_output=True, text=True, timeout=120)
     assert res.returncode == 0, res.stdout + res.stderr

@@ -1,0 +1,46 @@
+"""The interactive 3D replay: its figure's structure and the self-contained HTML file."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import apf_marl
+from conftest import scenario
+
+pytest.importorskip("plotly")
+
+from apf_marl.replay import html_replay, obstacle_mesh, replay_figure  # noqa: E402
+
+
+def test_obstacle_meshes_lie_on_their_obstacles():
+    """Every vertex of a cylinder's, a box's and a U-shape's mesh is on the obstacle (clearance 0,
+    or inside where a U's boxes meet), and the triangles use every vertex."""
+    obstacles = [{"type": "cylinder", "center": [-300.0, 0.0], "radius": 40.0, "height": [0.0, 150.0]},
+                 {"type": "box", "center": [300.0, 200.0, 60.0], "size": [80.0, 30.0, 120.0], "yaw": 0.4},
+                 {"type": "u_shape", "center": [300.0, -300.0], "width": 200.0, "depth": 150.0, "thickness": 20.0,
+                  "height": [0.0, 120.0], "yaw": -0.7}]
+    env = apf_marl.parallel_env(scenario(obstacles=obstacles))
+    env.reset(seed=0)
+    for k, spec in enumerate(env.field_obstacles):
+        vertices, faces = obstacle_mesh(spec)
+        assert faces.min() == 0 and faces.max() == len(vertices) - 1
+        clearance = env.world.obstacles.clearance_within(vertices, 1e9)[:, k]
+        assert clearance.max() < 1e-6 and np.isclose(clearance, 0.0, atol=1e-6).sum() >= 8
+
+
+def test_replay_shows_every_obstacle_trail_event_and_a_time_slider(tmp_path):
+    names = ["t_apf", "negotiated_apf"]
+    fig = replay_figure("crossing_3uav", names, seed=0, frames=20)
+    env = apf_marl.parallel_env("crossing_3uav")
+    env.reset(seed=0)
+    kinds = [t.type for t in fig.data]
+    assert kinds.count("mesh3d") == len(env.field_obstacles)
+    trails = [t for t in fig.data if t.type == "scatter3d" and t.mode == "lines"]
+    assert len(trails) == len(names) * len(env.possible_agents)
+    ends = [t for t in fig.data if t.name and t.name.endswith(" ends")]
+    assert len(ends) == len(names) and all(" at step " in h for t in ends for h in t.hovertext)
+    assert 2 <= len(fig.frames) <= 20 and len(fig.layout.sliders[0].steps) == len(fig.frames)
+    out = html_replay("crossing_3uav", names, seed=0, out=tmp_path / "replay.html", frames=5)
+    text = out.read_text()
+    assert "Plotly.newPlot" in text and "<script src=\"http" not in text  # plotly.js embedded: opens offline

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -88,7 +89,7 @@ BAD = {
     "drop NaN": (scenario(link={"drop": math.nan}), "link.drop: Input should be a finite number"),
     "vmin > vmax": (scenario(uav={"speed": [30.0, 20.0]}), "uav.speed: must be [min, max] with min <= max"),
     "turn rate reversed": (scenario(uav={"turn_rate": [0.5, -0.5]}), "uav.turn_rate: must be [min, max]"),
-    "radius <= 0": (scenario(uav={"radius": 0.0}), "uav.radius: Input should be greater than 0"),
+    "radius <= 0": (scenario(uav={"radius": 0.0}), "uav.radius: Input should be greater than or equal to 0.05"),
     "bounds min >= max": (scenario(bounds={"min": [0.0, 0.0, 0.0], "max": [10.0, 0.0, 10.0]}), "bounds: min must be below max on every axis, got y"),
     "bounds not 3-D": (scenario(bounds={"min": [0.0, 0.0], "max": [10.0, 10.0, 10.0]}), "bounds.min: List should have at least 3 items"),
     "no agents": (scenario(agents=[]), "agents: List should have at least 1 item"),
@@ -287,3 +288,42 @@ def test_every_generator_module_is_in_the_scenario_union():
     for name, cls in zip(names, listed):
         s = apf_marl.scenarios.validate({**base, "generator": {"type": name}})
         assert type(s.generator) is cls
+
+
+LIMITS = {
+    "an obstacle's velocity of 1e30": (
+        {"obstacles": [{"type": "cylinder", "center": [0.0, 300.0], "radius": 10.0, "height": [0.0, 50.0],
+                        "velocity": [1e30, 0.0, 0.0]}]},
+        "obstacles[0].velocity[0]: Input should be less than or equal to 343"),
+    "an obstacle centred at 1e30": (
+        {"obstacles": [{"type": "cylinder", "center": [1e30, 300.0], "radius": 10.0, "height": [0.0, 50.0]}]},
+        "obstacles[0].center[0]: Input should be less than or equal to 1000000"),
+    "a box 1e30 m long": (
+        {"obstacles": [{"type": "box", "center": [0.0, 300.0, 50.0], "size": [1e30, 1.0, 1.0]}]},
+        "obstacles[0].size[0]: Input should be less than or equal to 1000000"),
+    "bounds of 1e300": ({"bounds": {"min": [-1e300, -10.0, 0.0], "max": [10.0, 10.0, 10.0]}},
+                        "bounds.min[0]: Input should be greater than or equal to -1000000"),
+    "an obstacle outside the bounds": (
+        {"obstacles": [{"type": "cylinder", "center": [9e5, 300.0], "radius": 10.0, "height": [0.0, 50.0]}]},
+        "obstacles[0] (cylinder): lies outside the bounds"),
+    "wind faster than sound": ({"wind": {"velocity": [300.0, 300.0, 0.0]}},
+                               "wind.velocity: speed 424.264 m/s exceeds the limit of 343.0 m/s"),
+    "a supersonic UAV": ({"uav": {"speed": [0.0, 400.0]}}, "uav: speed: v_max must be <= 343.0 m/s"),
+    "a turn rate of 100 rad/s": ({"uav": {"turn_rate": [-100.0, 100.0]}}, "turn_rate must lie in [-10.0, 10.0] rad/s"),
+    "a million observation slots": ({"observation": {"obstacles": 1_000_000}},
+                                    "observation.obstacles: Input should be less than or equal to 256"),
+    "a generator drawing 1e9 cylinders": ({"generator": {"type": "monte_carlo_5km_v1", "n_cylinders": [0, 10**9]}},
+                                          "generator.n_cylinders[1]: Input should be less than or equal to 10000"),
+}
+
+
+@pytest.mark.parametrize("case", list(LIMITS))
+def test_values_beyond_the_physical_limits_are_refused_by_name(case):
+    """docs/scenarios.md "Limits": a value outside a documented range is refused with the field's
+    name and the allowed range (the cases that once allocated 132 GiB or ran with overflow)."""
+    patch, match = LIMITS[case]
+    base = scenarios.dump(scenarios.load("monte_carlo_5km" if "generator" in patch else "crossing_3uav"))
+    if "generator" in patch:
+        patch = {"generator": {**base["generator"], **patch["generator"]}}
+    with pytest.raises(ScenarioError, match=re.escape(match)):
+        scenarios.validate({**base, **patch})

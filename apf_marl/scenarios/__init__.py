@@ -15,7 +15,7 @@ from typing import Any
 import yaml
 from pydantic import ValidationError
 
-from apf_marl.scenarios.build import build_obstacles, check_missions
+from apf_marl.scenarios.build import build_obstacles, check_missions, check_obstacles
 from apf_marl.scenarios.errors import ScenarioError, format_validation_error, read_unions
 from apf_marl.scenarios.generators import GENERATOR_SPECS, generate_field
 from apf_marl.scenarios.spec import Scenario, bind_generators
@@ -76,11 +76,12 @@ def validate(data: dict[str, Any], source: str = "<dict>") -> Scenario:
         scenario = Scenario.model_validate(data)
     except ValidationError as e:
         raise ScenarioError(format_validation_error(e, Scenario, source)) from None
-    if scenario.agents is not None:
-        try:
+    try:
+        check_obstacles(scenario, scenario.obstacles)
+        if scenario.agents is not None:
             check_missions(scenario, scenario.agents, build_obstacles(scenario.obstacles))
-        except ScenarioError as e:
-            raise ScenarioError(f"invalid scenario {source}: {e}") from None
+    except ScenarioError as e:
+        raise ScenarioError(f"invalid scenario {source}: {e}") from None
     return scenario
 
 

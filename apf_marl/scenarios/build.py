@@ -85,3 +85,30 @@ def check_missions(
             f"{where}[{max(i, j)}].start: overlaps {where}[{min(i, j)}].start "
             f"(distance {d[i, j]:.2f} m < 2 x radius = {2 * r} m)"
         )
+
+
+def obstacle_extent(spec: ObstacleSpec) -> tuple[np.ndarray, np.ndarray]:
+    """An axis-aligned box ``(lo (3,), hi (3,))`` that holds the obstacle (its bounding circle in x, y)."""
+    if spec.type == "cylinder":
+        reach, centre, z = spec.radius, spec.center, spec.height
+    elif spec.type == "box":
+        reach, centre = 0.5 * float(np.hypot(spec.size[0], spec.size[1])), spec.center[:2]
+        z = [spec.center[2] - spec.size[2] / 2, spec.center[2] + spec.size[2] / 2]
+    else:
+        reach, centre, z = 0.5 * float(np.hypot(spec.width, spec.depth)), spec.center, spec.height
+    c = np.asarray(centre, dtype=float)
+    return np.array([c[0] - reach, c[1] - reach, z[0]]), np.array([c[0] + reach, c[1] + reach, z[1]])
+
+
+def check_obstacles(scenario: Scenario, obstacles: list[ObstacleSpec], where: str = "obstacles") -> None:
+    """Refuse an obstacle that lies wholly outside the bounds (it could never matter, and a far-off
+    one only costs precision)."""
+    lo, hi = np.array(scenario.bounds.min), np.array(scenario.bounds.max)
+    for i, spec in enumerate(obstacles):
+        o_lo, o_hi = obstacle_extent(spec)
+        if np.any(o_hi < lo) or np.any(o_lo > hi):
+            raise ScenarioError(
+                f"{where}[{i}] ({spec.type}): lies outside the bounds {lo.tolist()} .. {hi.tolist()} "
+                f"(its extent {np.round(o_lo, 3).tolist()} .. {np.round(o_hi, 3).tolist()}); obstacles must "
+                "intersect the bounds"
+            )

@@ -17,6 +17,7 @@ __all__ = [
     "BoundsSpec",
     "BoxSpec",
     "CylinderSpec",
+    "CountRange",
     "Interval",
     "NonNegative",
     "Positive",
@@ -35,6 +36,28 @@ __all__ = [
 
 MAX_DT = 1.0  # s; the largest step the swept collision checks are documented for
 
+# Physical limits (docs/scenarios.md, "Limits"): generous for any real scenario, finite so that no
+# step allocates memory or loops in proportion to a value of the spec beyond them.
+MAX_COORDINATE = 1.0e6
+"""m: every coordinate (bounds, starts, goals, centres) lies in [−1e6, 1e6], every length below 1e6."""
+MAX_SPEED = 343.0
+"""m/s, the speed of sound: UAV airspeed, each obstacle's and the wind's speed."""
+MAX_RATE = 10.0
+"""rad/s: turn and climb rates."""
+MAX_ACCELERATION = 100.0
+"""m/s² (about 10 g)."""
+MIN_RADIUS = 0.05
+"""m: the smallest UAV radius (the swept obstacle test samples the path every radius/2)."""
+MAX_DURATION = 3600.0
+"""s: link delay and packet age."""
+MAX_STEPS = 10_000_000
+MAX_AGENTS = 10_000
+MAX_OBSTACLES = 100_000
+MAX_SLOTS = 256
+"""Neighbor and obstacle slots of the observation."""
+MAX_WEIGHT = 1.0e6
+"""|reward weight|."""
+
 
 def _ordered(pair: list[float]) -> list[float]:
     if pair[0] > pair[1]:
@@ -42,11 +65,27 @@ def _ordered(pair: list[float]) -> list[float]:
     return pair
 
 
-Vec2 = Annotated[list[float], Field(min_length=2, max_length=2)]
-Vec3 = Annotated[list[float], Field(min_length=3, max_length=3)]
-Interval = Annotated[list[float], Field(min_length=2, max_length=2), AfterValidator(_ordered)]
-Positive = Annotated[float, Field(gt=0)]
-NonNegative = Annotated[float, Field(ge=0)]
+def _slower_than_sound(v: list[float]) -> list[float]:
+    speed = math.sqrt(sum(x * x for x in v))
+    if speed > MAX_SPEED:
+        raise ValueError(f"speed {speed:.6g} m/s exceeds the limit of {MAX_SPEED} m/s")
+    return v
+
+
+Coordinate = Annotated[float, Field(ge=-MAX_COORDINATE, le=MAX_COORDINATE)]
+Vec2 = Annotated[list[Coordinate], Field(min_length=2, max_length=2)]
+Vec3 = Annotated[list[Coordinate], Field(min_length=3, max_length=3)]
+Interval = Annotated[list[Coordinate], Field(min_length=2, max_length=2), AfterValidator(_ordered)]
+Positive = Annotated[float, Field(gt=0, le=MAX_COORDINATE)]
+NonNegative = Annotated[float, Field(ge=0, le=MAX_COORDINATE)]
+Velocity = Annotated[list[Annotated[float, Field(ge=-MAX_SPEED, le=MAX_SPEED)]], Field(min_length=3, max_length=3),
+                     AfterValidator(_slower_than_sound)]
+Duration = Annotated[float, Field(ge=0, le=MAX_DURATION)]
+Yaw = Annotated[float, Field(ge=-2 * math.pi, le=2 * math.pi)]
+Weight = Annotated[float, Field(ge=-MAX_WEIGHT, le=MAX_WEIGHT)]
+CountRange = Annotated[list[Annotated[int, Field(ge=0, le=10_000)]], Field(min_length=2, max_length=2),
+                       AfterValidator(_ordered)]
+"""[min, max] of a generator's random count (up to 10,000)."""
 
 
 class Spec(BaseModel):
@@ -78,9 +117,9 @@ class UavSpec(Spec):
     """[μ_min, μ_max] flight-path-angle rate, rad/s."""
     flight_path_angle: Interval = [-0.5, 0.5]
     """[γ_min, γ_max], rad, inside (−π/2, π/2)."""
-    max_acceleration: Positive | None = None
+    max_acceleration: Annotated[float, Field(gt=0, le=MAX_ACCELERATION)] | None = None
     """Speed change limit, m/s²; null: the commanded speed is reached within the step."""
-    radius: Positive = 1.0
+    radius: Annotated[float, Field(ge=MIN_RADIUS, le=MAX_COORDINATE)] = 1.0
     """Collision radius, m: UAV–UAV collision below 2·radius, UAV–obstacle below radius."""
     safe_distance: Positive = 10.0
     """L_safe, m: separation below it is a violation (seed 000 §3: 10 m)."""
@@ -97,6 +136,12 @@ class UavSpec(Spec):
             raise ValueError(f"speed: v_min must be >= 0, got {self.speed[0]}")
         if self.speed[1] <= 0:
             raise ValueError(f"speed: v_max must be > 0, got {self.speed[1]}")
+        if self.speed[1] > MAX_SPEED:
+            raise ValueError(f"speed: v_max must be <= {MAX_SPEED} m/s (the speed of sound), got {self.speed[1]}")
+        for name in ("turn_rate", "climb_rate"):
+            rates = getattr(self, name)
+            if max(abs(rates[0]), abs(rates[1])) > MAX_RATE:
+                raise ValueError(f"{name} must lie in [-{MAX_RATE}, {MAX_RATE}] rad/s, got {rates}")
         lo, hi = self.flight_path_angle
         if lo <= -math.pi / 2 or hi >= math.pi / 2:
             raise ValueError(f"flight_path_angle must lie inside (-pi/2, pi/2), got {[lo, hi]}")
@@ -121,7 +166,7 @@ class AgentSpec(Spec):
 
 
 class _ObstacleBase(Spec):
-    velocity: Vec3 = [0.0, 0.0, 0.0]
+    velocity: Velocity = [0.0, 0.0, 0.0]
     """Constant velocity, m/s, reflected at the world bounds."""
 
 
@@ -147,7 +192,7 @@ class BoxSpec(_ObstacleBase):
     type: Literal["box"]
     center: Vec3
     size: Annotated[list[Positive], Field(min_length=3, max_length=3)]
-    yaw: float = 0.0
+    yaw: Yaw = 0.0
 
 
 class UShapeSpec(_ObstacleBase):
@@ -163,7 +208,7 @@ class UShapeSpec(_ObstacleBase):
     depth: Positive
     thickness: Positive
     height: Interval
-    yaw: float = 0.0
+    yaw: Yaw = 0.0
 
     @model_validator(mode="after")
     def _check(self) -> "UShapeSpec":
@@ -184,7 +229,7 @@ ObstacleSpec = Annotated[Union[CylinderSpec, BoxSpec, UShapeSpec], Field(discrim
 class LinkSpec(Spec):
     """Inter-UAV data link (seed 000 §2.1)."""
 
-    delay: NonNegative = 0.1
+    delay: Duration = 0.1
     """Latency, s (seed 000: 100 ms); any non-negative value."""
     drop: Annotated[float, Field(ge=0, le=1)] = 0.0
     """Independent packet-loss probability."""
@@ -192,7 +237,7 @@ class LinkSpec(Spec):
     """Communication range, m; null: unlimited."""
     message_size: Annotated[int, Field(ge=0, le=64)] = 4
     """Message slots appended to each action and broadcast with the state."""
-    max_age: Positive = 5.0
+    max_age: Annotated[float, Field(gt=0, le=MAX_DURATION)] = 5.0
     """A neighbor's last packet older than this is reported invalid, s (>= delay)."""
 
     @model_validator(mode="after")
@@ -205,30 +250,30 @@ class LinkSpec(Spec):
 class WindSpec(Spec):
     """Constant wind added to every UAV's ground velocity."""
 
-    velocity: Vec3 = [0.0, 0.0, 0.0]
+    velocity: Velocity = [0.0, 0.0, 0.0]
 
 
 class ObservationSpec(Spec):
     """Observation slot counts."""
 
-    neighbors: Annotated[int, Field(ge=0)] | None = None
+    neighbors: Annotated[int, Field(ge=0, le=MAX_SLOTS)] | None = None
     """K nearest neighbors reported; null: min(n_agents − 1, 6)."""
-    obstacles: Annotated[int, Field(ge=0)] = 8
+    obstacles: Annotated[int, Field(ge=0, le=MAX_SLOTS)] = 8
     """M nearest sensed obstacles reported."""
 
 
 class RewardSpec(Spec):
     """Per-step reward weights (see docs/env.md)."""
 
-    progress: float = 1.0
+    progress: Weight = 1.0
     """Times the reduction of goal distance, in units of v_max·dt."""
-    goal: float = 100.0
+    goal: Weight = 100.0
     """On reaching the goal."""
-    collision: float = -100.0
+    collision: Weight = -100.0
     """On a collision or leaving the bounds."""
-    separation: float = -1.0
+    separation: Weight = -1.0
     """Per step with a neighbor closer than safe_distance."""
-    control: float = -0.01
+    control: Weight = -0.01
     """Times the mean square of the normalised turn and climb commands."""
 
 
@@ -250,11 +295,11 @@ class Scenario(Spec):
     name: str
     description: str = ""
     dt: Annotated[float, Field(gt=0, le=MAX_DT)] = 0.1
-    max_steps: Annotated[int, Field(gt=0)] = 6000
+    max_steps: Annotated[int, Field(gt=0, le=MAX_STEPS)] = 6000
     bounds: BoundsSpec
     uav: UavSpec = UavSpec()
-    agents: Annotated[list[AgentSpec], Field(min_length=1)] | None = None
-    obstacles: list[ObstacleSpec] = []
+    agents: Annotated[list[AgentSpec], Field(min_length=1, max_length=MAX_AGENTS)] | None = None
+    obstacles: Annotated[list[ObstacleSpec], Field(max_length=MAX_OBSTACLES)] = []
     link: LinkSpec = LinkSpec()
     wind: WindSpec = WindSpec()
     observation: ObservationSpec = ObservationSpec()

@@ -3,14 +3,13 @@ that draw U-shapes, cylinders and corner missions."""
 
 from __future__ import annotations
 
-from typing import Annotated, NamedTuple
+from typing import NamedTuple
 
 import numpy as np
-from pydantic import Field
 
 from apf_marl.scenarios.build import build_obstacles
 from apf_marl.scenarios.spec import (
-    AgentSpec, CylinderSpec, Interval, ObstacleSpec, Positive, Scenario, Spec, UShapeSpec,
+    AgentSpec, CountRange, CylinderSpec, Interval, ObstacleSpec, Positive, Scenario, Spec, UShapeSpec,
 )
 
 MAX_TRIES = 200
@@ -28,10 +27,7 @@ class GeneratedField(NamedTuple):
 class FiveKmField(Spec):
     """The random 5 km field of seed 000 §3.5: cylinders and one large U-shape."""
 
-    n_cylinders: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [
-        20,
-        40,
-    ]
+    n_cylinders: CountRange = [20, 40]
     cylinder_radius: Interval = [50.0, 150.0]
     cylinder_top: Interval = [200.0, 400.0]
     u_width: Interval = [800.0, 1200.0]

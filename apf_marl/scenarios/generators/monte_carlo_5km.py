@@ -4,10 +4,9 @@ new type name."""
 
 from __future__ import annotations
 
-from typing import Annotated, Literal
+from typing import Literal
 
 import numpy as np
-from pydantic import Field
 
 from apf_marl.scenarios.generators._common import (
     MAX_TRIES,
@@ -19,7 +18,7 @@ from apf_marl.scenarios.generators._common import (
     _random_u,
     _uniform,
 )
-from apf_marl.scenarios.spec import AgentSpec, CylinderSpec, Interval, ObstacleSpec, Scenario, UShapeSpec
+from apf_marl.scenarios.spec import AgentSpec, CountRange, CylinderSpec, Interval, ObstacleSpec, Scenario, UShapeSpec
 
 __all__ = ["DENSITY_CATEGORIES", "GOAL_CATEGORIES", "MonteCarlo5kmV1", "MonteCarlo5kmV2", "U_CATEGORIES"]
 
@@ -34,8 +33,8 @@ class MonteCarlo5kmV2(FiveKmField):
     """Frozen: v1's field with three category axes drawn per field (docs/scenarios.md)."""
 
     type: Literal["monte_carlo_5km_v2"]
-    n_cylinders_sparse: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [10, 20]
-    n_cylinders_dense: Annotated[list[Annotated[int, Field(ge=0)]], Field(min_length=2, max_length=2)] = [40, 60]
+    n_cylinders_sparse: CountRange = [10, 20]
+    n_cylinders_dense: CountRange = [40, 60]
     goal_near_clearance: Interval = [20.0, 60.0]
     """Surface distance of the cylinder placed behind a ``near`` goal, m."""
 

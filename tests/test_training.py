@@ -310,3 +310,15 @@ def test_display_names_of_learned_and_reimplemented_controllers():
     assert controllers.display_name("residual:runs/res_a/model.zip") == "residual:res_a"
     assert controllers.display_name("ppo:runs/x/checkpoints/model_2048_steps.zip") == "ppo:x"
     assert controllers.display_name("a_apf") == "a_apf*" and controllers.display_name("t_apf") == "t_apf"
+
+
+def test_a_config_file_cannot_name_a_model_to_load(tmp_path):
+    """SB3 checkpoints unpickle code: only a path the user gives is loaded. A train_config.yaml (or
+    configs/*.yaml) whose residual base names a model is refused by field."""
+    from apf_marl.training.config import TrainConfig, TrainConfigError
+
+    bad = tmp_path / "train_config.yaml"
+    bad.write_text("residual: ppo:elsewhere/model.zip\n")
+    with pytest.raises(TrainConfigError, match="residual: .*a config file cannot name a model to load"):
+        TrainConfig.from_file(bad)
+    assert TrainConfig.parse({"residual": "negotiated_apf[safety_margin=0]"}, "x").residual.startswith("negotiated")

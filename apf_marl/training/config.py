@@ -6,7 +6,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
 __all__ = ["TrainConfig", "TrainConfigError", "algorithm_class"]
 
@@ -39,7 +39,8 @@ class TrainConfig(BaseModel):
     max_steps: Annotated[int, Field(gt=0)] | None = None
     """Override the scenario's episode limit (steps)."""
     residual: str | None = None
-    """Base controller of residual RL (e.g. negotiated_apf); null: plain PPO."""
+    """Base controller of residual RL (e.g. negotiated_apf); null: plain PPO.  A scripted
+    controller only: a config file never names a model to load (a checkpoint is code)."""
     alpha: Annotated[float, Field(gt=0, le=2)] = 0.5
     """Residual scale α of clip(base + α·r)."""
     timesteps: Annotated[int, Field(gt=0)] = 100_000
@@ -72,6 +73,16 @@ class TrainConfig(BaseModel):
             if first["type"] == "extra_forbidden":
                 allowed = f"; allowed fields: {', '.join(cls.model_fields)}"
             raise TrainConfigError(f"{source}: {field}: {first['msg']}{allowed}") from None
+
+    @field_validator("residual")
+    @classmethod
+    def _scripted_base(cls, name: str | None) -> str | None:
+        from apf_marl import controllers
+
+        if name is not None and name.partition("[")[0] not in controllers.names():
+            raise ValueError(f"must be a scripted controller ({', '.join(controllers.names())}), got {name!r}; "
+                             "a config file cannot name a model to load")
+        return name
 
     @classmethod
     def from_file(cls, path: str | Path, **overrides: Any) -> "TrainConfig":

@@ -215,7 +215,18 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         if bar is not None:
             bar.close()
         parser.error(str(e))
-    except RuntimeError as e:  # an episode failed: its controller's bug, not the user's input
+    except evaluation.RunLocked as e:
+        if bar is not None:
+            bar.close()
+        print(f"apf-marl eval: {e}", file=sys.stderr)
+        return 1
+    except OSError as e:  # a full disk, an unwritable file: the rows written so far are intact
+        if bar is not None:
+            bar.close()
+        print(f"apf-marl eval: cannot write the results ({e}); the finished episodes in "
+              f"{out / 'episodes.csv'} are kept (--resume continues)", file=sys.stderr)
+        return 1
+    except RuntimeError as e:  # an episode failed or a worker died: not the user's input
         if bar is not None:
             bar.close()
         print(f"apf-marl eval: {e}; the finished episodes are in {out / 'episodes.csv'} (--resume continues)",

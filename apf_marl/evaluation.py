@@ -15,6 +15,7 @@ import dataclasses
 import functools
 import os
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Iterable
@@ -26,6 +27,8 @@ from apf_marl.statistics import bootstrap_interval, wilson_interval
 
 __all__ = [
     "COLUMNS",
+    "RunLocked",
+    "WorkerLost",
     "SPLITS",
     "TIMING_COLUMNS",
     "episode_seed",
@@ -132,8 +135,10 @@ def evaluate(
     jobs = [Job(c, scenario, k, seed, max_steps) for k in range(episodes) for c in names]
     path = Path(out) / "episodes.csv" if out is not None else None
     done: dict[tuple[str, int], dict[str, Any]] = {}
+    lock = None
     if path is not None:
         path.parent.mkdir(parents=True, exist_ok=True)
+        lock = _lock(path.parent)
         if resume:
             kept = _read_rows(path)
             for r in kept:
@@ -171,12 +176,41 @@ def evaluate(
     finally:
         if writer_file is not None:
             writer_file.close()
+        if lock is not None:
+            lock.close()
     order = {c: i for i, c in enumerate(names)}
     rows = sorted(results.values(), key=lambda r: (order[r["controller"]], int(r["episode"])))
     rows = [_typed(r) for r in rows]
     if path is not None:
         _write_rows(path, rows)
     return rows
+
+
+class RunLocked(RuntimeError):
+    """Another run is writing to the same output folder."""
+
+
+def _lock(folder: Path) -> Any:
+    """Hold ``folder/.lock`` (an exclusive ``flock``, released when the run ends or dies) for this
+    run; raise :class:`RunLocked` naming the run that holds it."""
+    import fcntl
+    import sys
+    import time
+
+    handle = (folder / ".lock").open("a+")
+    try:
+        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except OSError:
+        handle.seek(0)
+        holder = handle.read().strip() or "another process"
+        handle.close()
+        raise RunLocked(f"{folder}: another run is writing here ({holder}); wait for it or give another --out") \
+            from None
+    handle.seek(0)
+    handle.truncate()
+    handle.write(f"pid {os.getpid()}, started {time.strftime('%Y-%m-%d %H:%M:%S')}: {' '.join(sys.argv)}\n")
+    handle.flush()
+    return handle
 
 
 def run_jobs(
@@ -249,20 +283,52 @@ def run_local(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], 
         for job in jobs:
             finish(run_job(job))
         return
-    with ProcessPoolExecutor(max_workers=workers) as pool:
-        job_of: dict[Future, Job] = {pool.submit(run_job, j): j for j in jobs}
-        pending: set[Future] = set(job_of)
-        while pending:
-            finished, pending = wait(pending, return_when=FIRST_COMPLETED)
-            for fut in finished:
-                try:
-                    row = fut.result()
-                except Exception as e:
-                    # stop at once: the finished rows are on disk and --resume continues
-                    pool.shutdown(wait=False, cancel_futures=True)
-                    job = job_of[fut]
-                    raise RuntimeError(f"{job.controller} on episode {job.episode} failed: {e}") from e
-                finish(row)
+    import multiprocessing
+
+    with multiprocessing.Manager() as manager:
+        running = manager.dict()  # worker pid -> the job it runs: names the episode a dead worker lost
+        with ProcessPoolExecutor(max_workers=workers, initializer=_register, initargs=(running,)) as pool:
+            job_of: dict[Future, Job] = {pool.submit(_tracked_job, j): j for j in jobs}
+            pending: set[Future] = set(job_of)
+            while pending:
+                finished, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for fut in finished:
+                    try:
+                        row = fut.result()
+                    except BrokenProcessPool as e:
+                        # a worker died (killed, out of memory): its episode is lost, the finished rows are kept
+                        pool.shutdown(wait=False, cancel_futures=True)
+                        lost = ", ".join(f"{c} on episode {k}" for c, k in sorted(running.values(), key=lambda x: x[1]))
+                        raise WorkerLost(f"a worker process died (killed or out of memory) while running "
+                                         f"{lost or 'an episode'}; every finished episode is kept and --resume "
+                                         "runs the rest") from e
+                    except Exception as e:
+                        # stop at once: the finished rows are on disk and --resume continues
+                        pool.shutdown(wait=False, cancel_futures=True)
+                        job = job_of[fut]
+                        raise RuntimeError(f"{job.controller} on episode {job.episode} failed: {e}") from e
+                    finish(row)
+
+
+_REGISTRY: Any = None
+
+
+def _register(registry: Any) -> None:
+    """Pool initializer: the shared pid -> job registry of :func:`run_local`."""
+    global _REGISTRY
+    _REGISTRY = registry
+
+
+def _tracked_job(job: Job) -> dict[str, Any]:
+    """:func:`run_job` with the job in the registry while it runs (a dead worker's stays there)."""
+    _REGISTRY[os.getpid()] = (job.controller, job.episode)
+    row = run_job(job)
+    del _REGISTRY[os.getpid()]
+    return row
+
+
+class WorkerLost(RuntimeError):
+    """A worker process died mid-episode; the message names the episodes it may have been running."""
 
 
 def run_ray(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], None]) -> None:

@@ -281,3 +281,62 @@ def test_the_demo_and_the_baselines_report_import_and_render(tmp_path, scenario_
     evaluation.evaluate(["t_apf", "negotiated_apf"], scenario_file, 2, seed=0, out=tmp_path / "monte_carlo_5km_test")
     text = baselines_report.write_readme(tmp_path).read_text()
     assert "safe success" in text and "Not run yet" in text and "McNemar" in text
+
+
+def killing_job(job):
+    """Episode 1 of t_apf kills its own worker process, as the OOM killer or a SIGKILL would."""
+    import signal
+
+    if job.controller == "t_apf" and job.episode == 1:
+        os.kill(os.getpid(), signal.SIGKILL)
+    return REAL_RUN_JOB(job)
+
+
+REAL_RUN_JOB = evaluation.run_job
+
+
+def test_a_killed_worker_loses_one_episode_keeps_the_rest_and_resume_completes_the_run(tmp_path, scenario_file,
+                                                                                         monkeypatch):
+    monkeypatch.setattr(evaluation, "run_job", killing_job)
+    with pytest.raises(evaluation.WorkerLost, match=r"a worker process died .* t_apf on episode 1"):
+        evaluation.evaluate(["t_apf", "negotiated_apf"], scenario_file, 3, seed=0, workers=2, out=tmp_path / "run")
+    kept = rows_without_timing(tmp_path / "run" / "episodes.csv")
+    assert ("t_apf", "1") not in {(r["controller"], r["episode"]) for r in kept}
+    monkeypatch.setattr(evaluation, "run_job", REAL_RUN_JOB)
+    evaluation.evaluate(["t_apf", "negotiated_apf"], scenario_file, 3, seed=0, workers=2, out=tmp_path / "run",
+                        resume=True)
+    evaluation.evaluate(["t_apf", "negotiated_apf"], scenario_file, 3, seed=0, workers=2, out=tmp_path / "clean")
+    assert rows_without_timing(tmp_path / "run" / "episodes.csv") == rows_without_timing(
+        tmp_path / "clean" / "episodes.csv")
+
+
+def test_two_runs_cannot_write_to_one_folder(tmp_path, scenario_file):
+    holder = evaluation._lock(tmp_path)  # a run in progress
+    try:
+        with pytest.raises(evaluation.RunLocked, match=r"another run is writing here \(pid \d+"):
+            evaluation.evaluate(["t_apf"], scenario_file, 1, seed=0, out=tmp_path)
+    finally:
+        holder.close()
+    assert evaluation.evaluate(["t_apf"], scenario_file, 1, seed=0, out=tmp_path)  # released: runs
+
+
+def test_a_full_disk_fails_in_one_line_and_keeps_the_finished_rows(tmp_path, scenario_file, monkeypatch, capsys):
+    import errno
+
+    from apf_marl.cli import main
+
+    calls = {"n": 0}
+    real_fsync = os.fsync
+
+    def fsync(fd):
+        calls["n"] += 1
+        if calls["n"] == 3:  # the header and the first row are on disk
+            raise OSError(errno.ENOSPC, "No space left on device")
+        return real_fsync(fd)
+
+    monkeypatch.setattr(os, "fsync", fsync)
+    code = main(["eval", "--controllers", "t_apf", "--scenario", str(scenario_file), "--episodes", "3",
+                 "--out", str(tmp_path), "--no-plots"])
+    err = [line for line in capsys.readouterr().err.splitlines() if line.strip() and "episode/s]" not in line]
+    assert code == 1 and len(err) == 1 and "No space left on device" in err[0] and "--resume continues" in err[0]
+    assert len(rows_without_timing(tmp_path / "episodes.csv")) >= 1

@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test bench baselines baselines-report rl-baselines clean install
+.PHONY: demo test fuzz bench baselines baselines-report rl-baselines clean install
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,10 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# The property tests with 2,000 random and mutated scenario specs (a fixed seed: reproducible).
+fuzz: $(STAMP)
+	HYPOTHESIS_PROFILE=fuzz $(BIN)/python -m pytest tests/test_properties.py
 
 # The benchmark tables of baselines/README.md (docs/scenarios.md: development and test fields):
 # about 65 minutes on 2 cores from nothing (the 300 test fields 10 min, the N = 8 swarm 7 min).

@@ -285,9 +285,13 @@ def run_local(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], 
         return
     import multiprocessing
 
-    with multiprocessing.Manager() as manager:
+    # fork where the platform has it, whatever start method another library set (importing TorchRL
+    # sets spawn for the whole process): the workers start at once, with the kernels loaded
+    ctx = multiprocessing.get_context("fork" if "fork" in multiprocessing.get_all_start_methods() else "spawn")
+    with ctx.Manager() as manager:
         running = manager.dict()  # worker pid -> the job it runs: names the episode a dead worker lost
-        with ProcessPoolExecutor(max_workers=workers, initializer=_register, initargs=(running,)) as pool:
+        with ProcessPoolExecutor(max_workers=workers, mp_context=ctx, initializer=_register,
+                                 initargs=(running,)) as pool:
             job_of: dict[Future, Job] = {pool.submit(_tracked_job, j): j for j in jobs}
             pending: set[Future] = set(job_of)
             while pending:

@@ -102,7 +102,7 @@ def test_cli_malformed_scenario_file(tmp_path):
     bad.write_text("name: x\ndt: -1\nbounds: {min: [0, 0, 0], max: [1, 1, 1]}\nagents: [{start: [0, 0, 0], goal: [1, 1, 1]}]\n")
     res = subprocess.run([sys.executable, "-m", "apf_marl.cli", "eval", "--controllers", "t_apf", "--scenario", str(bad),
                           "--out", str(tmp_path / "o")], capture_output=True, text=True, timeout=120)
-    assert res.returncode == 2 and "dt: Input should be greater than 0" in res.stderr and "Traceback" not in res.stderr
+    assert res.returncode == 2 and "dt: Input should be greater than or equal to 0.001" in res.stderr and "Traceback" not in res.stderr
 
 
 def test_cli_scenarios_lists_the_bundled_ones(capsys):

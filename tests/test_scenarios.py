@@ -81,7 +81,7 @@ BAD = {
     "bool for a count": (scenario(max_steps=True), "max_steps: Input should be a valid integer"),
     "NaN": (scenario(dt=math.nan), "dt: Input should be a finite number"),
     "inf in a vector": (scenario(wind={"velocity": [0.0, math.inf, 0.0]}), "wind.velocity[1]: Input should be a finite number"),
-    "dt <= 0": (scenario(dt=0.0), "dt: Input should be greater than 0"),
+    "dt <= 0": (scenario(dt=0.0), "dt: Input should be greater than or equal to 0.001"),
     "dt too large": (scenario(dt=2.0), "dt: Input should be less than or equal to 1"),
     "max_steps <= 0": (scenario(max_steps=0), "max_steps: Input should be greater than 0"),
     "negative delay": (scenario(link={"delay": -0.1}), "link.delay: Input should be greater than or equal to 0"),
@@ -312,6 +312,9 @@ LIMITS = {
     "a turn rate of 100 rad/s": ({"uav": {"turn_rate": [-100.0, 100.0]}}, "turn_rate must lie in [-10.0, 10.0] rad/s"),
     "a million observation slots": ({"observation": {"obstacles": 1_000_000}},
                                     "observation.obstacles: Input should be less than or equal to 256"),
+    "a link ring of 7.6e8 values": ({"dt": 0.001, "max_steps": 10_000_000, "link": {"max_age": 3600.0, "message_size": 64}},
+                                    "link.max_age: the link would keep 3600002 steps x 3 UAVs x 70 values"),
+    "a step of 1e-300 s": ({"dt": 1e-300}, "dt: Input should be greater than or equal to 0.001"),
     "a generator drawing 1e9 cylinders": ({"generator": {"type": "monte_carlo_5km_v1", "n_cylinders": [0, 10**9]}},
                                           "generator.n_cylinders[1]: Input should be less than or equal to 10000"),
 }

@@ -209,7 +209,8 @@ class UavSwarmEnv(ParallelEnv):
         speed = np.array([a.speed if a.speed is not None else s.uav.speed[1] for a in agents])
         speed = clip(speed, *s.uav.speed)
         m = s.link.message_size
-        link = DataLink(len(agents), 6 + m, s.dt, s.link.delay, s.link.drop, s.link.range, s.link.max_age)
+        link = DataLink(len(agents), 6 + m, s.dt, s.link.delay, s.link.drop, s.link.range, s.link.max_age,
+                        max_steps=s.max_steps)
         return World(
             start=start,
             goal=goal,

@@ -35,6 +35,7 @@ __all__ = [
 ]
 
 MAX_DT = 1.0  # s; the largest step the swept collision checks are documented for
+MIN_DT = 1.0e-3  # s
 
 # Physical limits (docs/scenarios.md, "Limits"): generous for any real scenario, finite so that no
 # step allocates memory or loops in proportion to a value of the spec beyond them.
@@ -57,6 +58,8 @@ MAX_SLOTS = 256
 """Neighbor and obstacle slots of the observation."""
 MAX_WEIGHT = 1.0e6
 """|reward weight|."""
+MAX_LINK_VALUES = 250_000_000
+"""Values the link's packet ring may hold (steps kept × UAVs × (6 + message size); 2 GB)."""
 
 
 def _ordered(pair: list[float]) -> list[float]:
@@ -294,7 +297,7 @@ class Scenario(Spec):
 
     name: str
     description: str = ""
-    dt: Annotated[float, Field(gt=0, le=MAX_DT)] = 0.1
+    dt: Annotated[float, Field(ge=MIN_DT, le=MAX_DT)] = 0.1
     max_steps: Annotated[int, Field(gt=0, le=MAX_STEPS)] = 6000
     bounds: BoundsSpec
     uav: UavSpec = UavSpec()
@@ -312,6 +315,12 @@ class Scenario(Spec):
             raise ValueError("a scenario needs 'agents' (at least one) or a 'generator'")
         if self.agents is not None and self.generator is not None:
             raise ValueError("give either 'agents' or a 'generator', not both")
+        kept = min(math.floor(self.link.max_age / self.dt), self.max_steps) + 2
+        values = kept * self.n_agents * (6 + self.link.message_size)
+        if values > MAX_LINK_VALUES:
+            raise ValueError(f"link.max_age: the link would keep {kept} steps x {self.n_agents} UAVs x "
+                             f"{6 + self.link.message_size} values ({values:.3g}, over {MAX_LINK_VALUES:.3g}); "
+                             "shorten link.max_age or max_steps, or lengthen dt")
         return self
 
     @property

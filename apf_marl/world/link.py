@@ -43,6 +43,7 @@ class DataLink:
         drop: float,
         comm_range: float | None,
         max_age: float,
+        max_steps: int | None = None,
     ) -> None:
         if max_age < delay:
             raise ValueError(f"max_age ({max_age}) must be >= delay ({delay})")
@@ -56,7 +57,8 @@ class DataLink:
         # steps from sending to delivery, and the oldest generation still valid
         self.delay_steps = max(0, math.ceil(self.delay / self.dt - _EPS))
         self.max_age_steps = math.floor(self.max_age / self.dt + _EPS)
-        self.history = self.max_age_steps + 2
+        # the ring keeps every generation still valid, and never more than an episode has
+        self.history = min(self.max_age_steps, max_steps if max_steps is not None else self.max_age_steps) + 2
         self.reset()
 
     def reset(self) -> None:

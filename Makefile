@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test fuzz bench baselines baselines-report rl-baselines clean install
+.PHONY: demo test test-rllib fuzz bench baselines baselines-link baselines-report rl-baselines clean install
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -20,6 +20,18 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# RLlib pins an older Gymnasium, so its tests run in their own venv (CI runs them after `make test`).
+RLLIB_VENV := .venv-rllib
+RLLIB_STAMP := $(RLLIB_VENV)/.installed
+$(RLLIB_STAMP): pyproject.toml constraints.txt
+	$(PYTHON) -m venv $(RLLIB_VENV)
+	$(RLLIB_VENV)/bin/pip install --quiet --upgrade pip
+	$(RLLIB_VENV)/bin/pip install --quiet "ray[rllib]==2.61.0" torch==2.13.0 pytest -e .
+	touch $(RLLIB_STAMP)
+
+test-rllib: $(RLLIB_STAMP)
+	$(RLLIB_VENV)/bin/python -m pytest -p no:cacheprovider tests/rllib
 
 # The property tests with 2,000 random and mutated scenario specs (a fixed seed: reproducible).
 fuzz: $(STAMP)
@@ -44,6 +56,18 @@ baselines: $(STAMP)
 	$(EVAL) --controllers '$(SENSITIVITY)' --scenario monte_carlo_5km --episodes 60 --split development --out $(B)/sensitivity --no-plots
 	$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_v2 --episodes 300 --split test --out $(B)/monte_carlo_5km_v2 --no-plots
 	$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_swarm --set generator.n_uavs=16 --episodes 100 --split test --out $(B)/swarm_16 --no-plots
+	$(MAKE) baselines-report
+
+# The degraded-link sweep (N = 8 swarm, 20 test fields per cell, delay x loss): about 50 minutes
+# on 2 cores; each cell resumes. Its table and heat map go into baselines/README.md.
+LINK_DELAYS := 0.1 0.5 1.0 2.0
+LINK_DROPS := 0.0 0.3 0.5 0.8
+baselines-link: $(STAMP)
+	for d in $(LINK_DELAYS); do for p in $(LINK_DROPS); do \
+		$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_swarm --set generator.n_uavs=8 \
+			--set link.delay=$$d --set link.drop=$$p --set link.max_age=$$(python3 -c "print(max(5.0, 2 * $$d))") \
+			--episodes 20 --split test --out $(B)/degraded_link/n8_delay$${d}_drop$${p} --no-plots || exit 1; \
+	done; done
 	$(MAKE) baselines-report
 
 baselines-report: $(STAMP)

@@ -298,6 +298,87 @@ def sensitivity_section(folder: Path) -> str:
     return "\n".join(out + [""])
 
 
+LINK_DELAYS = (0.1, 0.5, 1.0, 2.0)
+LINK_DROPS = (0.0, 0.3, 0.5, 0.8)
+
+
+def _link_cells(folder: Path, n: int) -> dict[tuple[float, float], list[dict[str, Any]]]:
+    cells = {}
+    for delay in LINK_DELAYS:
+        for drop in LINK_DROPS:
+            rows, _ = _load(folder / f"n{n}_delay{delay}_drop{drop}")
+            if rows:
+                cells[(delay, drop)] = rows
+    return cells
+
+
+def link_section(folder: Path, n: int = 8) -> str:
+    """The degraded-link sweep: UAV–UAV collisions, the smallest separation and safe success per
+    (delay, loss) cell for every controller, and a heat map of the collisions."""
+    cells = _link_cells(folder, n)
+    title = f"## Degraded links: `monte_carlo_5km_swarm`, N = {n} (test fields)"
+    if not cells:
+        return f"{title}\n\nNot run yet: `make baselines-link`.\n"
+    rows0 = next(iter(cells.values()))
+    names = [r["controller"] for r in _order(rows0) if r["episode"] == rows0[0]["episode"]]
+    fields = len({r["episode"] for r in rows0})
+    out = [title, "", f"{fields} fields per cell, `link.max_age` = max(5 s, 2 × delay); the command of one cell: "
+           f"`apf-marl eval --controllers {','.join(names)} --scenario monte_carlo_5km_swarm "
+           f"--set generator.n_uavs={n} --set link.delay=D --set link.drop=P --set link.max_age=A --episodes "
+           f"{fields} --split test --out baselines/degraded_link/n{n}_delayD_dropP`.", "",
+           "Each cell: UAV–UAV collisions (over all fields) / smallest separation [m] / safe success.", ""]
+    head = "| method | delay [s] | " + " | ".join(f"loss {int(100 * p)} %" for p in LINK_DROPS) + " |"
+    out += [head, "|" + "---|" * (2 + len(LINK_DROPS))]
+    for name in names:
+        for delay in LINK_DELAYS:
+            cols = []
+            for drop in LINK_DROPS:
+                rs = [r for r in cells.get((delay, drop), []) if r["controller"] == name]
+                if not rs:
+                    cols.append("–")
+                    continue
+                sep = min(r["min_separation"] for r in rs)
+                safe = sum(bool(r["safe_success"]) for r in rs) / len(rs)
+                cols.append(f"{sum(r['collisions_uav'] for r in rs)} / {sep:.1f} / {_pct(safe)}")
+            out.append(f"| {display_name(name)} | {delay} | " + " | ".join(cols) + " |")
+    if _link_heatmap(cells, names, folder / f"link_n{n}.png"):
+        out += ["", f"![UAV–UAV collisions per cell](degraded_link/link_n{n}.png)"]
+    return "\n".join(out + [""])
+
+
+def _link_heatmap(cells: dict[tuple[float, float], list[dict[str, Any]]], names: list[str], path: Path) -> bool:
+    try:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError:  # pragma: no cover
+        return False
+    fig, axes = plt.subplots(1, len(names), figsize=(3.2 * len(names), 3.0), squeeze=False)
+    for ax, name in zip(axes[0], names):
+        grid = np.full((len(LINK_DELAYS), len(LINK_DROPS)), np.nan)
+        for i, delay in enumerate(LINK_DELAYS):
+            for j, drop in enumerate(LINK_DROPS):
+                rs = [r for r in cells.get((delay, drop), []) if r["controller"] == name]
+                if rs:
+                    grid[i, j] = sum(r["collisions_uav"] for r in rs)
+        im = ax.imshow(grid, cmap="Reds", origin="lower", vmin=0)
+        for (i, j), v in np.ndenumerate(grid):
+            if np.isfinite(v):
+                ax.text(j, i, f"{v:.0f}", ha="center", va="center", fontsize=8)
+        ax.set_xticks(range(len(LINK_DROPS)), [f"{int(100 * p)}" for p in LINK_DROPS])
+        ax.set_yticks(range(len(LINK_DELAYS)), [str(d) for d in LINK_DELAYS])
+        ax.set_xlabel("loss [%]")
+        ax.set_ylabel("delay [s]")
+        ax.set_title(display_name(name), fontsize=9)
+        fig.colorbar(im, ax=ax, shrink=0.7)
+    fig.suptitle("UAV–UAV collisions per (delay, loss) cell", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+    return True
+
+
 def write_readme(base: str | Path) -> Path:
     base = Path(base)
     parts = [
@@ -321,6 +402,7 @@ def write_readme(base: str | Path) -> Path:
                          "and speed loops' lag in UAV conflicts."),
         category_section(base / "monte_carlo_5km_v2"),
         sensitivity_section(base / "sensitivity"),
+        link_section(base / "degraded_link", 8),
         "Learned policies: `rl/README.md` (computed before the controllers' command loops; "
         "its negotiated-APF rows are of the earlier controller).",
         "",

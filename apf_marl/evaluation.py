@@ -191,15 +191,16 @@ class RunLocked(RuntimeError):
 
 
 def _lock(folder: Path) -> Any:
-    """Hold ``folder/.lock`` (an exclusive ``flock``, released when the run ends or dies) for this
-    run; raise :class:`RunLocked` naming the run that holds it."""
+    """Hold ``folder/.lock`` for this run (an exclusive POSIX record lock, ``lockf``: it belongs to
+    this process alone — forked workers do not inherit it, unlike ``flock``'s — and is released
+    when the run ends or dies); raise :class:`RunLocked` naming the run that holds it."""
     import fcntl
     import sys
     import time
 
     handle = (folder / ".lock").open("a+")
     try:
-        fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        fcntl.lockf(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except OSError:
         handle.seek(0)
         holder = handle.read().strip() or "another process"

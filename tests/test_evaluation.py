@@ -311,12 +311,18 @@ def test_a_killed_worker_loses_one_episode_keeps_the_rest_and_resume_completes_t
 
 
 def test_two_runs_cannot_write_to_one_folder(tmp_path, scenario_file):
-    holder = evaluation._lock(tmp_path)  # a run in progress
+    """A run in another process holds the folder: this one is refused, naming it; once that run
+    has ended, this one runs."""
+    code = ("import sys, time; from pathlib import Path; from apf_marl import evaluation; "
+            "lock = evaluation._lock(Path(sys.argv[1])); print('held', flush=True); time.sleep(60)")
+    holder = subprocess.Popen([sys.executable, "-c", code, str(tmp_path)], stdout=subprocess.PIPE, text=True)
     try:
-        with pytest.raises(evaluation.RunLocked, match=r"another run is writing here \(pid \d+"):
+        assert holder.stdout.readline().strip() == "held"
+        with pytest.raises(evaluation.RunLocked, match=rf"another run is writing here \(pid {holder.pid}"):
             evaluation.evaluate(["t_apf"], scenario_file, 1, seed=0, out=tmp_path)
     finally:
-        holder.close()
+        holder.kill()
+        holder.wait()
     assert evaluation.evaluate(["t_apf"], scenario_file, 1, seed=0, out=tmp_path)  # released: runs
 
 

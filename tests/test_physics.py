@@ -168,3 +168,22 @@ def test_trajectory_converges_as_dt_shrinks():
         ends.append(env.world.position[0].copy())
     e1, e2 = np.linalg.norm(ends[0] - ends[2]), np.linalg.norm(ends[1] - ends[2])
     assert e2 < e1 and e1 < 0.5
+
+
+def test_an_obstacle_wider_than_the_field_does_not_jump():
+    """In a field with moving obstacles, a cylinder taller than the bounds (found by the fuzz:
+    the reflection at lo > hi doubled its offset every step, and the swept test's samples with it)
+    stays where it is along that axis; the moving one still reflects."""
+    tall = {"type": "cylinder", "center": [300.0, 300.0], "radius": 20.0, "height": [0.0, 900.0]}
+    mover = {"type": "cylinder", "center": [-300.0, 300.0], "radius": 20.0, "height": [0.0, 100.0],
+             "velocity": [0.0, 50.0, 0.0]}
+    env = apf_marl.parallel_env(scenario(obstacles=[tall, mover], agents=[{"start": [0.0, 0.0, 100.0],
+                                                                          "goal": [0.0, 900.0, 100.0]}]))
+    env.reset(seed=0)
+    z0 = env.world.obstacles.center[0, 2]
+    for _ in range(40):
+        if not env.agents:
+            break
+        env.step({a: constant_action(env, a, v=-1.0) for a in env.agents})
+    assert env.world.obstacles.center[0, 2] == z0
+    assert abs(env.world.obstacles.center[1, 1]) <= 1000.0

@@ -626,7 +626,8 @@ def advance(center, velocity, half_extent, descriptor, dt, bounds_min, bounds_ma
         for k in range(3):
             c = center[o, k] + velocity[o, k] * dt
             lo, hi = bounds_min[k] + half_extent[o, k], bounds_max[k] - half_extent[o, k]
-            below, above = c < lo, c > hi
+            fits = lo <= hi  # an obstacle wider than the field along k does not reflect along k
+            below, above = fits and c < lo, fits and c > hi
             if below:
                 c = 2 * lo - c
             if above:

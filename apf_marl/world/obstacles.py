@@ -168,13 +168,15 @@ class ObstacleField:
         return self._moving
 
     def advance(self, dt: float, bounds_min: np.ndarray, bounds_max: np.ndarray) -> None:
-        """Move every obstacle by ``velocity · dt``, reflecting its bounding box at the bounds."""
+        """Move every obstacle by ``velocity · dt``, reflecting its bounding box at the bounds (not
+        along an axis where the box is wider than the field: there it moves on, or stays)."""
         if not self.moving:
             return
         self.center += self.velocity * dt
         lo = bounds_min[None, :] + self._half_extent
         hi = bounds_max[None, :] - self._half_extent
-        below, above = self.center < lo, self.center > hi
+        fits = lo <= hi  # an obstacle wider than the field along an axis does not reflect along it
+        below, above = fits & (self.center < lo), fits & (self.center > hi)
         self.center = np.where(below, 2 * lo - self.center, self.center)
         self.center = np.where(above, 2 * hi - self.center, self.center)
         self.velocity = np.where(below | above, -self.velocity, self.velocity)

@@ -2,7 +2,8 @@
 
 Random valid scenarios — every obstacle kind, moving obstacles, wind, link settings, up to 20
 UAVs in the fuzz profile — keep the env's invariants: observations finite and inside their
-space, rewards finite, each agent ends once, the same seed gives the same trajectory.  Random
+space, rewards finite, each agent ends once, the same seed gives the same trajectory, and no UAV
+passes through a thin wall at any speed up to the speed of sound and any dt up to 1 s.  Random
 mutations of a valid spec are either refused with a ScenarioError that names the mutated field,
 or keep the invariants.  ``make test`` runs the ``ci`` profile (derandomized, a few hundred
 examples); ``make fuzz`` the ``fuzz`` profile (HYPOTHESIS_PROFILE=fuzz, 2,000 specs, fixed seed).
@@ -157,3 +158,29 @@ def test_mutated_specs_are_refused_by_field_or_keep_the_invariants(spec, data):
 
 def _leaves_index(spec):
     return [(p, (c, k)) for p, c, k in _leaves(spec)]
+
+
+@given(speed=st.floats(1.0, 343.0), dt=st.floats(0.001, 1.0), thickness=st.floats(0.01, 5.0),
+       radius=st.floats(0.05, 3.0), offset=st.floats(0.0, 1.0))
+@settings(max_examples=30 if not FUZZ else 2000)
+def test_no_tunnelling_through_a_thin_wall_at_any_speed_and_step(speed, dt, thickness, radius, offset):
+    """A UAV flying straight at v_max (up to the speed of sound) at a wall 1 cm to 5 m thick,
+    with any dt up to 1 s and any phase of the wall between two steps, hits it."""
+    reach = max(3.0 * speed * dt, 50.0)
+    start_x = -reach - offset * speed * dt
+    spec = {
+        "name": "wall", "dt": dt, "max_steps": int(math.ceil(2 * reach / (speed * dt))) + 10,
+        "bounds": {"min": [start_x - 10.0, -200.0, 0.0], "max": [reach + 10.0, 200.0, 200.0]},
+        "uav": {"speed": [0.0, speed], "radius": radius, "safe_distance": max(radius, 10.0), "goal_radius": 1.0},
+        "agents": [{"start": [start_x, 0.0, 100.0], "goal": [reach, 0.0, 100.0], "heading": 0.0}],
+        "obstacles": [{"type": "box", "center": [0.0, 0.0, 100.0], "size": [thickness, 100.0, 100.0]}],
+        "link": {"delay": 0.0, "max_age": 1.0},
+    }
+    env = apf_marl.parallel_env(spec)
+    env.reset(seed=0)
+    action = np.zeros(env.action_space("uav_0").shape, dtype=np.float32)
+    action[0] = 1.0  # v_max, straight and level
+    infos = {}
+    while env.agents:
+        _, _, _, _, infos = env.step({"uav_0": action})
+    assert infos["uav_0"]["event"] == "obstacle"

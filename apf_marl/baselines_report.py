@@ -326,7 +326,8 @@ def link_section(folder: Path, n: int = 8) -> str:
            f"`apf-marl eval --controllers {','.join(names)} --scenario monte_carlo_5km_swarm "
            f"--set generator.n_uavs={n} --set link.delay=D --set link.drop=P --set link.max_age=A --episodes "
            f"{fields} --split test --out baselines/degraded_link/n{n}_delayD_dropP`.", "",
-           "Each cell: UAV–UAV collisions (over all fields) / smallest separation [m] / safe success.", ""]
+           "Each cell: safe success [95 % Wilson CI] / UAV–UAV collisions (over all fields) / smallest "
+           "separation [m].", ""]
     head = "| method | delay [s] | " + " | ".join(f"loss {int(100 * p)} %" for p in LINK_DROPS) + " |"
     out += [head, "|" + "---|" * (2 + len(LINK_DROPS))]
     for name in names:
@@ -338,8 +339,10 @@ def link_section(folder: Path, n: int = 8) -> str:
                     cols.append("–")
                     continue
                 sep = min(r["min_separation"] for r in rs)
-                safe = sum(bool(r["safe_success"]) for r in rs) / len(rs)
-                cols.append(f"{sum(r['collisions_uav'] for r in rs)} / {sep:.1f} / {_pct(safe)}")
+                safe = sum(bool(r["safe_success"]) for r in rs)
+                lo, hi = evaluation.wilson_interval(safe, len(rs))
+                cols.append(f"{_pct(safe / len(rs))} [{100 * lo:.0f}, {100 * hi:.0f}] / "
+                            f"{sum(r['collisions_uav'] for r in rs)} / {sep:.1f}")
             out.append(f"| {display_name(name)} | {delay} | " + " | ".join(cols) + " |")
     if _link_heatmap(cells, names, folder / f"link_n{n}.png"):
         out += ["", f"![UAV–UAV collisions per cell](degraded_link/link_n{n}.png)"]

@@ -55,6 +55,7 @@ class ObservationRanges:
     obstacle_extent: float  # |obstacle centre − position| per axis, sizes and thickness
     obstacle_speed: float
     sensing_range: float
+    reach: float  # how far one step can take a UAV out of the field: velocity·dt + radius
 
     @classmethod
     def from_scenario(cls, s: Any) -> "ObservationRanges":
@@ -69,6 +70,7 @@ class ObservationRanges:
             offset=tuple((extent + 2.0 * reach).tolist()), velocity=velocity, speed=tuple(map(float, s.uav.speed)),
             max_age=float(s.link.max_age), obstacle_extent=2.0 * diagonal,
             obstacle_speed=max(speeds + [float(s.uav.speed[1])]), sensing_range=float(s.uav.sensing_range),
+            reach=reach,
         )
 
 

@@ -24,6 +24,7 @@ import numpy as np
 from gymnasium import spaces
 
 from apf_marl import slots as S
+from apf_marl.environment.observation import ObservationRanges
 from apf_marl.world.world import World
 
 __all__ = ["OBSTACLE_STATE_FIELDS", "StateLayout", "UAV_STATE_FIELDS"]
@@ -51,17 +52,13 @@ class StateLayout:
 
     @classmethod
     def from_scenario(cls, s: Any) -> "StateLayout":
-        velocity = float(s.uav.speed[1]) + float(np.sqrt(np.square(s.wind.velocity).sum()))
-        if s.generator is not None:
-            n_obstacles = int(s.generator.max_obstacles)
-        else:
-            n_obstacles = len(s.obstacles)
-        speeds = [float(np.sqrt(np.square(o.velocity).sum())) for o in s.obstacles]
+        r = ObservationRanges.from_scenario(s)  # the same speeds and reach as the observation's bounds
+        n_obstacles = int(s.generator.max_obstacles) if s.generator is not None else len(s.obstacles)
         return cls(
             n_agents=s.n_agents, n_obstacles=n_obstacles, bounds_min=tuple(map(float, s.bounds.min)),
-            bounds_max=tuple(map(float, s.bounds.max)), speed=tuple(map(float, s.uav.speed)),
-            gamma_bounds=tuple(map(float, s.uav.flight_path_angle)), velocity=velocity,
-            reach=velocity * s.dt + float(s.uav.radius), obstacle_speed=max(speeds + [float(s.uav.speed[1])]),
+            bounds_max=tuple(map(float, s.bounds.max)), speed=r.speed,
+            gamma_bounds=tuple(map(float, s.uav.flight_path_angle)), velocity=r.velocity, reach=r.reach,
+            obstacle_speed=r.obstacle_speed,
         )
 
     @cached_property

@@ -43,7 +43,7 @@ fuzz: $(STAMP)
 EVAL := $(BIN)/apf-marl eval --workers 2 --resume
 APFS := t_apf,negotiated_apf,a_apf,b_apf,im_apf
 NEG  := negotiated_apf
-ABLATIONS := $(NEG),$(NEG)[safety_margin=0],$(NEG)[prediction_speed=0],$(NEG)[stall_distance=0],$(NEG)[scan_retries=0],$(NEG)[turn_memory=0],$(NEG)[heading_time_constant=0,speed_time_constant=0],t_apf[heading_time_constant=0,speed_time_constant=0],a_apf[heading_time_constant=0,speed_time_constant=0],b_apf[heading_time_constant=0,speed_time_constant=0],a_apf[waypoint_bounds_check=0],b_apf[waypoint_bounds_check=0],im_apf,im_apf[tangent_sub_target=0],im_apf[clear_way_check=0],im_apf[heading_time_constant=0,speed_time_constant=0],im_apf[waypoint_bounds_check=0]
+ABLATIONS := $(NEG),$(NEG)[safety_margin=0],$(NEG)[prediction_speed=0],$(NEG)[stall_distance=0],$(NEG)[scan_retries=0],$(NEG)[turn_memory=0],$(NEG)[heading_time_constant=0,speed_time_constant=0],t_apf[heading_time_constant=0,speed_time_constant=0],a_apf[heading_time_constant=0,speed_time_constant=0],b_apf[heading_time_constant=0,speed_time_constant=0],a_apf[waypoint_bounds_check=0],b_apf[waypoint_bounds_check=0],im_apf,im_apf[tangent_sub_target=0],im_apf[clear_way_check=0],im_apf[heading_time_constant=0,speed_time_constant=0],im_apf[waypoint_bounds_check=0],im_apf[first_on_the_way=0],im_apf[goal_circle_shrink=0],im_apf[sub_target_gain_scaled=0]
 SWARM_ABLATIONS := $(NEG),$(NEG)[announce_plans=0],$(NEG)[direct_in_uav_conflict=0]
 SENSITIVITY := t_apf,t_apf[length_scale=50],t_apf[length_scale=200],t_apf[force_saturation=0.25],t_apf[force_saturation=1],$(NEG),$(NEG)[length_scale=50],$(NEG)[length_scale=200],$(NEG)[force_saturation=0.25],$(NEG)[force_saturation=1]
 B := baselines

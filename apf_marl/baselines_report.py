@@ -403,7 +403,9 @@ def write_readme(base: str | Path) -> Path:
                          "additions."),
         ablation_section(base / "ablations", "Ablations of IM-APF (test fields)", "im_apf",
                          "Each row switches one of IM-APF's additions off (docs/controllers/im_apf.md): the tangent "
-                         "sub-targets, the clear-way check, the generic command loops and waypoint bounds check. "
+                         "sub-targets, the clear-way check, the generic command loops and waypoint bounds check, the "
+                         "choice of the obstacle first on the way, the goal-circle shrink (added after seed 003's "
+                         "`seed003_unreachable_2`) and γ scaled by the obstacle's size. "
                          "Seed 003 reports no Monte Carlo; its nine scenarios are in `seed003/README.md`.",
                          keep=lambda base: base == "im_apf"),
         fairness_section(base),

@@ -33,6 +33,7 @@ __all__ = [
     "episode_metrics",
     "failure_mode",
     "formation_errors",
+    "formation_slots",
     "formation_summary",
     "lsafe_violation_time",
     "max_curvature",
@@ -155,19 +156,25 @@ def max_curvature(positions: np.ndarray) -> float:
     return float((turn / arc).max())
 
 
-def formation_errors(ep: Episode) -> np.ndarray:
-    """``(T', N)`` each agent's distance from its formation slot p_L + R(φ_L)·offset at every step
-    the leader and that agent both fly (NaN elsewhere; the leader's own row is NaN); T' runs to
-    the leader's end."""
+def formation_slots(ep: Episode) -> np.ndarray:
+    """``(T', N, 3)`` every agent's slot p_L + R(φ)·offset at every step, φ the leader's heading
+    (``formation_frame`` leader) or 0 (world); the leader's slot is the leader."""
     lead = ep.formation_leader
-    p_l, phi = ep.positions[:, lead], ep.headings[:, lead]
+    p_l = ep.positions[:, lead]
+    phi = ep.headings[:, lead] if ep.formation_frame == "leader" else np.zeros(len(p_l))
     c, s = np.cos(phi)[:, None], np.sin(phi)[:, None]
     off = ep.formation_offsets[None, :, :]
-    slot = np.stack([p_l[:, None, 0] + c * off[..., 0] - s * off[..., 1],
+    return np.stack([p_l[:, None, 0] + c * off[..., 0] - s * off[..., 1],
                      p_l[:, None, 1] + s * off[..., 0] + c * off[..., 1],
                      p_l[:, None, 2] + off[..., 2]], axis=-1)
-    err = np.linalg.norm(ep.positions - slot, axis=-1)
-    err[:, lead] = np.nan
+
+
+def formation_errors(ep: Episode) -> np.ndarray:
+    """``(T', N)`` each agent's distance from its formation slot (:func:`formation_slots`) at every
+    step the leader and that agent both fly (NaN elsewhere; the leader's own row is NaN); T' runs
+    to the leader's end."""
+    err = np.linalg.norm(ep.positions - formation_slots(ep), axis=-1)
+    err[:, ep.formation_leader] = np.nan
     return err
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -259,10 +260,13 @@ def seed002_readme(rows: list[dict[str, Any]], command: str, wall: float) -> str
 
 SEED001 = {
     "scenario": "seed001_moving_target",
-    "controllers": ["dynamic_apf", "negotiated_apf", "negotiated_apf[predict_obstacle_motion=0]", "im_apf", "t_apf",
-                    "b_apf"],
+    "controllers": ["dynamic_apf", "dynamic_apf[floor_never_pushes_down=0]", "negotiated_apf",
+                    "negotiated_apf[predict_obstacle_motion=0]", "im_apf", "t_apf", "b_apf"],
     "variants": {"obstacles_3": [3, 3], "obstacles_10": [10, 10]},
     "episodes": 50,
+    "formation": {"scenario": "seed001_formation",
+                  "controllers": ["dynamic_apf", "dynamic_apf[consensus_formation=0]",
+                                  "dynamic_apf[formation_leader_speed=1]", "negotiated_apf"]},
 }
 """Seed 001's dynamic scene on 50 test fields, with 3 (the paper's) and 10 moving obstacles."""
 
@@ -300,12 +304,50 @@ def seed001_tables(out: Path, workers: int) -> str:
         text += ["", "Predicting the obstacles' motion, paired (exact McNemar; differences on the fields both "
                  "solve):", "",
                  report.paired_table(rows, "negotiated_apf[predict_obstacle_motion=0]", ["negotiated_apf"]), ""]
+    text += _seed001_formation(out, workers)
     return "\n".join(text)
+
+
+def _seed001_formation(out: Path, workers: int) -> list[str]:
+    """Seed 001 §4's formation: dynamic_apf's consensus option and its ablations."""
+    from apf_marl import report, scenarios
+
+    spec = SEED001["formation"]
+    names = spec["controllers"]
+    rows = evaluation.evaluate(names, scenarios.load(spec["scenario"]), SEED001["episodes"],
+                               seed=evaluation.SPLITS["test"], workers=workers, out=out / "formation", resume=True)
+    summary = {s["controller"]: s for s in evaluation.summarize(rows)}
+    text = ["## In formation", "",
+            f"`{spec['scenario']}`: the same chase with the 4 UAVs starting within 600 m of each other; the leader's "
+            "goal is the target, each follower's its slot of a V that keeps pointing east (50 m between slots). "
+            "`dynamic_apf` flies seed 001's consensus formation (eqs 8–13, reconstructed; "
+            "docs/controllers/dynamic_apf.md); `[consensus_formation=0]` is the same controller without it (each UAV "
+            "to its own goal, UAVs repelling within ρ1 = 400 m), `[formation_leader_speed=1]` without our cap of "
+            "the leader's speed at 0.8 v_max. Formation error: RMS distance of the followers from their slots over "
+            "the flight (assembly from the scattered starts included) and when the leader captures the target; "
+            "formation time: from when every follower stays within 10 m of its slot.", "",
+            "| controller | safe success (95 % CI) | success | capture time [s] | formation error, flight / at "
+            "capture [m] | formation time [s] (formed) | min separation [m] | failure modes |",
+            "|---|---|---|---|---|---|---|---|"]
+    for name in names:
+        m = summary[name]
+        rates, modes = _rates_and_failures(m)
+        times = [float(r["formation_time"]) for r in rows if r["controller"] == name]
+        formed = [t for t in times if t == t]
+        median_time = f"{statistics.median(formed):.0f}" if formed else "–"
+        text.append(f"| {display_name(name)} | {rates} | {m['time_to_goal_mean']:.0f} | "
+                    f"{m['formation_error_mean']:.1f} / {m['formation_error_final_mean']:.1f} | "
+                    f"{median_time} ({len(formed)}/{len(times)}) | {m['min_separation_min']:.1f} | {modes} |")
+    text += ["", "The consensus formation against flying without it, paired:", "",
+             report.paired_table(rows, "dynamic_apf[consensus_formation=0]", ["dynamic_apf"]), ""]
+    return text
 
 
 SEED004 = {
     "variants": {"v_formation": "seed004_v_formation", "moving_obstacles": "seed004_moving_obstacles"},
-    "controllers": ["v_formation", "negotiated_apf", "dynamic_apf"],
+    "controllers": ["v_formation", "v_formation[orbit_rule=0]", "v_formation[pass_behind=0]",
+                    "v_formation[slow_final_approach=0]", "v_formation[cruise_speed=32]", "negotiated_apf",
+                    "dynamic_apf", "dynamic_apf[consensus_formation=0]"],
     "episodes": 50,
 }
 """Seed 004's V formation of three fixed-wing UAVs, past a static and past three moving obstacles."""
@@ -313,6 +355,8 @@ SEED004 = {
 
 def seed004_tables(out: Path, workers: int) -> str:
     """Run :data:`SEED004` (resumable, one folder per scenario) and return its README."""
+    from apf_marl import report
+
     names = SEED004["controllers"]
     command = "python -m apf_marl.paper_tables seed004 " + str(out)
     text = ["# Seed 004: a V formation of fixed-wing UAVs past static and moving obstacles", "",
@@ -324,8 +368,11 @@ def seed004_tables(out: Path, workers: int) -> str:
             "distance of the followers from their V slots (over the flight, and when the leader arrives); "
             "formation time: from when every follower stays within 10 m of its slot. Curvature is checked "
             "against 1/R_min at v_min. `v_formation` is seed 004's method as reconstructed here "
-            "(docs/controllers/v_formation.md); the negotiated APF and dynamic_apf do not hold a formation — "
-            "their rows show what flying to the same goals without one gives.", "",
+            "(docs/controllers/v_formation.md), its rows with `[...=0]` and `[cruise_speed=32]` the ablations of "
+            "our additions to it; `dynamic_apf` flies seed 001's consensus formation toward the same V "
+            "(docs/controllers/dynamic_apf.md; rotary-wing gains on a fixed wing), `[consensus_formation=0]` "
+            "without it; the negotiated APF holds no formation — its rows show what flying to the same goals "
+            "without one gives.", "",
             "![the V from above, and every pair's distance over time](formation.png)", ""]
     for variant, scen in SEED004["variants"].items():
         rows = evaluation.evaluate(names, scen, SEED004["episodes"], seed=evaluation.SPLITS["test"], workers=workers,
@@ -342,7 +389,9 @@ def seed004_tables(out: Path, workers: int) -> str:
             text.append(f"| {display_name(name)} | {rates} | {m['formation_error_mean']:.1f} | "
                         f"{m['formation_error_final_mean']:.1f} | {m['min_separation_min']:.1f} | {kappa:.2f} | "
                         f"{modes} |")
-        text.append("")
+        text += ["", "Our additions to v_formation, paired against it (exact McNemar; differences on the fields "
+                 "both solve):", "", report.paired_table(rows, "v_formation", [n for n in names if
+                                                                               n.startswith("v_formation[")]), ""]
     text += ["Seed 004's claims — the V forms from random starts, no two UAVs come within the critical distance, and "
              "the UAVs turn round static and moving obstacles within their minimum turn radius — are the "
              "`v_formation` rows: safe success (which includes the 10 m separation), the formation error at "

@@ -6,7 +6,8 @@
 Every controller flies the same field (the same reset seed); the page shows the obstacles
 (cylinders, boxes, U-shapes) as solids, each UAV's trail per controller (a legend entry per
 controller toggles it), a time slider with play and pause, and each agent's end event at the
-point where its episode ended (hover for the controller, agent, step and event).  plotly's own
+point where its episode ended (hover for the controller, agent, step and event); with a
+formation, the followers' slots as open circles in every frame.  plotly's own
 JavaScript is embedded, so the file opens offline.
 """
 
@@ -69,6 +70,19 @@ def _now(go: Any, ep: Any, t: int, color: str, label: str) -> Any:
     return go.Scatter3d(x=p[:, 0], y=p[:, 1], z=p[:, 2], mode="markers", legendgroup=label, showlegend=False,
                         marker={"color": color, "size": 4}, hovertext=[f"{label} {a}" for a in ep.agents],
                         hoverinfo="text", name=f"{label} now")
+
+
+def _slots(go: Any, ep: Any, t: int, color: str, label: str) -> Any:
+    """The formation's slots at step ``t`` (open circles; at the leader's last position once it has
+    ended), so a follower off its slot shows as a gap between its marker and its circle."""
+    from apf_marl.metrics import formation_slots
+
+    slots = formation_slots(ep)
+    lead_end = min(ep.end_step[ep.agents[ep.formation_leader]], slots.shape[0] - 1)
+    s = np.delete(slots[min(t, lead_end)], ep.formation_leader, axis=0)
+    return go.Scatter3d(x=s[:, 0], y=s[:, 1], z=s[:, 2], mode="markers", legendgroup=label, showlegend=False,
+                        marker={"color": color, "size": 7, "symbol": "circle-open"}, name=f"{label} slots",
+                        hovertext=f"{label}: formation slots", hoverinfo="text")
 
 
 def _episodes(scenario: Any, specs: list[str], seed: int, max_steps: int | None) -> tuple[Any, list[Any]]:
@@ -158,10 +172,17 @@ def replay_figure(scenario: Any, controllers: list[str], seed: int = 0, max_step
                                  name=f"{label} ends", showlegend=False, hovertext=text, hoverinfo="text"))
         moving.append(len(data))
         data.append(_now(go, ep, int(steps[-1]), color, label))
+        if ep.formation_offsets is not None:
+            moving.append(len(data))
+            data.append(_slots(go, ep, int(steps[-1]), color, label))
     figure_frames = []
     for t in steps:
-        frame_data = [_now(go, ep, int(t), _COLORS[c % len(_COLORS)], display_name(spec))
-                      for c, (spec, ep) in enumerate(zip(controllers, episodes))]
+        frame_data = []
+        for c, (spec, ep) in enumerate(zip(controllers, episodes)):
+            color, label = _COLORS[c % len(_COLORS)], display_name(spec)
+            frame_data.append(_now(go, ep, int(t), color, label))
+            if ep.formation_offsets is not None:
+                frame_data.append(_slots(go, ep, int(t), color, label))
         traces = list(moving)
         if world_moves:  # moving obstacles and targets are redrawn in every frame
             shift = shift_at(int(t))

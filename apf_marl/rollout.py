@@ -55,6 +55,8 @@ class Episode:
     """``(N, 3)`` each agent's slot in the leader's frame, when the scenario has a formation."""
     formation_leader: int = 0
     formation_tolerance: float = 10.0
+    formation_frame: str = "leader"
+    """``leader``: the slots turn with the leader's heading; ``world``: they keep pointing east."""
 
     @property
     def success(self) -> bool:
@@ -170,4 +172,4 @@ def _formation(scenario: Any, n: int) -> dict[str, Any]:
     if f is None:
         return {}
     return {"formation_offsets": np.array(f.offsets(n), dtype=float), "formation_leader": f.leader,
-            "formation_tolerance": f.tolerance}
+            "formation_tolerance": f.tolerance, "formation_frame": f.frame}

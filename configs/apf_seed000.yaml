@@ -60,6 +60,9 @@ im_apf:                      # seed 003 (docs/controllers/im_apf.md); its Table 
   tangent_sub_target: 1      # ours: sub-targets moved out along L2 until the way to them touches the safety circle (0: at d_safe, eqs 9-10)
   clear_way_check: 1         # ours: of the two sub-targets, one whose way crosses another safety circle loses (seed 003 §3.4 assumes the way is clear; 0: off)
   waypoint_bounds_check: 1   # ours, generic (every escape waypoint): sub-targets L_safe inside the field (0: off)
+  first_on_the_way: 1        # ours: the obstacle avoided is the one whose safety circle the way enters first (0: the nearest at risk)
+  goal_circle_shrink: 1      # ours: a safety circle that holds the goal shrinks to pass through it (0: off; added after seed003_unreachable_2)
+  sub_target_gain_scaled: 1  # ours: gamma of eq. 15 = sub_target_gain * d_safe, at least 2 d_pre (0: always 2 d_pre)
 dynamic_apf:                 # seed 001 (docs/controllers/dynamic_apf.md); its text gives no parameter values: all ours
   velocity_gain: 1.0         # ours: k_vel of the target-velocity term (v_g - v), per length_scale
   attraction_range: 1000.0   # ours: the position attraction is capped at this distance, m (seed 001: "a maximum gravitational distance")
@@ -68,6 +71,12 @@ dynamic_apf:                 # seed 001 (docs/controllers/dynamic_apf.md); its t
   rotation_gain: 2.0        # ours: k_rot of the rotating vector field (eqs 16-17)
   regulating_epsilon: 0.1    # ours: the direction-coordination force acts when repulsion and attraction are within this of opposite, rad
   ellipsoid: 1               # seed 001 eq. 14: cylinders repel from their enclosing ellipsoid (0: from the cylinder itself)
+  floor_never_pushes_down: 1 # ours: a cylinder standing on the floor never pushes the UAV down (0: off)
+  consensus_formation: 1     # seed 001 eqs 8-13: followers keep the scenario's formation by consensus (acts only when it has one; 0: off)
+  formation_gain: 1.0        # ours: epsilon of eq. 13, per length_scale (as k_att)
+  formation_min_distance: 45.0  # ours: in formation the UAVs repel only within this, m (seed 001 step 5's d_min; 30 m let two cross at 5.8 m while forming, development field 0)
+  leader_formation_gain: 0.0  # ours: alpha of eq. 12, the leader's pull toward lagging followers (0: off; 0.3 changed nothing on the development fields)
+  formation_leader_speed: 0.8  # ours: in formation the leader flies at most this fraction of v_max, so followers can catch up (1: off)
 v_formation:                 # seed 004 (docs/controllers/v_formation.md); its tables are images: all values ours
   slot_gain: 0.1             # ours: k_slot, 1/s: the follower's velocity correction toward its slot
   slot_speed: 8.0            # ours: that correction is capped at this, m/s
@@ -77,3 +86,6 @@ v_formation:                 # seed 004 (docs/controllers/v_formation.md); its t
   avoidance_margin: 20.0     # ours: the safety circle is the obstacle's radius + L_safe + this, m (10 m let a crossing obstacle through on a development field)
   cruise_speed: 25.0         # ours: the leader flies at this, below v_max, so that followers can close up, m/s
   repulsion_reach: 3.0       # ours: the csch push acts within this many critical distances (L_safe); V slots are >= the spacing apart
+  orbit_rule: 1              # ours: a goal inside a minimum-turn-radius circle is flown straight past until it is outside both (Dubins; 0: off)
+  pass_behind: 1             # ours: a moving obstacle is avoided by turning the relative velocity behind it (0: the static turning-circle rule)
+  slow_final_approach: 1     # ours: a follower without the leader flies its last approach at v_min, the tightest turn (0: at cruise)

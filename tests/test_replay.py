@@ -57,3 +57,15 @@ def test_replay_moves_the_obstacles_and_the_target():
     assert len(meshes) == 3
     start = [t for t in first.data if t.type == "mesh3d"][0]
     assert 20.0 < np.abs(np.array(meshes[0].x) - np.array(start.x)).max() < 80.0  # 1 m/s for about 60 s
+
+
+def test_replay_draws_the_formation_slots_where_the_followers_should_be():
+    """seed004's V: each frame shows the followers' slots behind the leader, in its frame."""
+    fig = replay_figure("seed004_v_formation", ["v_formation"], seed=0, frames=5, max_steps=800)
+    slots = [t for t in fig.frames[-1].data if t.name == "v_formation slots"]
+    assert len(slots) == 1 and len(slots[0].x) == 2  # the two followers' slots
+    now = [t for t in fig.frames[-1].data if t.name == "v_formation now"][0]
+    gap = np.hypot(np.array(slots[0].x) - np.array(now.x[1:]), np.array(slots[0].y) - np.array(now.y[1:]))
+    assert gap.max() < 15.0  # formed by then: every follower next to its circle
+    plain = replay_figure("seed001_moving_target", ["negotiated_apf"], seed=0, frames=3, max_steps=50)
+    assert not [t for t in plain.frames[-1].data if (t.name or "").endswith("slots")]

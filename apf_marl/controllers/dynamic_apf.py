@@ -23,6 +23,16 @@ reconstruction):
    horizontal plane, clockwise or counter-clockwise — the sense that turns toward the goal side.
 
 Neighbors repel like obstacles (relative velocity included) from their dead-reckoned positions.
+
+6. **Consensus formation** (seed 001 §4, eqs 8–13, after the consensus protocol its ref. [7] builds
+   on; the option ``consensus_formation``, active when the scenario has a ``formation``): every UAV
+   broadcasts its agent index (message slot 0 = (index + 1)/N, inside the message range [−1, 1]); a follower i adds
+   ε Σ_j (x_j − x_i − r_ij) over the neighbors j it hears (a_ij = 1; eq. 13, in units of
+   ``length_scale``, each gap capped at ``attraction_range``), r_ij its slot offset from j's in the
+   formation's frame, to β·R_i, its own APF force (β = 1).  The leader adds the same sum with gain
+   α (eq. 12's Σ α r term, read as the leader's pull toward the formation: it waits for
+   followers that lag).  In formation the UAVs repel each other only within
+   ``formation_min_distance`` (seed 001 §5 step 5's d_min) instead of ρ1.
 """
 
 from __future__ import annotations
@@ -51,6 +61,12 @@ class DynamicApfParams(ApfParams):
     rotation_gain: float
     regulating_epsilon: float
     ellipsoid: float = 1.0
+    floor_never_pushes_down: float = 1.0
+    consensus_formation: float = 1.0
+    formation_gain: float = 1.0
+    formation_min_distance: float = 30.0
+    leader_formation_gain: float = 0.0
+    formation_leader_speed: float = 1.0
 
 
 def ellipsoid_clearance(rel: np.ndarray, radius: np.ndarray, half_height: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -78,6 +94,15 @@ class DynamicApf(Controller):
     name = "dynamic_apf"
     Params = DynamicApfParams
 
+    def __init__(self, env=None, **kwargs) -> None:
+        super().__init__(env, **kwargs)
+        f = self.scenario.formation
+        self.formation = f if (self.params.consensus_formation and f is not None
+                               and self.layout.message_size >= 1) else None
+        if self.formation is not None:
+            self.offsets = np.array(f.offsets(self.scenario.n_agents))
+            self.index = {name: i for i, name in enumerate(self.scenario.agent_names)}
+
     def _obstacles(self, p: Perception) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Per agent and slot: clearance, unit vector toward the UAV, the obstacle's velocity and
         its centre relative to the UAV (``(N, M)``, ``(N, M, 3)`` ×3)."""
@@ -93,14 +118,18 @@ class DynamicApf(Controller):
             # a cylinder standing on the floor (terrain) never pushes down, toward the ground (ours)
             floor = float(self.scenario.bounds.min[2])
             grounded = (p.position[:, None, 2] + g.center[..., 2] - g.half_height) <= floor + self.params.safe_distance
-            a_el[..., 2] = np.where(grounded, np.maximum(a_el[..., 2], 0.0), a_el[..., 2])
-            a_el, _ = forces.unit(a_el)
+            if self.params.floor_never_pushes_down:
+                a_el[..., 2] = np.where(grounded, np.maximum(a_el[..., 2], 0.0), a_el[..., 2])
+                a_el, _ = forces.unit(a_el)
             clearance = np.where(cyl, c_el, clearance)
             away = np.where(cyl[..., None], a_el, away)
         return clearance, away, g.velocity, g.center
 
-    def forces(self, p: Perception) -> np.ndarray:
+    def forces(self, p: Perception, me: np.ndarray | None = None) -> np.ndarray:
+        """The total force per agent; ``me`` the agents' indices in the scenario (the formation's
+        roles; None: no formation)."""
         c = self.params
+        in_formation = self.formation is not None and me is not None
         scale = c.length_scale
         goal_velocity = p.goal_velocity
         to_goal = p.goal
@@ -121,14 +150,60 @@ class DynamicApf(Controller):
         if p.nb_position.shape[1]:  # neighbors as moving obstacles (ours)
             away_nb, dist_nb = forces.unit(-p.nb_position)
             dist_nb = np.where(p.nb_valid, dist_nb, np.inf)
+            influence_uav = c.formation_min_distance if in_formation else c.influence_uav
             g1, g2 = forces.goal_weighted_repulsion(away_nb, dist_nb, u_goal[:, None], weight_distance, c.k_rep,
-                                                    c.influence_uav, c.goal_exponent, scale)
+                                                    influence_uav, c.goal_exponent, scale)
             f_rep1 = f_rep1 + g1.sum(axis=1)
             f_rep = f_rep + g1.sum(axis=1) + g2.sum(axis=1)
-            f_rep = f_rep + self._relative_velocity(p.velocity, p.nb_velocity, away_nb, dist_nb, c.influence_uav)
+            f_rep = f_rep + self._relative_velocity(p.velocity, p.nb_velocity, away_nb, dist_nb, influence_uav)
         side = np.ones(p.position.shape[0])
+        consensus = 0.0
+        if in_formation:
+            # a follower that hears the leader flies the leader's velocity (as a force: v_L/v_max·F_sat,
+            # ours, the consensus protocol's reference velocity) plus the consensus term, not toward its goal
+            consensus, v_lead, follows = self._consensus(p, me)
+            feed_forward = v_lead * (c.force_saturation / float(self.high[0]))
+            f_att = np.where(follows[:, None], feed_forward, f_att)
         f_coord = forces.regulating_force(f_rep1, f_att, c.regulating_epsilon, side)
-        return f_att + f_rep + f_coord
+        total = f_att + f_rep + f_coord + consensus
+        if in_formation:
+            # the leader flies at most this fraction of v_max, so that followers can catch up (ours)
+            cap = c.formation_leader_speed * c.force_saturation
+            size = np.sqrt((total * total).sum(axis=-1))
+            lead = (me == self.formation.leader) & (size > cap)
+            total = np.where(lead[:, None], total * (cap / np.maximum(size, 1e-12))[:, None], total)
+        return total
+
+    def _consensus(self, p: Perception, me: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Seed 001 eq. 13's consensus term ε Σ_j (x_j − x_i − r_ij) of each follower (α instead of
+        ε for the leader, eq. 12), from the neighbors' broadcast indices; ``(N, 3)``; with the
+        leader's velocity ``(N, 3)`` and whether each agent hears it ``(N,)``."""
+        c, f = self.params, self.formation
+        n = len(self.offsets)
+        if not p.nb_position.shape[1]:
+            z = np.zeros((len(me), 3))
+            return z, z, np.zeros(len(me), dtype=bool)
+        ids = np.rint(p.nb_message[..., 0] * n).astype(np.int64) - 1
+        heard = p.nb_valid & (ids >= 0) & (ids < n)
+        ids = np.where(heard, ids, 0)
+        is_leader = heard & (ids == f.leader)
+        hears_leader = is_leader.any(axis=1)
+        v_l = p.nb_velocity[np.arange(len(me)), np.argmax(is_leader, axis=1)]
+        v_l = np.where(hears_leader[:, None], v_l, 0.0)
+        if f.frame == "leader":  # the V turns with the leader's ground track (own track without it in sight)
+            own = np.arctan2(p.velocity[:, 1], p.velocity[:, 0])
+            psi = np.where(hears_leader, np.arctan2(v_l[:, 1], v_l[:, 0]), own)
+        else:
+            psi = np.zeros(len(me))
+        r = self.offsets[ids] - self.offsets[me][:, None, :]  # r_ij in the formation's frame
+        cs, sn = np.cos(psi)[:, None], np.sin(psi)[:, None]
+        r_world = np.stack([cs * r[..., 0] - sn * r[..., 1], sn * r[..., 0] + cs * r[..., 1], r[..., 2]], axis=-1)
+        gap = np.where(heard[..., None], p.nb_position - r_world, 0.0)
+        size = np.sqrt((gap * gap).sum(axis=-1, keepdims=True))
+        gap = gap * (np.minimum(size, c.attraction_range) / np.maximum(size, 1e-9))
+        follower = me != f.leader
+        gain = np.where(follower, c.formation_gain, c.leader_formation_gain)[:, None]
+        return gain * gap.sum(axis=1) / c.length_scale, v_l, follower & hears_leader
 
     def _relative_velocity(self, velocity: np.ndarray, other_velocity: np.ndarray, away: np.ndarray,
                            distance: np.ndarray, influence: float) -> np.ndarray:
@@ -170,8 +245,12 @@ class DynamicApf(Controller):
         p = Perception.from_batch(observations, self.layout, compensate=True)
         turn = np.array([self.memory.get(a, {}).get("turn", 0.0) if c.turn_memory else 0.0 for a in agents])
         out = np.zeros((observations.shape[0], self.action_size), dtype=np.float32)
+        me = None
+        if self.formation is not None:
+            me = np.array([self.index.get(a, i) for i, a in enumerate(agents)])
+            out[:, 3] = (me + 1) / len(self.offsets)  # the broadcast formation index
         out[:, :3] = forces.force_to_action(
-            self.forces(p), p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.response_time,
+            self.forces(p, me), p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.response_time,
             c.force_saturation, turn, p.speed, self.speed_gain,
         )
         for a, side in zip(agents, turn.tolist()):

@@ -58,6 +58,9 @@ class ImApfParams(ApfParams):
     prediction_horizon: float
     tangent_sub_target: float = 1.0
     clear_way_check: float = 1.0
+    first_on_the_way: float = 1.0
+    goal_circle_shrink: float = 1.0
+    sub_target_gain_scaled: float = 1.0
     waypoint_bounds_check: float = 1.0
 
 
@@ -186,7 +189,8 @@ class ImApf(Controller):
         # ours: a safety circle round the goal would keep the UAV from it for ever (a box's
         # circumscribed circle reaches far past its faces): it shrinks to pass through the goal
         goal_gap = np.hypot(*(centers - p.goal[i, :2]).T) if len(centers) else np.zeros(0)
-        d_safe = np.minimum(d_safe, np.maximum(goal_gap, 1e-6))
+        if c.goal_circle_shrink:
+            d_safe = np.minimum(d_safe, np.maximum(goal_gap, 1e-6))
         return centers, radius, d_safe, clearance
 
     def _at_risk(self, direction: float, centers: np.ndarray, d_safe: np.ndarray, goal_distance: float,
@@ -274,7 +278,10 @@ class ImApf(Controller):
                        radius=float(radius[k]), d_safe=float(d_safe[k]), history=hist[-1:])
             sub = mem["sub"]
         elif risk.any():  # Situation 1: collision risk ahead
-            k = _first_on_the_way(direction, centers, d_safe, clearance, risk)
+            if c.first_on_the_way:
+                k = _first_on_the_way(direction, centers, d_safe, clearance, risk)
+            else:  # the nearest obstacle at risk, by clearance
+                k = int(np.argmin(np.where(risk, clearance, np.inf)))
             same = sub is not None and float(np.hypot(*(pos[:2] + centers[k] - mem["obstacle"]))) <= radius[k]
             if same:  # still at risk from the obstacle being avoided: its sub-target anew from here, same side
                 cand = sub_target_candidates(centers[k], float(d_safe[k]), tangent=bool(c.tangent_sub_target))
@@ -298,7 +305,9 @@ class ImApf(Controller):
             rho_d = max(float(np.hypot(*sub_rel)), 1e-9)
             # eq. 15's distance parameter (ours): sub_target_gain · d_safe, at least 2 d_pre, so
             # that the sub-target outweighs the goal (e^λ ≤ e²) from where it is set
-            gamma = max(c.sub_target_gain * mem["d_safe"], 2.0 * c.detection_distance)
+            gamma = 2.0 * c.detection_distance
+            if c.sub_target_gain_scaled:
+                gamma = max(c.sub_target_gain * mem["d_safe"], gamma)
             gain = math.exp(min((gamma / rho_d) ** c.sub_target_exponent, 50.0))  # e^50: dominant, and finite × k_att
             force = force + c.k_att * gain * np.array([sub_rel[0], sub_rel[1], 0.0]) / rho_d
             obstacle_rel = mem["obstacle"] - pos[:2]

@@ -51,6 +51,9 @@ class VFormationParams(ApfParams):
     avoidance_margin: float
     cruise_speed: float
     repulsion_reach: float
+    orbit_rule: float = 1.0
+    pass_behind: float = 1.0
+    slow_final_approach: float = 1.0
 
 
 def sigma_norm(z: np.ndarray, epsilon: float) -> np.ndarray:
@@ -124,7 +127,8 @@ class VFormation(Controller):
         left = np.array([-math.sin(heading), math.cos(heading)])
         side = mem.get("side", 0.0)
         if side == 0.0:
-            if float(np.hypot(*velocity[k])) < 1e-6:  # static: the turning circle farther from it (seed 004 §3.3)
+            static = float(np.hypot(*velocity[k])) < 1e-6
+            if static or not c.pass_behind:  # static: the turning circle farther from it (seed 004 §3.3)
                 v_now = max(float(p.speed[i]), 1e-3)
                 r_min = v_now**2 / (G * self.tan_bank) if self.tan_bank else 0.0
                 left_far = np.hypot(*(r_min * left - centers[k]))
@@ -140,7 +144,7 @@ class VFormation(Controller):
         """A fixed wing cannot reach a goal inside one of its two minimum-turn-radius circles
         (centred R_min to its left and right): turning at R_min it would orbit the goal for ever.
         There it flies straight on until the goal lies outside both (ours; Dubins' criterion)."""
-        if not self.tan_bank:
+        if not self.tan_bank or not self.params.orbit_rule:
             return None
         v = max(float(p.speed[i]), 1e-3)
         r_min = v * v / (G * self.tan_bank)
@@ -174,7 +178,8 @@ class VFormation(Controller):
             goal, distance = forces.unit(p.goal[i][None])
             speed = c.cruise_speed
             v_min = float(self.low[0])
-            if role < 0 and self.tan_bank and float(distance[0]) < 4.0 * v_min**2 / (G * self.tan_bank):
+            near = self.tan_bank and float(distance[0]) < 4.0 * v_min**2 / (G * self.tan_bank)
+            if c.slow_final_approach and role < 0 and near:
                 speed = v_min  # the last approach at the tightest turn radius (ours)
             desired = goal[0] * speed
             orbit = self._out_of_orbit(p, i)

@@ -417,6 +417,9 @@ class FormationSpec(Spec):
     """Half-angle of the V from the leader's tail, degrees (ours)."""
     tolerance: Annotated[float, Field(gt=0, le=MAX_COORDINATE)] = 10.0
     """A follower within this of its slot is in formation, m (``formation_time``)."""
+    frame: Literal["leader", "world"] = "leader"
+    """``leader``: the V turns with the leader's heading (seed 004); ``world``: it keeps pointing
+    east (+x), the fixed relative positions r_ij of consensus formation control (seed 001 eq. 10)."""
 
     def offsets(self, n_agents: int) -> list[list[float]]:
         """Each agent's slot in the leader's frame (the leader's is 0)."""

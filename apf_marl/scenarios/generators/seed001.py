@@ -42,6 +42,9 @@ class Seed001MovingTargetV1(Spec):
     clearance: Positive = 400.0
     """Obstacles start at least this far from every start, from the target and from each other, m."""
     min_start_separation: Positive = 200.0
+    formation_goals: bool = False
+    """With the scenario's ``formation``: each follower's goal is the target shifted by its slot
+    (east frame), moving with it; the leader's is the target (seed 001 §4's formation)."""
 
     @property
     def max_obstacles(self) -> int:
@@ -52,7 +55,8 @@ def _seed001_moving_target_v1(scenario: Scenario, g: Seed001MovingTargetV1, rng:
     """Draw order: the target's start and waypoints (``target_region``), the UAVs' starts (west,
     ``min_start_separation`` apart, at most 200 draws each), then the cylinders (``clearance`` from
     starts, target and each other, at most 200 draws each).  Every UAV's goal is the target: its
-    start and its waypoint path at ``target_speed``, looping.  The cylinders random-walk at
+    start and its waypoint path at ``target_speed``, looping (``formation_goals``: shifted by each
+    follower's slot, drawn from no stream).  The cylinders random-walk at
     ``obstacle_speed`` (their headings are drawn at reset from the env's motion stream)."""
     z = _uniform(rng, g.altitude)
     target = np.array([_uniform(rng, g.target_region), _uniform(rng, g.target_region), z])
@@ -68,7 +72,15 @@ def _seed001_moving_target_v1(scenario: Scenario, g: Seed001MovingTargetV1, rng:
         else:
             raise ScenarioError(f"generator {g.type}: could not place UAV {i} {g.min_start_separation} m from the "
                                 "others; lower n_uavs or min_start_separation, or widen start_x / start_y")
-    agents = [AgentSpec(start=s.tolist(), goal=target.tolist(), goal_motion=motion) for s in starts]
+    offsets = np.zeros((g.n_uavs, 3))
+    if g.formation_goals:
+        if scenario.formation is None:
+            raise ScenarioError(f"generator {g.type}: formation_goals needs the scenario's formation section")
+        offsets = np.array(scenario.formation.offsets(g.n_uavs))
+    agents = [AgentSpec(start=s.tolist(), goal=(target + o).tolist(), goal_motion=motion if not o.any() else
+                        WaypointMotion(type="waypoints", points=(np.array(points) + o).tolist(),
+                                       speed=g.target_speed, loop=True))
+              for s, o in zip(starts, offsets)]
     keep_away = [p[:2] for p in starts] + [target[:2]] + [np.array(p[:2]) for p in points]
     obstacles: list[ObstacleSpec] = []
     placed: list[tuple[np.ndarray, float]] = []

@@ -18,7 +18,7 @@ import os
 from pathlib import Path
 from typing import Any, Callable
 
-__all__ = ["AVAILABLE", "ENABLED", "njit"]
+__all__ = ["AVAILABLE", "ENABLED", "njit", "prange"]
 
 # numba vectorises loops of exp, pow, ... with Intel's SVML when that library is installed, whose
 # results differ from the C library's the numpy reference uses (apf_marl._libm): keep it off.
@@ -35,7 +35,8 @@ ENABLED: bool = AVAILABLE and os.environ.get("APF_MARL_JIT", "1") != "0"
 # The kernels' sources and what they read at compile time (constants, numba options).
 KERNEL_SOURCES = (
     "_jit.py", "_libm.py", "slots.py", "controllers/compiled.py", "controllers/compiled_forces.py",
-    "controllers/compiled_negotiated.py", "environment/compiled.py", "world/compiled.py", "world/obstacles.py",
+    "controllers/compiled_negotiated.py", "environment/compiled.py", "environment/compiled_vector.py",
+    "world/compiled.py", "world/obstacles.py",
 )
 
 
@@ -70,15 +71,22 @@ if AVAILABLE:
     drop_stale_cache()
 
 
-def njit(fn: Callable[..., Any] | None = None, *, inline: bool = False) -> Any:
+prange = numba.prange if numba is not None else range
+"""numba's parallel range in a ``@njit(parallel=True)`` kernel (``range`` without numba)."""
+
+
+def njit(fn: Callable[..., Any] | None = None, *, inline: bool = False, parallel: bool = False) -> Any:
     """Compile ``fn`` in nopython mode, cached on disk, with numpy's division semantics
     (x / 0 gives ±inf or nan, no exception) and no fast-math, so IEEE results match numpy's.
     ``@njit(inline=True)`` inlines a small helper into its callers at numba's IR level: one that
     takes a named tuple of arrays and runs in an inner loop would otherwise copy the whole tuple
-    at every call.  Without numba, ``fn`` is returned as is (a plain Python function)."""
+    at every call.  ``@njit(parallel=True)`` runs a kernel's ``prange`` loops on numba's threads
+    (the vector env's loop over envs).  Without numba, ``fn`` is returned as is (a plain Python
+    function)."""
     if fn is None:
-        return lambda f: njit(f, inline=inline)
+        return lambda f: njit(f, inline=inline, parallel=parallel)
     if numba is None:
         return fn
-    return numba.njit(cache=True, nogil=True, error_model="numpy", inline="always" if inline else "never")(fn)
+    return numba.njit(cache=True, nogil=True, error_model="numpy", inline="always" if inline else "never",
+                      parallel=parallel)(fn)
 

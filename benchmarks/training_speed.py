@@ -1,12 +1,14 @@
 """Training throughput: agent-steps per second of PPO and residual PPO, beside the bare VecEnv.
 
-    python benchmarks/training_speed.py [--timesteps 8192] [--scenario monte_carlo_5km]
+    python benchmarks/training_speed.py [--timesteps 16384] [--scenario monte_carlo_5km] [--num-envs 2,16,64]
 
-For each setting the same run measures the reference first: the SwarmVecEnv stepped with
-random actions (env + policy features, no learning), then PPO from scratch and residual PPO on
-the negotiated APF, both through ``apf_marl.training.train`` (VecCheckNan, logging and
-checkpoints included). Prints steps/s and each one's ratio to the reference; residual PPO is
-also compared with the base controller flying alone (env step + act, no learning).
+The same run measures the references first: the per-env adapter (``SwarmVecEnv`` over
+``n_envs`` = 2 ParallelEnvs, the training route before the vector env) stepped with random
+actions and under PPO, then for each ``--num-envs`` B the vector route ``train`` uses now
+(``VectorSwarmVecEnv``): the bare VecEnv, PPO from scratch and residual PPO on the negotiated APF,
+all through ``apf_marl.training.train`` (VecCheckNan, logging and checkpoints included), PPO's
+rollout length set so that every update learns from 2,048 agent-steps whatever B.  Prints
+agent-steps/s and each one's ratio to PPO on the per-env route.
 """
 
 from __future__ import annotations
@@ -24,8 +26,16 @@ from apf_marl.training import TrainConfig, train
 from apf_marl.training.trainer import make_vec_env
 
 
-def bare_vec_env(config: TrainConfig, steps: int) -> float:
-    venv = make_vec_env(config, seed=0)
+def per_env_vec_env(config: TrainConfig, seed: int | None = None):
+    """The training route before the vector env: SwarmVecEnv over ``n_envs`` ParallelEnvs."""
+    from apf_marl.training.trainer import make_env
+    from apf_marl.training.vec_env import SwarmVecEnv
+
+    return SwarmVecEnv([lambda: make_env(config)] * config.n_envs, seed=config.seed if seed is None else seed)
+
+
+def bare_vec_env(config: TrainConfig, steps: int, make=make_vec_env) -> float:
+    venv = make(config, seed=0)
     venv.reset()
     rng = np.random.default_rng(0)
     t0 = time.perf_counter()
@@ -51,40 +61,54 @@ def base_alone(scenario: str, steps: int) -> float:
     return n / (time.perf_counter() - t0)
 
 
-def trained(config: TrainConfig) -> float:
-    with tempfile.TemporaryDirectory() as tmp:
-        t0 = time.perf_counter()
-        train(config, Path(tmp) / "run", progress=False)
-        return config.timesteps / (time.perf_counter() - t0)
+def trained(config: TrainConfig, per_env: bool = False) -> float:
+    from apf_marl.training import trainer
+
+    original = trainer.make_vec_env
+    if per_env:
+        trainer.make_vec_env = per_env_vec_env
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            t0 = time.perf_counter()
+            train(config, Path(tmp) / "run", progress=False)
+            return config.timesteps / (time.perf_counter() - t0)
+    finally:
+        trainer.make_vec_env = original
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--timesteps", type=int, default=8192)
+    ap.add_argument("--timesteps", type=int, default=16384)
     ap.add_argument("--scenario", default="monte_carlo_5km")
-    ap.add_argument("--n-envs", type=int, default=2)
+    ap.add_argument("--num-envs", default="2,16,64", help="comma-separated B of the vector route")
     args = ap.parse_args()
     import torch
 
     torch.set_num_threads(1)
-    common = dict(scenario=args.scenario, timesteps=args.timesteps, n_envs=args.n_envs, n_steps=1024, batch_size=256,
-                  checkpoint_every=10**9)
-    ppo = TrainConfig(**common)
-    residual = TrainConfig(residual="negotiated_apf", log_std_init=-1.5, **common)
-    ref = bare_vec_env(ppo, args.timesteps)
-    ref_res = bare_vec_env(residual, args.timesteps // 2)
-    base = base_alone(args.scenario, args.timesteps // 2)
-    rows = [
-        ("SwarmVecEnv, random actions (reference)", ref, 1.0),
-        ("PPO from scratch", trained(ppo), None),
-        ("ResidualEnv(negotiated_apf) in SwarmVecEnv, random residuals", ref_res, None),
-        ("negotiated_apf alone (env step + act)", base, None),
-        ("residual PPO on negotiated_apf", trained(residual), None),
-    ]
-    print(f"{args.scenario}, {args.n_envs} envs, {args.timesteps} agent-steps per training run")
-    print(f"{'':<62}{'steps/s':>10}{'× reference':>13}")
-    for name, rate, _ in rows:
-        print(f"{name:<62}{rate:>10.0f}{rate / ref:>13.2f}")
+
+    def config(b: int, **extra) -> TrainConfig:
+        slots = b * len(apf_marl.parallel_env(args.scenario).possible_agents)
+        n_steps = max(2, 2048 // slots)
+        return TrainConfig(scenario=args.scenario, timesteps=args.timesteps, n_envs=b, n_steps=n_steps,
+                           batch_size=min(256, n_steps * slots), checkpoint_every=10**9, **extra)
+
+    old = config(2)
+    reference = trained(old, per_env=True)
+    rows = [("per-env route (SwarmVecEnv, 2 envs), random actions", bare_vec_env(old, args.timesteps // 2,
+                                                                               per_env_vec_env)),
+            ("per-env route (SwarmVecEnv, 2 envs), PPO (reference)", reference)]
+    base = base_alone(args.scenario, args.timesteps // 4)
+    rows.append(("negotiated_apf alone (one env: step + act)", base))
+    for b in (int(x) for x in args.num_envs.split(",")):
+        ppo = config(b)
+        residual = config(b, residual="negotiated_apf", log_std_init=-1.5)
+        rows += [(f"vector route, B = {b}: random actions", bare_vec_env(ppo, args.timesteps)),
+                 (f"vector route, B = {b}: PPO from scratch", trained(ppo)),
+                 (f"vector route, B = {b}: residual PPO on negotiated_apf", trained(residual))]
+    print(f"{args.scenario}, {args.timesteps} agent-steps per training run, 2,048 agent-steps per PPO update")
+    print(f"{'':<62}{'agent-steps/s':>14}{'x PPO per-env':>15}")
+    for name, rate in rows:
+        print(f"{name:<62}{rate:>14.0f}{rate / reference:>15.2f}")
 
 
 if __name__ == "__main__":

@@ -23,7 +23,8 @@ from apf_marl.controllers.params import ControllerError, load_params
 from apf_marl.controllers.t_apf import TraditionalApf
 from apf_marl.controllers.v_formation import VFormation
 
-__all__ = ["BASELINES", "FORMATION_ONLY", "Controller", "ControllerError", "display_name", "make", "names",
+__all__ = ["BASELINES", "FORMATION_ONLY", "Controller", "ControllerError", "display_name", "make", "make_vector",
+           "names",
            "parse_spec", "split_list", "validate"]
 
 RE_IMPLEMENTED = ("a_apf", "b_apf")
@@ -122,3 +123,13 @@ def make(name: str, env: Any = None, **params: Any) -> Controller:
     validate(name)
     base, overrides = parse_spec(name)
     return _REGISTRY[base](env, **{**overrides, **params})
+
+
+def make_vector(name: str, vec: Any, **params: Any) -> Any:
+    """Controller ``name`` over a vector env (:func:`apf_marl.vector_env`): ``act(obs (B, N, D),
+    alive (B, N))`` gives every env's actions in one call, bit for bit those of one controller per
+    env (:class:`apf_marl.controllers.vector.VectorController`)."""
+    from apf_marl.controllers.vector import VectorController
+
+    validate(name)
+    return VectorController(lambda env: make(name, env, **params), vec, name)

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import math
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -20,13 +20,27 @@ from apf_marl.environment.state import StateLayout
 from apf_marl.scenarios.spec import AgentSpec, Scenario
 from apf_marl.world import DataLink, UavLimits, World
 
-__all__ = ["EVENT_CODES", "UavSwarmEnv"]
+__all__ = ["EVENT_CODES", "StepArrays", "UavSwarmEnv"]
 
 EVENT_CODES = {None: 0, "goal": 1, "obstacle": 2, "uav": 3, "out_of_bounds": 4}
 """``info["event_code"]``: the event as an integer, for frameworks that keep numeric infos only."""
 
 GRAVITY = 9.81
 """m/s², for a fixed wing's coordinated-turn limit g·tan(φ_max)."""
+
+
+class StepArrays(NamedTuple):
+    """One step of :meth:`UavSwarmEnv.advance`, arrays over all N UAVs (rows of UAVs that were
+    not live before the step are stale: ignore them)."""
+
+    observation: np.ndarray  # (N, D) float32
+    reward: np.ndarray  # (N,)
+    terminated: np.ndarray  # (N,) bool: reached its goal, collided or left the bounds on this step
+    truncated: bool  # the time limit: every UAV live before the step is truncated
+    live: np.ndarray  # (N,) bool: flying before the step
+    events: Any  # apf_marl.world.StepEvents
+    distance_to_goal: np.ndarray  # (N,) m
+    min_separation: np.ndarray  # (N,) m, to the UAVs live before the step
 
 
 class UavSwarmEnv(ParallelEnv):
@@ -146,6 +160,7 @@ class UavSwarmEnv(ParallelEnv):
         self._np_random: np.random.Generator | None = None
         self._np_random_seed: int | None = None
         self._renderer: Any = None
+        self._obstacle_prototype: Any = None
 
     # -- spaces --------------------------------------------------------------------------------
     def observation_space(self, agent: str) -> spaces.Box:
@@ -223,7 +238,7 @@ class UavSwarmEnv(ParallelEnv):
             goal=goal,
             heading=heading,
             speed=speed,
-            obstacles=scenarios.build_obstacles(obstacle_specs),
+            obstacles=self._obstacles(obstacle_specs),
             limits=self.limits,
             radius=s.uav.radius,
             goal_radius=s.uav.goal_radius,
@@ -240,6 +255,14 @@ class UavSwarmEnv(ParallelEnv):
             obstacle_steering=scenarios.obstacle_steering(obstacle_specs),
             motion_rng=motion_rng,
         )
+
+    def _obstacles(self, specs: list) -> Any:
+        """The field's obstacles, built; a scenario's fixed obstacles are built once and cloned."""
+        if self.scenario.generator is not None:
+            return scenarios.build_obstacles(specs)
+        if self._obstacle_prototype is None:
+            self._obstacle_prototype = scenarios.build_obstacles(specs)
+        return self._obstacle_prototype.clone()
 
     def _action_array(self, actions: dict[str, Any]) -> np.ndarray:
         if self.world is None:
@@ -281,9 +304,36 @@ class UavSwarmEnv(ParallelEnv):
         return full
 
     def step(self, actions: dict[str, Any]) -> tuple[dict, dict, dict, dict, dict]:
-        action = self._action_array(actions)
-        world, s = self.world, self.scenario
         live = [self._index[a] for a in self.agents]
+        out = self.advance(self._action_array(actions))
+        names = self.possible_agents
+        ended = out.terminated.tolist()
+        reward_list = out.reward.tolist()
+        event_names = self._event_names(out.events)
+        d_list, sep_list = out.distance_to_goal.tolist(), out.min_separation.tolist()
+        truncate = out.truncated
+        observations, rew, term, trunc, infos = {}, {}, {}, {}, {}
+        for i in live:
+            a = names[i]
+            observations[a] = out.observation[i]
+            rew[a] = reward_list[i]
+            term[a] = ended[i]
+            trunc[a] = truncate  # at the time limit every agent of the step is truncated (see Episode End)
+            infos[a] = self._info(event_names[i], d_list[i], sep_list[i])
+        self.agents = [a for a in self.agents if not (term[a] or trunc[a])]
+        self._live = set(self.agents)
+        if self.render_mode is not None:
+            self._trails.append(self.world.position.copy())
+            if self.render_mode == "human":
+                self.render()
+        return observations, rew, term, trunc, infos
+
+    def advance(self, action: np.ndarray) -> StepArrays:
+        """One step from ``action (N, 3 + m)`` (every UAV's row, clipped to [-1, 1]; rows of UAVs
+        that have ended are ignored), as arrays over all UAVs — what :meth:`step` packs into its
+        dicts, and what :func:`apf_marl.vector_env` steps B of at once.  It does not update
+        ``agents``; :meth:`step` does."""
+        world, s = self.world, self.scenario
         was_active = world.active.copy()
         d_prev = self._goal_distance
         events = world.step(action)
@@ -310,28 +360,9 @@ class UavSwarmEnv(ParallelEnv):
                 clip(action[:, 1:3], -1.0, 1.0),
             )
         self._goal_distance = d_now
-        truncate = bool(world.steps >= s.max_steps)
         obs = self.layout.encode(world, s.uav.sensing_range)
-        names = self.possible_agents
-        ended = events.ended.tolist()
-        reward_list = rewards.tolist()
-        event_names = self._event_names(events)
-        d_list, sep_list = d_now.tolist(), min_sep.tolist()
-        observations, rew, term, trunc, infos = {}, {}, {}, {}, {}
-        for i in live:
-            a = names[i]
-            observations[a] = obs[i]
-            rew[a] = reward_list[i]
-            term[a] = ended[i]
-            trunc[a] = truncate  # at the time limit every agent of the step is truncated (see Episode End)
-            infos[a] = self._info(event_names[i], d_list[i], sep_list[i])
-        self.agents = [a for a in self.agents if not (term[a] or trunc[a])]
-        self._live = set(self.agents)
-        if self.render_mode is not None:
-            self._trails.append(world.position.copy())
-            if self.render_mode == "human":
-                self.render()
-        return observations, rew, term, trunc, infos
+        return StepArrays(obs, rewards, events.ended & was_active, bool(world.steps >= s.max_steps), was_active,
+                          events, d_now, min_sep)
 
     def _info(self, event: tuple[str | None, Any], distance_to_goal: float, min_separation: float) -> dict[str, Any]:
         name, other = event

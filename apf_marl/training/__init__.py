@@ -3,7 +3,8 @@
     >>> from apf_marl.training import TrainConfig, train
     >>> train(TrainConfig(scenario="single_uav_open", timesteps=20_000), "runs/ppo_open")
 
-Parts: :class:`SwarmVecEnv` (ParallelEnv → SB3 VecEnv, one slot per UAV), :class:`ResidualEnv`
+Parts: :class:`VectorSwarmVecEnv` (a vector env → SB3 VecEnv, one slot per (env, UAV); what
+:func:`train` uses), :class:`SwarmVecEnv` (the same over any ParallelEnv factories), :class:`ResidualEnv`
 (a bounded correction on a scripted controller), :class:`PolicyFeatures` (the policy's scaled,
 heading-frame view of an observation), :mod:`~apf_marl.training.splits` (training seeds
 disjoint from evaluation seeds) and :func:`train`.
@@ -21,6 +22,7 @@ __all__ = [
     "TRAIN_SEED_BASE",
     "TrainConfig",
     "TrainConfigError",
+    "VectorSwarmVecEnv",
     "is_train_seed",
     "make_vec_env",
     "residual_command",
@@ -34,6 +36,10 @@ def __getattr__(name: str):  # the SB3-dependent parts import Stable-Baselines3 
         from apf_marl.training.vec_env import SwarmVecEnv
 
         return SwarmVecEnv
+    if name == "VectorSwarmVecEnv":
+        from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
+
+        return VectorSwarmVecEnv
     if name in ("train", "make_vec_env"):
         from apf_marl.training import trainer as module
 

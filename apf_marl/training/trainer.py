@@ -5,7 +5,8 @@
 
 writes ``runs/res/model.zip`` (the final policy), ``train_config.yaml`` (what produced it),
 ``checkpoints/model_<steps>_steps.zip`` and ``logs/`` (``progress.csv`` and TensorBoard events).
-Every UAV of every sub-env is one slot of a :class:`SwarmVecEnv` driving one shared policy;
+Every UAV of every sub-env is one slot of a :class:`VectorSwarmVecEnv` (the ``n_envs`` worlds of
+one :func:`apf_marl.vector_env`) driving one shared policy;
 training resets draw fields from the training seed range (apf_marl.training.splits).
 """
 
@@ -20,7 +21,7 @@ import numpy as np
 
 from apf_marl.training.config import TrainConfig, TrainConfigError, algorithm_class
 from apf_marl.training.residual import ResidualEnv
-from apf_marl.training.vec_env import SwarmVecEnv
+from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
 
 __all__ = ["latest_checkpoint", "make_vec_env", "train"]
 
@@ -38,9 +39,13 @@ def make_env(config: TrainConfig) -> Any:
     return env
 
 
-def make_vec_env(config: TrainConfig, seed: int | None = None) -> SwarmVecEnv:
-    """``config.n_envs`` envs as one SB3 VecEnv (one slot per UAV), reset seeds from ``seed``."""
-    return SwarmVecEnv([lambda: make_env(config)] * config.n_envs, seed=config.seed if seed is None else seed)
+def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVecEnv:
+    """``config.n_envs`` worlds in one vector env as one SB3 VecEnv (one slot per (env, UAV)),
+    reset seeds from ``seed``; residual RL's base controller acts on the whole batch.  It feeds
+    PPO what :class:`SwarmVecEnv` over ``n_envs`` :func:`make_env` envs does, only faster."""
+    overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
+    return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
+                             residual=config.residual, alpha=config.alpha, **overrides)
 
 
 def latest_checkpoint(out: Path) -> Path | None:

@@ -14,7 +14,6 @@ send step of the last packet it got from each sender.  Nothing is copied per rec
 from __future__ import annotations
 
 import math
-from collections import deque
 
 import numpy as np
 
@@ -63,11 +62,27 @@ class DataLink:
 
     def reset(self) -> None:
         self._ring = np.zeros((self.history, self.n, self.payload_size))
-        self._pending: deque[tuple[int, np.ndarray]] = deque()
+        # packets in flight: one mask per step sent and not yet delivered, in a ring (a packet waits
+        # delay_steps steps, and one is sent every step)
+        self.pending_mask = np.zeros((self.delay_steps + 1, self.n, self.n), dtype=bool)
+        self.pending_step = np.zeros(self.delay_steps + 1, dtype=np.int64)
+        self.counters = np.array([_NONE, 0, 0, 0, 0], dtype=np.int64)
+        """[latest, sent, lost, head, count]: the generation delivered most recently, packets sent
+        and lost, and the pending ring's head and length (arrays, so compiled code updates them)."""
         self.last_step = np.full((self.n, self.n), _NONE, dtype=np.int64)  # [receiver, sender]
-        self.latest = _NONE  # the generation delivered most recently
-        self.sent = 0
-        self.lost = 0
+
+    @property
+    def latest(self) -> int:
+        """The generation delivered most recently."""
+        return int(self.counters[0])
+
+    @property
+    def sent(self) -> int:
+        return int(self.counters[1])
+
+    @property
+    def lost(self) -> int:
+        return int(self.counters[2])
 
     def broadcast(
         self,
@@ -104,18 +119,33 @@ class DataLink:
 
     def _send(self, step: int, mask: np.ndarray, attempted: int, rng: np.random.Generator) -> None:
         """Apply loss to the ``attempted`` packets of ``mask`` and queue them."""
-        self.sent += attempted
+        c = self.counters
+        c[1] += attempted
         if self.drop > 0.0:
             mask &= rng.random((self.n, self.n), dtype=np.float32) >= self.drop
-            self.lost += attempted - int(np.count_nonzero(mask))
-        self._pending.append((step, mask))
+            c[2] += attempted - int(np.count_nonzero(mask))
+        size = self.pending_step.shape[0]
+        if c[4] == size:  # sent without delivering (a caller of broadcast alone): the ring doubles
+            order = (c[3] + np.arange(size)) % size
+            self.pending_mask = np.concatenate([self.pending_mask[order], np.zeros_like(self.pending_mask)])
+            self.pending_step = np.concatenate([self.pending_step[order], np.zeros_like(self.pending_step)])
+            c[3], size = 0, 2 * size
+        tail = (c[3] + c[4]) % size
+        self.pending_mask[tail] = mask
+        self.pending_step[tail] = step
+        c[4] += 1
 
     def deliver(self, now_step: int) -> None:
         """Hand over every queued packet whose latency has elapsed by step ``now_step``."""
-        while self._pending and self._pending[0][0] + self.delay_steps <= now_step:
-            sent_step, mask = self._pending.popleft()
-            np.copyto(self.last_step, sent_step, where=mask)
-            self.latest = sent_step
+        c = self.counters
+        size = self.pending_step.shape[0]
+        while c[4] and self.pending_step[c[3]] + self.delay_steps <= now_step:
+            head = int(c[3])
+            sent_step = int(self.pending_step[head])
+            np.copyto(self.last_step, sent_step, where=self.pending_mask[head])
+            c[0] = sent_step
+            c[3] = (head + 1) % size
+            c[4] -= 1
 
     def valid(self, now_step: int) -> np.ndarray:
         """``(receiver, sender)``: a packet was received and is at most max_age old."""

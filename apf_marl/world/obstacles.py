@@ -8,6 +8,8 @@ once.
 
 from __future__ import annotations
 
+import copy
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -136,6 +138,16 @@ class ObstacleField:
     def empty(cls) -> "ObstacleField":
         z = np.zeros((0, 3))
         return cls(np.zeros(0, dtype=int), z, z.copy(), np.zeros(0), np.zeros(0), z.copy())
+
+    def clone(self) -> "ObstacleField":
+        """A field equal to this one as built, without rebuilding its tables: the arrays a world
+        changes (centres, velocities, observation rows) are copied, the fixed ones shared.  The
+        reset of a scenario without a generator starts every episode from one built field."""
+        out = copy.copy(self)
+        out.__dict__.pop("_geometry", None)
+        out.__dict__.pop("_motion", None)
+        out.center, out.velocity, out.descriptor = self.center.copy(), self.velocity.copy(), self.descriptor.copy()
+        return out
 
     def copy(self) -> "ObstacleField":
         return ObstacleField(

@@ -140,8 +140,8 @@ class World:
         self.active = np.ones(self.n, dtype=bool)
         self.message = np.zeros((self.n, message_size))
         self.command = np.zeros((self.n, 3))
-        self.time = 0.0
-        self.steps = 0
+        self.clock = np.zeros(1, dtype=np.int64)
+        """``[steps]``: steps taken (an array, so compiled code advances it in place)."""
         self.velocity = self._ground_velocity()
         # Clearances beyond this horizon are only known to exceed it (see ObstacleField.clearance_within).
         obstacle_speed = float(np.sqrt((obstacles.velocity**2).sum(axis=1)).max()) if obstacles.n else 0.0
@@ -151,6 +151,20 @@ class World:
         self.distance = self.pairwise_distance()
         self.link.reset()
         self._broadcast()
+
+    @property
+    def steps(self) -> int:
+        """Steps taken this episode."""
+        return int(self.clock[0])
+
+    @steps.setter
+    def steps(self, value: int) -> None:
+        self.clock[0] = value
+
+    @property
+    def time(self) -> float:
+        """Simulated time, s (steps · dt)."""
+        return self.steps * self.dt
 
     # -- helpers -------------------------------------------------------------------------------
     def _ground_velocity(self) -> np.ndarray:
@@ -194,8 +208,7 @@ class World:
                 tuple(field.geometry)))
             self.clearance, self.distance, self.velocity = out.clearance, out.distance, out.velocity
             self.wind = self.wind_model.step(self.heading)
-            self.steps += 1
-            self.time = self.steps * self.dt
+            self.clock[0] += 1
             self._broadcast()
             return StepEvents(out.reached, out.obstacle_hit, out.uav_hit, out.out_of_bounds, out.failed, out.ended)
         command = command_from_action(action[idx, :3], self.limits)
@@ -216,8 +229,7 @@ class World:
         self.active[idx] &= ~events.ended[idx]
         self.velocity = self._ground_velocity()  # over the step just flown, in its wind
         self.wind = self.wind_model.step(self.heading)
-        self.steps += 1
-        self.time = self.steps * self.dt
+        self.clock[0] += 1
         self._broadcast()
         return events
 

@@ -1,0 +1,189 @@
+"""A Stable-Baselines3 ``VecEnv`` over :func:`apf_marl.vector_env`: one slot per (env, UAV).
+
+The bookkeeping is :class:`~apf_marl.training.vec_env.SwarmVecEnv`'s, slot for slot (a slot whose
+agent ends reports ``done`` at that step with ``terminal_observation``,
+``TimeLimit.truncated`` and ``episode``; it is padding until its env resets, and the padding
+segment ends with ``done`` when it does), and so are the reset seeds
+(:func:`~apf_marl.training.splits.train_seed`): both adapters feed PPO the same transitions
+(``tests/test_vector.py``).  The envs step in one compiled call
+(:mod:`apf_marl.environment.compiled_vector`), so throughput rises with ``num_envs``.
+
+Residual RL (``residual="negotiated_apf"``): the policy's action is a residual r ∈ [−1, 1]³, the
+env flies ``residual_command(base, r, α)`` with the base controller over the whole batch
+(:func:`apf_marl.controllers.make_vector`), and the observation carries the base command — what
+:class:`~apf_marl.training.residual.ResidualEnv` does for one env.
+"""
+
+from __future__ import annotations
+
+import time
+from typing import Any, Sequence
+
+import numpy as np
+from gymnasium import spaces
+from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepReturn
+
+from apf_marl.training.features import PolicyFeatures
+from apf_marl.training.residual import residual_command
+from apf_marl.training.splits import train_seed
+
+__all__ = ["VectorSwarmVecEnv"]
+
+
+class VectorSwarmVecEnv(VecEnv):
+    """``num_envs`` worlds of ``scenario`` as one SB3 VecEnv of ``num_envs × n_agents`` slots.
+
+    ``features``: feed :class:`PolicyFeatures` rather than the raw observation; the policy outputs
+    the 3 command slots [v, ω, μ] (message slots are sent as 0, or as the base controller's for
+    residual RL); ``overrides`` patch the scenario.
+    """
+
+    def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
+                 residual: str | None = None, alpha: float = 0.5, **overrides: Any) -> None:
+        import apf_marl
+        from apf_marl import controllers
+
+        self._base_seed = int(np.random.SeedSequence().generate_state(1)[0]) if seed is None else int(seed)
+        self.vec = apf_marl.vector_env(scenario, num_envs=num_envs,
+                                       autoreset_seed=lambda b, k: train_seed(self._base_seed, b, k), **overrides)
+        if residual is not None and not (isinstance(alpha, (int, float)) and 0.0 < float(alpha) <= 2.0):
+            raise ValueError(f"alpha must be a number in (0, 2], got {alpha!r}")
+        self.base = controllers.make_vector(residual, self.vec) if residual is not None else None
+        self.alpha = float(alpha)
+        self.n_agents = self.vec.n_agents
+        self.agent_names = self.vec.possible_agents
+        extra = 3 if self.base is not None else 0
+        self.raw_size = self.vec.layout.size
+        self.features = PolicyFeatures(self.vec.layout, self.vec.scenario, extra=extra) if features else None
+        if self.features is not None:
+            obs_space = self.features.space
+        else:
+            single = self.vec.single_observation_space
+            low = np.concatenate([single.low[0], -np.ones(extra, dtype=np.float32)])
+            high = np.concatenate([single.high[0], np.ones(extra, dtype=np.float32)])
+            obs_space = spaces.Box(low, high, dtype=np.float32)
+        self.action_width = self.vec.single_action_space.shape[-1]
+        super().__init__(num_envs * self.n_agents, obs_space, spaces.Box(-1.0, 1.0, (3,), dtype=np.float32))
+        self.render_mode = None
+        self._return = np.zeros(self.num_envs)
+        self._length = np.zeros(self.num_envs, dtype=np.int64)
+        self._t0 = time.perf_counter()
+        self._actions: np.ndarray | None = None
+        self._base_actions = np.zeros(self.vec.action_space.shape, dtype=np.float32)
+        self._alive = np.zeros((num_envs, self.n_agents), dtype=bool)
+
+    # -- helpers ----------------------------------------------------------------------------------
+    def _encode(self, obs: np.ndarray, alive: np.ndarray) -> np.ndarray:
+        """``(B, N, D)`` env observations → ``(B·N, size)`` policy inputs (0 where not alive)."""
+        b, n = alive.shape
+        if self.base is not None:
+            self._base_actions = self.base.act(obs, alive)
+            obs = np.concatenate([obs, self._base_actions[..., :3]], axis=-1)
+        flat = obs.reshape(b * n, -1)
+        out = self.features(flat) if self.features is not None else flat.astype(np.float32)
+        out[~alive.reshape(-1)] = 0.0
+        return out
+
+    # -- VecEnv -----------------------------------------------------------------------------------
+    def seed(self, seed: int | None = None) -> Sequence[int | None]:
+        """Reseed: the next reset of sub-env e draws ``train_seed(seed, e, 0)``, and so on."""
+        if seed is not None:
+            self._base_seed = int(seed)
+        return [self._base_seed] * self.num_envs
+
+    def reset(self) -> np.ndarray:
+        obs, info = self.vec.reset(seed=[train_seed(self._base_seed, b, 0) for b in range(self.vec.num_envs)])
+        if self.base is not None:
+            self.base.reset(seeds=self.vec.reset_seeds)
+        self._alive = info["alive"]
+        self._return[:] = 0.0
+        self._length[:] = 0
+        self.reset_infos = [{} for _ in range(self.num_envs)]
+        return self._encode(obs, self._alive)
+
+    def step_async(self, actions: np.ndarray) -> None:
+        self._actions = np.asarray(actions)
+
+    def step_wait(self) -> VecEnvStepReturn:
+        if self._actions is None:
+            raise RuntimeError("step_wait() without step_async()")
+        b, n = self._alive.shape
+        residual = self._actions.reshape(b, n, 3).astype(np.float32)
+        if not np.isfinite(residual).all():
+            bad = np.flatnonzero(~np.isfinite(residual.reshape(b * n, 3)).all(axis=1)).tolist()
+            raise ValueError(f"non-finite actions in slots {bad}")
+        if self.base is not None:
+            applied = residual_command(self._base_actions, residual, self.alpha)
+        else:
+            applied = np.zeros((b, n, self.action_width), dtype=np.float32)
+            applied[..., :3] = residual
+        was_alive = self._alive
+        obs, rew, term, trunc, info = self.vec.step(applied)
+        reset_envs = info["_final_obs"]
+        if self.base is not None:
+            for e in np.flatnonzero(reset_envs).tolist():
+                self.base.reset(env=e, seeds=self.vec.reset_seeds[e])
+        self._alive = info["alive"]
+        ended = (term | trunc).reshape(-1)
+        flat_was = was_alive.reshape(-1)
+        rewards = np.where(flat_was, rew.reshape(-1), 0.0).astype(np.float32)
+        self._return += rewards
+        self._length += flat_was
+        # the terminal observations of the slots that ended, encoded (base command of that observation)
+        last = np.where(reset_envs[:, None, None], info["final_obs"], obs)
+        terminal = self._encode_terminal(last, term | trunc) if ended.any() else None
+        policy_obs = self._encode(obs, self._alive)
+        dones = ended | (np.repeat(reset_envs, n) & ~flat_was)
+        infos: list[dict[str, Any]] = []
+        goal = info["goal_reached"].reshape(-1)
+        for j in range(self.num_envs):
+            if flat_was[j]:
+                slot_info = {"event_code": int(info["event_code"].flat[j]), "goal_reached": bool(goal[j]),
+                             "distance_to_goal": float(info["distance_to_goal"].flat[j]),
+                             "min_separation": float(info["min_separation"].flat[j])}
+                if ended[j]:
+                    slot_info["terminal_observation"] = terminal[j]
+                    slot_info["TimeLimit.truncated"] = bool(trunc.flat[j] and not term.flat[j])
+                    slot_info["is_success"] = bool(goal[j])
+                    slot_info["episode"] = {"r": float(self._return[j]), "l": int(self._length[j]),
+                                            "t": round(time.perf_counter() - self._t0, 6)}
+                    self._return[j], self._length[j] = 0.0, 0
+            elif dones[j]:
+                slot_info = {"padding": True, "terminal_observation": np.zeros(self.observation_space.shape,
+                                                                               dtype=np.float32),
+                             "TimeLimit.truncated": False}
+            else:
+                slot_info = {"padding": True}
+            infos.append(slot_info)
+        self._actions = None
+        return policy_obs, rewards, dones, infos
+
+    def _encode_terminal(self, obs: np.ndarray, ended: np.ndarray) -> np.ndarray:
+        """Policy inputs of the terminal observations (the base command of each, for residual RL;
+        the base controller's memory is not advanced: it acts on copies of nothing it keeps)."""
+        b, n = ended.shape
+        if self.base is not None:
+            base = np.zeros(obs.shape[:2] + (3,), dtype=np.float32)
+            obs = np.concatenate([obs, base], axis=-1)
+        flat = obs.reshape(b * n, -1)
+        return self.features(flat) if self.features is not None else flat.astype(np.float32)
+
+    def close(self) -> None:
+        self.vec.close()
+
+    def get_attr(self, attr_name: str, indices: Any = None) -> list[Any]:
+        return [getattr(self.vec.envs[i // self.n_agents], attr_name) for i in self._get_indices(indices)]
+
+    def set_attr(self, attr_name: str, value: Any, indices: Any = None) -> None:
+        for i in self._get_indices(indices):
+            setattr(self.vec.envs[i // self.n_agents], attr_name, value)
+
+    def env_method(self, method_name: str, *method_args: Any, indices: Any = None, **method_kwargs: Any) -> list[Any]:
+        return [getattr(self.vec.envs[i // self.n_agents], method_name)(*method_args, **method_kwargs)
+                for i in self._get_indices(indices)]
+
+    def env_is_wrapped(self, wrapper_class: type, indices: Any = None) -> list[bool]:
+        return [False for _ in self._get_indices(indices)]
+
+    def get_images(self) -> Sequence[np.ndarray | None]:
+        return [None] * self.num_envs

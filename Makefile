@@ -94,7 +94,7 @@ rl-baselines: $(STAMP)
 		--scenario monte_carlo_5km --episodes 50 --seed 0 --workers 2 --out $(RL)/eval_50_fields --resume
 	$(BIN)/python -c "from apf_marl import plots; plots.learning_curves({'ppo': '$(RL)/ppo_mc5km', 'residual ppo': '$(RL)/residual_mc5km'}, '$(RL)/learning_curves.png')"
 
-# The speed comparisons (docs: README "Many worlds or one large world"); VMAS comes with the bench extra.
+# The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.
 bench: $(STAMP)
 	$(BIN)/pip install --quiet -c constraints.txt -e '.[bench]'
 	$(BIN)/python benchmarks/step_throughput.py

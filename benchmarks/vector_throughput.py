@@ -1,14 +1,15 @@
 """Env-steps/s of B worlds stepped together: apf_marl.vector_env beside VMAS's navigation.
 
-    python benchmarks/vector_throughput.py [--seconds 3] [--batches 1,32,1024]
+    python benchmarks/vector_throughput.py [--seconds 3] [--batches 1,32,1024] [--episode 200]
 
 apf-marl runs B copies of two 3-UAV scenes: ``crossing_3uav`` (no obstacles, a 100 ms link, as
 VMAS's navigation has none) and the 30-obstacle field of ``step_throughput.py`` (10 cylinders,
 10 boxes, 10 U-shapes, a third of them moving; a 100 ms link losing 10 %).  VMAS 1.5.2's
 ``navigation`` (3 agents, continuous actions, CPU, its lidar on) runs the same B in the same run
 when it is installed (``pip install 'apf-marl[bench]'``).  Actions come from a pre-sampled pool;
-every episode is truncated at 200 steps (apf-marl resets each world in its step; VMAS is reset
-when its envs are done).  An env-step is one step of one world.  Untimed steps come first
+every episode is truncated at ``--episode`` steps (200; apf-marl resets each world in its step,
+one by one in Python; VMAS is reset, all envs at once, when they are done; ``--episode 100000``
+measures the step alone).  An env-step is one step of one world.  Untimed steps come first
 (numba compiles or loads its kernels; torch warms up).
 """
 
@@ -79,7 +80,10 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=3.0, help="measuring time per row")
     parser.add_argument("--batches", default="1,32,1024", help="comma-separated B")
     parser.add_argument("--no-reference", action="store_true", help="apf-marl alone, without VMAS")
+    parser.add_argument("--episode", type=int, default=EPISODE, help="steps per episode (both envs)")
     args = parser.parse_args()
+    global EPISODE
+    EPISODE = args.episode
     batches = [int(x) for x in args.batches.split(",")]
     if not args.no_reference:
         try:

@@ -59,16 +59,17 @@ baselines: $(STAMP)
 	$(MAKE) baselines-papers
 	$(MAKE) baselines-report
 
-# The degraded-link sweep (N = 8 swarm, 20 test fields per cell, delay x loss): about 50 minutes
-# on 2 cores; each cell resumes. Its table and heat map go into baselines/README.md.
+# The degraded-link sweep (N = 8 and 16 swarms, 20 test fields per cell, delay x loss): about
+# 2 hours on 2 cores; each cell resumes. Its tables and heat maps go into baselines/README.md.
+LINK_NS := 8 16
 LINK_DELAYS := 0.1 0.5 1.0 2.0
 LINK_DROPS := 0.0 0.3 0.5 0.8
 baselines-link: $(STAMP)
-	for d in $(LINK_DELAYS); do for p in $(LINK_DROPS); do \
-		$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_swarm --set generator.n_uavs=8 \
+	for n in $(LINK_NS); do for d in $(LINK_DELAYS); do for p in $(LINK_DROPS); do \
+		$(EVAL) --controllers $(APFS) --scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n \
 			--set link.delay=$$d --set link.drop=$$p --set link.max_age=$$(python3 -c "print(max(5.0, 2 * $$d))") \
-			--episodes 20 --split test --out $(B)/degraded_link/n8_delay$${d}_drop$${p} --no-plots || exit 1; \
-	done; done
+			--episodes 20 --split test --out $(B)/degraded_link/n$${n}_delay$${d}_drop$${p} --no-plots || exit 1; \
+	done; done; done
 	$(MAKE) baselines-report
 
 # Seeds 001-004's scenario tables (baselines/seed00X; about 10 minutes, seed 001's 50-field runs resume).

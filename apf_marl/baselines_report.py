@@ -416,6 +416,7 @@ def write_readme(base: str | Path) -> Path:
         category_section(base / "monte_carlo_5km_v2"),
         sensitivity_section(base / "sensitivity"),
         link_section(base / "degraded_link", 8),
+        link_section(base / "degraded_link", 16),
         "## Seeds 001 to 004: their scenarios, paper beside ours",
         "",
         "`seed003/README.md` (IM-APF, T-APF and B-APF on seed 003's nine scenarios: path, seed 003's energy, "

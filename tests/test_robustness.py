@@ -39,3 +39,20 @@ def test_negotiated_apf_has_zero_collisions_under_latency_and_loss(scen):
     assert collided == []
     unfinished = [args for args, _, ok, _ in results if not ok]
     assert unfinished == []
+
+
+def test_twelve_uavs_through_25_cylinders_keep_l_safe_at_1_s_delay_and_half_the_packets_lost():
+    """The degraded-link case of the reliability issue: 12 UAVs crossing through 25 cylinders,
+    1.0 s latency, 50 % loss.  The development field whose closest pass was the smallest (13.8 m
+    of 20, `apf-marl eval ... --split development`) and the next one: no UAV–UAV collision, and
+    L_safe kept between UAVs."""
+    from apf_marl import metrics
+    from apf_marl.evaluation import episode_seed
+
+    env = apf_marl.parallel_env("monte_carlo_5km_swarm", generator={"type": "monte_carlo_5km_swarm_v1", "n_uavs": 12,
+                                                                     "n_cylinders": [25, 25]},
+                                link={"delay": 1.0, "drop": 0.5, "max_age": 5.0})
+    for k in (5, 8):
+        m = metrics.episode_metrics(run_episode(env, controllers.make("negotiated_apf", env),
+                                                seed=episode_seed(0, k)))
+        assert m.collisions_uav == 0 and m.min_separation >= env.scenario.uav.safe_distance, k

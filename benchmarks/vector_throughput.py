@@ -32,8 +32,8 @@ from step_throughput import benchmark_scenario  # noqa: E402
 EPISODE = 200
 
 
-def apf_rate(scenario: Any, b: int, seconds: float) -> float:
-    vec = apf_marl.vector_env(scenario, num_envs=b, max_steps=EPISODE)
+def apf_rate(scenario: Any, b: int, seconds: float, episode: int = EPISODE) -> float:
+    vec = apf_marl.vector_env(scenario, num_envs=b, max_steps=episode)
     pool = np.random.default_rng(0).uniform(-1, 1, (8,) + vec.action_space.shape).astype(np.float32)
     pool[..., 0] = np.abs(pool[..., 0])
     vec.reset(seed=0)
@@ -49,14 +49,14 @@ def apf_rate(scenario: Any, b: int, seconds: float) -> float:
             return steps * b / elapsed
 
 
-def vmas_rate(b: int, seconds: float) -> float | None:
+def vmas_rate(b: int, seconds: float, episode: int = EPISODE) -> float | None:
     try:
         import torch
         import vmas
     except ImportError:
         return None
     env = vmas.make_env("navigation", num_envs=b, device="cpu", continuous_actions=True, n_agents=3,
-                        max_steps=EPISODE, seed=0)
+                        max_steps=episode, seed=0)
     gen = torch.Generator().manual_seed(0)
     pool = [[torch.rand((b, 2), generator=gen) * 2 - 1 for _ in env.agents] for _ in range(8)]
     env.reset()
@@ -82,8 +82,6 @@ def main() -> None:
     parser.add_argument("--no-reference", action="store_true", help="apf-marl alone, without VMAS")
     parser.add_argument("--episode", type=int, default=EPISODE, help="steps per episode (both envs)")
     args = parser.parse_args()
-    global EPISODE
-    EPISODE = args.episode
     batches = [int(x) for x in args.batches.split(",")]
     if not args.no_reference:
         try:
@@ -95,13 +93,13 @@ def main() -> None:
 
         torch.set_num_threads(os.cpu_count() or 1)
     crossing, field = "crossing_3uav", benchmark_scenario(3)
-    print(f"{os.cpu_count()} cores; env-steps/s (one step of one world), episodes of {EPISODE} steps")
+    print(f"{os.cpu_count()} cores; env-steps/s (one step of one world), episodes of {args.episode} steps")
     print(f"{'B':>6}{'VMAS navigation':>18}{'apf crossing_3uav':>20}{'x VMAS':>8}{'apf 30 obstacles':>19}{'x VMAS':>8}")
     results = {}
     for b in batches:
-        ref = None if args.no_reference else vmas_rate(b, args.seconds)
-        ours = apf_rate(crossing, b, args.seconds)
-        dense = apf_rate(field, b, args.seconds)
+        ref = None if args.no_reference else vmas_rate(b, args.seconds, args.episode)
+        ours = apf_rate(crossing, b, args.seconds, args.episode)
+        dense = apf_rate(field, b, args.seconds, args.episode)
         results[b] = (ref, ours, dense)
         r1 = f"{ours / ref:.2f}" if ref else ""
         r2 = f"{dense / ref:.2f}" if ref else ""

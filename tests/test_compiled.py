@@ -55,21 +55,23 @@ def random_field(rng: np.random.Generator, n: int):
     return build_obstacles(specs)
 
 
-@pytest.mark.parametrize("acceleration, lateral", [(None, None), (2.0, None), (2.0, 6.87)])
-def test_integrate_kernel_is_bit_identical(monkeypatch, acceleration, lateral):
-    """With and without a speed limit, and with a fixed wing's coordinated-turn limit."""
+@pytest.mark.parametrize("acceleration, lateral, bank_rate", [(None, None, None), (2.0, None, None),
+                                                              (2.0, 6.87, None), (2.0, 6.87, 0.3)])
+def test_integrate_kernel_is_bit_identical(monkeypatch, acceleration, lateral, bank_rate):
+    """With and without a speed limit, and with a fixed wing's coordinated-turn and roll-rate limits."""
     rng = np.random.default_rng(0)
     n = 500
     limits = UavLimits(speed=(5.0, 25.0), turn_rate=(-1.0, 1.0), climb_rate=(-0.5, 0.5),
                        flight_path_angle=(-0.4, 0.4), max_acceleration=acceleration,
-                       max_lateral_acceleration=lateral)
+                       max_lateral_acceleration=lateral, max_bank_rate=bank_rate)
     command = np.column_stack([rng.uniform(5, 25, n), rng.uniform(-1, 1, n), rng.uniform(-0.5, 0.5, n)])
     command[:50, 1:] = rng.uniform(-1e-6, 1e-6, (50, 2))  # the small-angle branch of sinc
     command[50:60, 1:] = 0.0
     state = (rng.uniform(-1e3, 1e3, (n, 3)), rng.uniform(5, 25, n), rng.uniform(-np.pi, np.pi, n),
              rng.uniform(-0.4, 0.4, n))
+    bank = rng.uniform(-0.6, 0.6, n)
     for wind in (np.zeros(3), np.array([3.0, -2.0, 0.5])):
-        fast, ref = both(monkeypatch, lambda: integrate(*state, command, limits, wind, 0.1))
+        fast, ref = both(monkeypatch, lambda: integrate(*state, command, limits, wind, 0.1, bank))
         assert_same_bits(fast, ref)
 
 

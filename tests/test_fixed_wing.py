@@ -67,3 +67,33 @@ def test_the_track_curvature_never_exceeds_one_over_r_min():
     kappa = metrics.max_curvature(np.column_stack([track, np.zeros(len(track))]))
     assert 0.95 / r_min < kappa <= 1.01 / r_min
 
+
+
+def test_a_roll_rate_limit_ramps_the_bank_and_the_turn():
+    """``max_bank_rate``: from wings level, the bank reaches φ_max after φ_max / rate seconds, the
+    turn rate following g tan φ_b / v; the circle is still R_min once banked; wings level again
+    as slowly."""
+    rate = 0.2  # rad/s: 35 deg of bank in about 3 s
+    env = apf_marl.parallel_env("seed004_aerosonde_turn", uav={"max_bank_rate": rate})
+    env.reset(seed=0)
+    u = env.scenario.uav
+    left = np.zeros(env.action_space("uav_0").shape, dtype=np.float32)
+    left[0], left[1] = -1.0, 1.0
+    banks = []
+    for _ in range(60):
+        env.step({"uav_0": left})
+        banks.append(env.world.bank[0])
+    banks = np.array(banks)
+    assert np.all(np.diff(np.concatenate([[0.0], banks])) <= rate * 0.1 + 1e-12)
+    ramp = int(np.argmax(banks >= u.max_bank - 1e-9))
+    assert ramp + 1 == math.ceil(u.max_bank / (rate * 0.1) - 1e-9)  # steps to full bank
+    right = left.copy()
+    right[1] = -1.0
+    env.step({"uav_0": right})
+    assert env.world.bank[0] == pytest.approx(u.max_bank - rate * 0.1)
+    free = apf_marl.parallel_env("seed004_aerosonde_turn")
+    free.reset(seed=0)
+    free.step({"uav_0": left})
+    assert free.world.bank[0] == pytest.approx(u.max_bank)  # without the limit: banked at once
+    with pytest.raises(ScenarioError, match="max_bank_rate: only a fixed_wing"):
+        apf_marl.parallel_env(scenario(uav={"max_bank_rate": 0.5}))

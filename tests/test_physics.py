@@ -53,7 +53,7 @@ def test_turn_is_exact_for_any_dt():
     one, *_ = integrate(p, np.array([20.0]), np.zeros(1), np.zeros(1), cmd, LIMITS, np.zeros(3), 1.0)
     pos, speed, head, gam = p, np.array([20.0]), np.zeros(1), np.zeros(1)
     for _ in range(100):
-        pos, speed, head, gam = integrate(pos, speed, head, gam, cmd, LIMITS, np.zeros(3), 0.01)
+        pos, speed, head, gam, _ = integrate(pos, speed, head, gam, cmd, LIMITS, np.zeros(3), 0.01)
     np.testing.assert_allclose(one, pos, atol=1e-9)
 
 

@@ -76,7 +76,7 @@ def slot_of(env: Any) -> tuple:
     low, high = env.layout._clip_bounds
     drop_draw = np.ones((w.n, w.n), dtype=np.float32)
     return (
-        (w.position, w.speed, w.heading, w.gamma, w.command, w.message, w.active),
+        (w.position, w.speed, w.heading, w.gamma, w.command, w.message, w.active, w.bank),
         tuple(w.limits.kernel()),
         tuple(w.obstacles.motion),
         w._step_context(),
@@ -129,7 +129,7 @@ def slot_list(slots: list) -> Any:
 def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out_code, out_other, out_dist, out_sep):
     """Env ``slot``'s step (module doc); the output rows are this env's."""
     uav, limits, motion, ctx, geometry, world_out, clock, link, link_settings, observe, outcome = slot
-    position, speed, heading, gamma, command, message, active = uav
+    position, speed, heading, gamma, command, message, active, bank = uav
     n = position.shape[0]
     was_active = active.copy()
     count = 0

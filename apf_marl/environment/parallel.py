@@ -152,6 +152,7 @@ class UavSwarmEnv(ParallelEnv):
             max_acceleration=s.uav.max_acceleration,
             max_lateral_acceleration=(None if s.uav.max_bank is None
                                       else GRAVITY * math.tan(s.uav.max_bank)),  # a coordinated turn's limit
+            max_bank_rate=s.uav.max_bank_rate,
         )
         self._index = {a: i for i, a in enumerate(self.possible_agents)}
         self.agents: list[str] = []

@@ -143,6 +143,9 @@ class UavSpec(Spec):
     max_bank: Annotated[float, Field(gt=0, lt=math.pi / 2)] | None = None
     """φ_max, rad (fixed wing, required there): |ω| ≤ g·tan(φ_max)/v, the turn radius never below
     R_min = v²/(g·tan φ_max)."""
+    max_bank_rate: Annotated[float, Field(gt=0, le=MAX_RATE)] | None = None
+    """A fixed wing's roll-rate limit, rad/s (optional): the bank angle φ_b (tan φ_b = ω v / g)
+    changes by at most this · dt per step, from wings level at the start.  None: at once."""
 
     @model_validator(mode="after")
     def _check(self) -> "UavSpec":
@@ -153,6 +156,8 @@ class UavSpec(Spec):
                 raise ValueError(f"speed: a fixed-wing UAV needs v_min > 0 (it cannot hover), got {self.speed[0]}")
         elif self.max_bank is not None:
             raise ValueError("max_bank: only a fixed_wing UAV has a bank-angle limit (kind is rotary)")
+        if self.max_bank_rate is not None and self.kind != "fixed_wing":
+            raise ValueError("max_bank_rate: only a fixed_wing UAV has a roll-rate limit (kind is rotary)")
         if self.speed[0] < 0:
             raise ValueError(f"speed: v_min must be >= 0, got {self.speed[0]}")
         if self.speed[1] <= 0:

@@ -22,6 +22,9 @@ import numpy as np
 from apf_marl._jit import njit
 from apf_marl.slots import NB_POSITION, OB_CENTER, OB_CLEARANCE, OB_VELOCITY
 
+GRAVITY = 9.81
+"""m/s², a coordinated turn's g (tan φ_b = ω v / g)."""
+
 __all__ = [
     "FlightLimits", "ObstacleGeometry", "ObstacleMotion", "StepContext", "StepResult", "UavState",
     "advance", "bounds_and_obstacles", "broadcast_mask", "box_closest", "box_distance", "clearance_within",
@@ -69,6 +72,7 @@ class UavState(NamedTuple):
     command: np.ndarray  # (N, 3) ζ = [v, ω, μ] of the last step
     message: np.ndarray  # (N, m) broadcast payload
     active: np.ndarray  # (N,) bool: still flying
+    bank: np.ndarray  # (N,) a fixed wing's bank angle φ_b, tan φ_b = ω v / g (0 for rotary UAVs)
 
 
 class FlightLimits(NamedTuple):
@@ -80,6 +84,7 @@ class FlightLimits(NamedTuple):
     gamma_min: float
     gamma_max: float
     max_lateral_acceleration: float  # m/s², g tan φ_max of a fixed wing; −1: no limit
+    max_bank_rate: float  # rad/s, how fast a fixed wing's bank angle may change; −1: no limit
 
 
 class StepContext(NamedTuple):
@@ -131,10 +136,10 @@ def _mod(a: float, b: float) -> float:
 
 @njit
 def _integrate_one(px, py, pz, speed, heading, gamma, v_cmd, omega, mu, max_acceleration, g_lo, g_hi, lateral,
-                   wx, wy, wz, dt):
+                   wx, wy, wz, dt, bank, bank_rate):
     """One UAV of :func:`apf_marl.world.kinematics.integrate` (``max_acceleration < 0``,
-    ``lateral < 0``: no limit), in its wind (wx, wy, wz).  Returns the new (x, y, z, speed,
-    heading, gamma)."""
+    ``lateral < 0``, ``bank_rate < 0``: no limit), in its wind (wx, wy, wz), banked at ``bank``.
+    Returns the new (x, y, z, speed, heading, gamma, bank)."""
     if max_acceleration < 0.0:
         v_new = v_cmd
         v_mean = v_cmd
@@ -142,9 +147,17 @@ def _integrate_one(px, py, pz, speed, heading, gamma, v_cmd, omega, mu, max_acce
         dv = minimum(maximum(v_cmd - speed, -max_acceleration * dt), max_acceleration * dt)
         v_new = speed + dv
         v_mean = speed + 0.5 * dv
+    bank_new = bank
     if lateral >= 0.0:  # coordinated turn: |ω| ≤ g tan φ_max / v
-        limit = lateral / maximum(v_mean, 1e-9)
+        v_turn = maximum(v_mean, 1e-9)
+        limit = lateral / v_turn
         omega = minimum(maximum(omega, -limit), limit)
+        if bank_rate >= 0.0:  # the bank may change by bank_rate·dt: ω within g tan(φ_b ± rate dt) / v
+            bank_max = math.atan2(lateral, GRAVITY)
+            lo = maximum(bank - bank_rate * dt, -bank_max)
+            hi = minimum(bank + bank_rate * dt, bank_max)
+            omega = minimum(maximum(omega, GRAVITY * math.tan(lo) / v_turn), GRAVITY * math.tan(hi) / v_turn)
+        bank_new = math.atan2(omega * v_turn, GRAVITY)
     gamma_new = minimum(maximum(gamma + mu * dt, g_lo), g_hi)
     mu_eff = (gamma_new - gamma) / dt
     c0 = c1 = s0 = s1 = s2 = 0.0
@@ -172,11 +185,12 @@ def _integrate_one(px, py, pz, speed, heading, gamma, v_cmd, omega, mu, max_acce
     y = py + (0.5 * scale * (s0 + s1) + wy * dt)
     z = pz + (scale * s2 + wz * dt)
     heading_new = _mod(heading + omega * dt + math.pi, 2 * math.pi) - math.pi
-    return x, y, z, v_new, heading_new, gamma_new
+    return x, y, z, v_new, heading_new, gamma_new, bank_new
 
 
 @njit
-def integrate(position, speed, heading, gamma, command, max_acceleration, g_lo, g_hi, lateral, wind, dt):
+def integrate(position, speed, heading, gamma, command, max_acceleration, g_lo, g_hi, lateral, bank_rate, wind, dt,
+              bank):
     """:func:`apf_marl.world.kinematics.integrate`, per UAV (``max_acceleration < 0``: none;
     ``wind (N, 3)``, a row per UAV)."""
     n = position.shape[0]
@@ -184,17 +198,18 @@ def integrate(position, speed, heading, gamma, command, max_acceleration, g_lo, 
     v_out = np.empty(n)
     h_out = np.empty(n)
     g_out = np.empty(n)
+    b_out = np.empty(n)
     for i in range(n):
-        pos[i, 0], pos[i, 1], pos[i, 2], v_out[i], h_out[i], g_out[i] = _integrate_one(
+        pos[i, 0], pos[i, 1], pos[i, 2], v_out[i], h_out[i], g_out[i], b_out[i] = _integrate_one(
             position[i, 0], position[i, 1], position[i, 2], speed[i], heading[i], gamma[i],
             command[i, 0], command[i, 1], command[i, 2], max_acceleration, g_lo, g_hi, lateral, wind[i, 0],
-            wind[i, 1], wind[i, 2], dt)
-    return pos, v_out, h_out, g_out
+            wind[i, 1], wind[i, 2], dt, bank[i], bank_rate)
+    return pos, v_out, h_out, g_out, b_out
 
 
 @njit
 def fly(idx, action, position, speed, heading, gamma, command, message, low, high, max_acceleration, g_lo, g_hi,
-        lateral, wind, dt):
+        lateral, wind, dt, bank, bank_rate):
     """The kinematic part of :meth:`apf_marl.world.world.World.step` for the UAVs ``idx``, in place:
     ``kinematics.command_from_action``, ``integrate``, and the message clipped to [-1, 1].
     Returns the step's start and end positions ``(len(idx), 3)`` each."""
@@ -208,9 +223,10 @@ def fly(idx, action, position, speed, heading, gamma, command, message, low, hig
             start[r, k] = position[i, k]
             a = minimum(maximum(action[i, k], -1.0), 1.0)
             command[i, k] = low[k] + (a + 1.0) * (0.5 * (high[k] - low[k]))
-        (position[i, 0], position[i, 1], position[i, 2], speed[i], heading[i], gamma[i]) = _integrate_one(
+        (position[i, 0], position[i, 1], position[i, 2], speed[i], heading[i], gamma[i], bank[i]) = _integrate_one(
             start[r, 0], start[r, 1], start[r, 2], speed[i], heading[i], gamma[i], command[i, 0], command[i, 1],
-            command[i, 2], max_acceleration, g_lo, g_hi, lateral, wind[i, 0], wind[i, 1], wind[i, 2], dt)
+            command[i, 2], max_acceleration, g_lo, g_hi, lateral, wind[i, 0], wind[i, 1], wind[i, 2], dt, bank[i],
+            bank_rate)
         for k in range(3):
             end[r, k] = position[i, k]
         for k in range(m):
@@ -666,7 +682,7 @@ def step(idx, action, uav, limits, motion, ctx, g):
     ctx, g = StepContext(*ctx), ObstacleGeometry(*g)
     a, b = fly(idx, action, uav.position, uav.speed, uav.heading, uav.gamma, uav.command, uav.message, limits.low,
                limits.high, limits.max_acceleration, limits.gamma_min, limits.gamma_max,
-               limits.max_lateral_acceleration, ctx.wind, ctx.dt)
+               limits.max_lateral_acceleration, ctx.wind, ctx.dt, uav.bank, limits.max_bank_rate)
     center = g.center
     n_obs = center.shape[0]
     shift = np.zeros((n_obs, 3))

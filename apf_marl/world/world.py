@@ -123,6 +123,9 @@ class World:
         self.heading = np.array(heading, dtype=float)
         self.speed = np.array(speed, dtype=float)
         self.gamma = np.zeros(self.n)
+        self.bank = np.zeros(self.n)
+        """``(N,)``: a fixed wing's bank angle over the last step (tan φ_b = ω v / g; wings level at
+        the start, 0 for rotary UAVs)."""
         self.obstacles = obstacles
         self.limits = limits
         self.radius = float(radius)
@@ -201,7 +204,8 @@ class World:
         self._steer()
         if _jit.ENABLED:  # the whole step up to the broadcast in one kernel
             field = self.obstacles
-            uav = (self.position, self.speed, self.heading, self.gamma, self.command, self.message, self.active)
+            uav = (self.position, self.speed, self.heading, self.gamma, self.command, self.message, self.active,
+                   self.bank)
             # plain tuples in the named tuples' field order (UavState, FlightLimits, ...; world/compiled.py)
             out = compiled.StepResult._make(compiled.step(
                 idx, action, uav, tuple(self.limits.kernel()), tuple(field.motion), self._step_context(),
@@ -213,11 +217,12 @@ class World:
             return StepEvents(out.reached, out.obstacle_hit, out.uav_hit, out.out_of_bounds, out.failed, out.ended)
         command = command_from_action(action[idx, :3], self.limits)
         p0 = self.position[idx]
-        pos, speed, heading, gamma = integrate(
+        pos, speed, heading, gamma, bank = integrate(
             p0, self.speed[idx], self.heading[idx], self.gamma[idx],
-            command, self.limits, self.wind[idx], self.dt,
+            command, self.limits, self.wind[idx], self.dt, self.bank[idx],
         )
         self.position[idx], self.speed[idx], self.heading[idx], self.gamma[idx] = pos, speed, heading, gamma
+        self.bank[idx] = bank
         self.command[idx] = command
         if self.message_size:
             self.message[idx] = clip(action[idx, 3:], -1.0, 1.0)

@@ -4,7 +4,7 @@ VENV   ?= .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test test-rllib fuzz bench baselines baselines-link baselines-papers baselines-report rl-baselines clean install
+.PHONY: demo test test-rllib test-benchmarl fuzz bench baselines baselines-link baselines-papers baselines-report rl-baselines clean install
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -32,6 +32,18 @@ $(RLLIB_STAMP): pyproject.toml constraints.txt
 
 test-rllib: $(RLLIB_STAMP)
 	$(RLLIB_VENV)/bin/python -m pytest -p no:cacheprovider tests/rllib
+
+# BenchMARL pins an older TorchRL, so its tests run in their own venv too (CI runs them after RLlib's).
+BENCHMARL_VENV := .venv-benchmarl
+BENCHMARL_STAMP := $(BENCHMARL_VENV)/.installed
+$(BENCHMARL_STAMP): pyproject.toml constraints.txt
+	$(PYTHON) -m venv $(BENCHMARL_VENV)
+	$(BENCHMARL_VENV)/bin/pip install --quiet --upgrade pip
+	$(BENCHMARL_VENV)/bin/pip install --quiet "benchmarl==1.5.2" "torchrl==0.11.1" torch==2.13.0 pytest -e .
+	touch $(BENCHMARL_STAMP)
+
+test-benchmarl: $(BENCHMARL_STAMP)
+	$(BENCHMARL_VENV)/bin/python -m pytest -p no:cacheprovider tests/with_benchmarl
 
 # The property tests with 2,000 random and mutated scenario specs (a fixed seed: reproducible).
 fuzz: $(STAMP)

@@ -387,3 +387,31 @@ def test_values_beyond_the_physical_limits_are_refused_by_name(case):
         patch = {"generator": {**base["generator"], **patch["generator"]}}
     with pytest.raises(ScenarioError, match=re.escape(match)):
         scenarios.validate({**base, **patch})
+
+
+FROZEN_SWARM_FIELD = {0: (300, "f0ba4f7ce6027da7"), 1: (300, "02929db84617f236")}
+
+
+def test_the_large_swarm_generator_is_frozen_and_keeps_its_clearances():
+    import hashlib
+    import json
+    from pathlib import Path
+
+    path = Path(__file__).parent.parent / "envs" / "swarm_1000.yaml"
+    env = apf_marl.parallel_env(str(path))
+    for seed, expected in FROZEN_SWARM_FIELD.items():
+        env.reset(seed=seed)
+        blob = json.dumps([[frozen_dump(a) for a in env.field_agents], [frozen_dump(o) for o in env.field_obstacles],
+                           env.field_category], sort_keys=True)
+        assert (len(env.field_obstacles), hashlib.sha256(blob.encode()).hexdigest()[:16]) == expected
+    g = env.scenario.generator
+    starts = np.array([a.start for a in env.field_agents])
+    goals = np.array([a.goal for a in env.field_agents])
+    assert len(starts) == 1000
+    assert np.linalg.norm(goals[:, :2] - starts[:, :2], axis=1).min() >= g.min_leg
+    assert env.world.clearance.min() >= g.clearance
+    moving = sum(any(o.velocity) for o in env.field_obstacles)
+    assert 70 <= moving <= 130  # a third of 300
+    with pytest.raises(ScenarioError, match="could not place UAV"):
+        apf_marl.parallel_env(str(path), generator={"type": "swarm_field_v1", "n_uavs": 5, "min_leg": 20_000.0}).reset(
+            seed=0)

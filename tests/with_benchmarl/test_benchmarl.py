@@ -46,3 +46,11 @@ def test_mappo_trains_an_iteration_on_it(tmp_path):
     experiment.run()
     assert experiment.n_iters_performed == 2
     assert experiment.total_frames == 400
+
+
+def test_the_example_runs(capsys):
+    import runpy
+    from pathlib import Path
+
+    runpy.run_path(str(Path(__file__).resolve().parents[2] / "examples" / "benchmarl_mappo.py"), run_name="__main__")
+    assert "2 iterations, 400 frames" in capsys.readouterr().out

@@ -7,6 +7,11 @@ STAMP  := $(VENV)/.installed
 .PHONY: demo test test-rllib test-benchmarl fuzz bench baselines baselines-link baselines-papers baselines-report rl-baselines clean install
 
 $(STAMP): pyproject.toml constraints.txt
+	@# Debian's Chromium for the HTML replay's browser test (tests/test_replay.py), where it can be installed
+	@command -v chromium >/dev/null 2>&1 || { [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1 && \
+		{ apt-get install -y -q chromium >/dev/null 2>&1 || { apt-get update -q >/dev/null 2>&1 && \
+		apt-get install -y -q chromium >/dev/null 2>&1; }; }; } || \
+		echo "chromium could not be installed: the replay's browser test will be skipped"
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -c constraints.txt -e '.[dev]'

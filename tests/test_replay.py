@@ -69,3 +69,33 @@ def test_replay_draws_the_formation_slots_where_the_followers_should_be():
     assert gap.max() < 15.0  # formed by then: every follower next to its circle
     plain = replay_figure("seed001_moving_target", ["negotiated_apf"], seed=0, frames=3, max_steps=50)
     assert not [t for t in plain.frames[-1].data if (t.name or "").endswith("slots")]
+
+
+def test_the_replay_plays_in_a_real_headless_browser(tmp_path):
+    """Chromium (Debian's, which `make test` installs where it can) opens the file offline, runs
+    plotly's JavaScript without an error and draws the 3D scene (WebGL in software), the slider
+    and the play / pause buttons; the screenshot is not blank."""
+    import shutil
+    import subprocess
+
+    browser = shutil.which("chromium") or shutil.which("chromium-browser")
+    if browser is None:
+        pytest.skip("no chromium on this machine (make test installs Debian's where it can)")
+    out = html_replay("u_trap", ["t_apf", "negotiated_apf"], seed=0, out=tmp_path / "replay.html", max_steps=300,
+                      frames=8)
+    flags = [browser, "--headless=new", "--no-sandbox", "--disable-gpu", "--use-angle=swiftshader",
+             "--enable-unsafe-swiftshader", "--virtual-time-budget=15000", "--window-size=1000,700",
+             "--enable-logging=stderr", "--v=0"]
+    dom = subprocess.run([*flags, "--dump-dom", out.as_uri()], capture_output=True, text=True, timeout=120)
+    assert dom.returncode == 0, dom.stderr[-2000:]
+    assert "Uncaught" not in dom.stderr, dom.stderr[-2000:]
+    page = dom.stdout
+    assert page.count('class="slider-group"') == 1 and page.count('class="updatemenu-button"') == 2
+    assert 'class="gl-container"' in page and page.count("<canvas") >= 1  # the 3D scene's WebGL canvas
+    assert "legendtext" in page and ">negotiated_apf<" in page
+    shot = tmp_path / "shot.png"
+    subprocess.run([*flags, f"--screenshot={shot}", out.as_uri()], capture_output=True, timeout=120, check=True)
+    import imageio.v3 as iio
+
+    pixels = iio.imread(shot)
+    assert pixels.shape[:2] == (700, 1000) and pixels.std() > 10.0

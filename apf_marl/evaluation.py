@@ -144,6 +144,7 @@ def evaluate(
     jobs = [Job(c, scenario, k, seed, max_steps) for k in range(episodes) for c in names]
     path = Path(out) / "episodes.csv" if out is not None else None
     done: dict[tuple[str, int], dict[str, Any]] = {}
+    others: list[dict[str, Any]] = []  # rows of the folder that are not this run's: kept as they are
     lock = None
     if path is not None:
         path.parent.mkdir(parents=True, exist_ok=True)
@@ -153,6 +154,8 @@ def evaluate(
             for r in kept:
                 if int(r["seed"]) == seed and r["controller"] in names:
                     done[(r["controller"], int(r["episode"]))] = r
+                else:
+                    others.append(r)
             _write_rows(path, kept)  # drop a row cut short by a kill before appending after it
         elif path.exists():
             path.unlink()
@@ -191,7 +194,7 @@ def evaluate(
     rows = sorted(results.values(), key=lambda r: (order[r["controller"]], int(r["episode"])))
     rows = [_typed(r) for r in rows]
     if path is not None:
-        _write_rows(path, rows)
+        _write_rows(path, [_typed(r) for r in others] + rows)  # a resume with other controllers loses nothing
     return rows
 
 

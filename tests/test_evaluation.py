@@ -164,6 +164,23 @@ def test_resume_ignores_a_row_cut_short_by_a_kill(tmp_path, scenario_file):
     assert len(ref) == 3
 
 
+def test_a_resume_with_another_controller_keeps_the_folders_other_rows(tmp_path, scenario_file):
+    """Adding a controller to a folder (``--resume --controllers other``) loses none of the rows
+    already there: the folder then holds both, each as a run of its own would have written it."""
+    out = tmp_path / "both"
+    evaluation.evaluate(["t_apf"], scenario_file, 2, seed=2, out=out)
+    first = rows_without_timing(out / "episodes.csv")
+    rows = evaluation.evaluate(["negotiated_apf"], scenario_file, 2, seed=2, out=out, resume=True)
+    assert [r["controller"] for r in rows] == ["negotiated_apf"] * 2  # the run's own rows
+    both = rows_without_timing(out / "episodes.csv")
+    assert [r for r in both if r["controller"] == "t_apf"] == first
+    assert len(both) == 4
+    alone = evaluation.evaluate(["negotiated_apf"], scenario_file, 2, seed=2, out=tmp_path / "alone")
+    assert [r for r in both if r["controller"] == "negotiated_apf"] == rows_without_timing(tmp_path / "alone" /
+                                                                                         "episodes.csv")
+    assert len(alone) == 2
+
+
 def test_a_metric_added_after_a_run_reads_as_nan_and_its_rows_are_kept(tmp_path, scenario_file):
     """An episodes.csv written before a metric existed keeps its rows on resume (the new column
     is nan there); only the missing episodes run."""

@@ -322,15 +322,15 @@ def link_section(folder: Path, n: int = 8) -> str:
     title = f"## Degraded links: `monte_carlo_5km_swarm`, N = {n} (test fields)"
     if not cells:
         return f"{title}\n\nNot run yet: `make baselines-link`.\n"
-    rows0 = next(iter(cells.values()))
-    names = [r["controller"] for r in _order(rows0) if r["episode"] == rows0[0]["episode"]]
-    fields = len({r["episode"] for r in rows0})
+    names = list(dict.fromkeys(r["controller"] for rows in cells.values() for r in _order(rows)))
+    fields = max(len({r["episode"] for r in rows if r["controller"] == name}) for rows in cells.values()
+                 for name in names if any(r["controller"] == name for r in rows))
     out = [title, "", f"{fields} fields per cell, `link.max_age` = max(5 s, 2 × delay); the command of one cell: "
            f"`apf-marl eval --controllers {','.join(names)} --scenario monte_carlo_5km_swarm "
            f"--set generator.n_uavs={n} --set link.delay=D --set link.drop=P --set link.max_age=A --episodes "
            f"{fields} --split test --out baselines/degraded_link/n{n}_delayD_dropP`.", "",
            "Each cell: safe success [95 % Wilson CI] / UAV–UAV collisions (over all fields) / smallest "
-           "separation [m].", ""]
+           "separation [m]; – not run.", ""]
     head = "| method | delay [s] | " + " | ".join(f"loss {int(100 * p)} %" for p in LINK_DROPS) + " |"
     out += [head, "|" + "---|" * (2 + len(LINK_DROPS))]
     for name in names:

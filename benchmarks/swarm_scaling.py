@@ -2,10 +2,11 @@
 
     python benchmarks/swarm_scaling.py [--sizes 100,300,1000,3000] [--seconds 2]
 
-N UAVs fly lanes across a 10 km x 10 km field of 300 obstacles (100 cylinders, 100 boxes,
-100 U-shapes, a third of them moving) with a 100 ms link, flown by the negotiated APF; for each N
-the time of its act and of the env step that follows are measured separately, over the first
-seconds of the flight (the swarm still whole).  Prints the time of each and the
+N UAVs of ``swarm_1000``'s kind (random missions at least 2 km long across a 10 km x 10 km field
+of 300 obstacles, a third of them moving; starts 20 m apart; a 100 ms link; generator
+``swarm_field_v1`` with ``n_uavs`` = N), flown by the negotiated APF; for each N the time of its
+act and of the env step that follows are measured separately, over the first seconds of the
+flight (the share of UAVs still flying is printed).  Prints the time of each and the
 growth exponent fitted between successive sizes and over the sizes from 300 on (a step that costs
 O(N log N) fits about 1.1; all-pairs work fits 2).
 """
@@ -15,7 +16,6 @@ from __future__ import annotations
 import argparse
 import math
 import time
-from typing import Any
 
 import numpy as np
 
@@ -23,32 +23,8 @@ import apf_marl
 from apf_marl import controllers
 
 
-def swarm_scenario(n_agents: int, n_obstacles: int = 300, size: float = 10_000.0, seed: int = 0) -> dict[str, Any]:
-    rng = np.random.default_rng(seed)
-    obstacles: list[dict[str, Any]] = []
-    for k in range(n_obstacles):
-        x, y = rng.uniform(800, size - 800, 2)
-        vel = [float(rng.uniform(-3, 3)), float(rng.uniform(-3, 3)), 0.0] if k % 3 == 0 else [0.0, 0.0, 0.0]
-        kind = ("cylinder", "box", "u_shape")[k % 3]
-        if kind == "cylinder":
-            obstacles.append({"type": "cylinder", "center": [x, y], "radius": 40.0, "height": [0.0, 300.0],
-                              "velocity": vel})
-        elif kind == "box":
-            obstacles.append({"type": "box", "center": [x, y, 150.0], "size": [80.0, 60.0, 300.0],
-                              "yaw": float(rng.uniform(-3, 3)), "velocity": vel})
-        else:
-            obstacles.append({"type": "u_shape", "center": [x, y], "width": 120.0, "depth": 100.0, "thickness": 10.0,
-                              "height": [0.0, 300.0], "yaw": float(rng.uniform(-3, 3)), "velocity": vel})
-    lanes = np.linspace(50.0, size - 50.0, n_agents)
-    agents = [{"start": [30.0, float(y), 100.0 + (i % 10) * 20.0], "goal": [size - 30.0, float(y), 100.0]}
-              for i, y in enumerate(lanes)]
-    return {"name": f"swarm_{n_agents}", "dt": 0.1, "max_steps": 10_000,
-            "bounds": {"min": [0.0, 0.0, 0.0], "max": [size, size, 600.0]}, "agents": agents,
-            "obstacles": obstacles, "link": {"delay": 0.1, "drop": 0.0}, "uav": {"sensing_range": 400.0}}
-
-
-def measure(n: int, seconds: float) -> tuple[float, float]:
-    env = apf_marl.parallel_env(swarm_scenario(n))
+def measure(n: int, seconds: float) -> tuple[float, float, float]:
+    env = apf_marl.parallel_env("swarm_1000", generator={"type": "swarm_field_v1", "n_uavs": n})
     ctrl = controllers.make("negotiated_apf", env)
     obs, _ = env.reset(seed=0)
     for _ in range(2):  # untimed: kernels load
@@ -63,7 +39,7 @@ def measure(n: int, seconds: float) -> tuple[float, float]:
         obs, *_ = env.step(actions)
         step_time += time.perf_counter() - t0
         steps += 1
-    return step_time / steps, act_time / steps
+    return step_time / steps, act_time / steps, len(env.agents) / n
 
 
 def exponent(n0: int, t0: float, n1: int, t1: float) -> float:
@@ -77,16 +53,17 @@ def main() -> None:
     args = parser.parse_args()
     sizes = [int(x) for x in args.sizes.split(",")]
     rows = []
-    print(f"{'N':>6}{'env step [ms]':>15}{'env-steps/s':>13}{'negotiated act [ms]':>21}{'act / step':>12}"
-          f"{'step exp.':>11}{'act exp.':>10}")
+    print(f"{'N':>6}{'flying':>8}{'env step [ms]':>15}{'env-steps/s':>13}{'negotiated act [ms]':>21}"
+          f"{'act / step':>12}{'step exp.':>11}{'act exp.':>10}")
     for k, n in enumerate(sizes):
-        step, act = measure(n, args.seconds)
+        step, act, flying = measure(n, args.seconds)
         e_step = e_act = ""
         if k:
             n0, s0, a0 = rows[-1]
             e_step, e_act = f"{exponent(n0, s0, n, step):.2f}", f"{exponent(n0, a0, n, act):.2f}"
         rows.append((n, step, act))
-        print(f"{n:>6}{step * 1e3:>15.2f}{1 / step:>13.1f}{act * 1e3:>21.2f}{act / step:>12.2f}{e_step:>11}{e_act:>10}")
+        print(f"{n:>6}{flying:>8.0%}{step * 1e3:>15.2f}{1 / step:>13.1f}{act * 1e3:>21.2f}{act / step:>12.2f}"
+              f"{e_step:>11}{e_act:>10}")
     big = [r for r in rows if r[0] >= 300]
     if len(big) >= 2:
         logn = np.log([r[0] for r in big])

@@ -8,7 +8,8 @@ actions and under PPO, then for each ``--num-envs`` B the vector route ``train``
 (``VectorSwarmVecEnv``): the bare VecEnv, PPO from scratch and residual PPO on the negotiated APF,
 all through ``apf_marl.training.train`` (VecCheckNan, logging and checkpoints included), PPO's
 rollout length set so that every update learns from 2,048 agent-steps whatever B.  Prints
-agent-steps/s and each one's ratio to PPO on the per-env route.
+agent-steps/s and each one's ratio to PPO on the per-env route.  Two short untimed runs come
+first, so that no row pays for loading torch, SB3 or the kernels.
 """
 
 from __future__ import annotations
@@ -93,6 +94,9 @@ def main() -> None:
                            batch_size=min(256, n_steps * slots), checkpoint_every=10**9, **extra)
 
     old = config(2)
+    warm = TrainConfig(**{**old.model_dump(), "timesteps": 2048})
+    trained(warm, per_env=True)  # untimed: torch, SB3 and the numba kernels load before any row is timed
+    trained(warm)
     reference = trained(old, per_env=True)
     rows = [("per-env route (SwarmVecEnv, 2 envs), random actions", bare_vec_env(old, args.timesteps // 2,
                                                                                per_env_vec_env)),

@@ -44,6 +44,7 @@ import numpy as np
 
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
+from apf_marl.controllers.formation import FormationRoles
 from apf_marl.controllers.params import ApfParams
 from apf_marl.controllers.perception import Perception
 
@@ -100,8 +101,8 @@ class DynamicApf(Controller):
         self.formation = f if (self.params.consensus_formation and f is not None
                                and self.layout.message_size >= 1) else None
         if self.formation is not None:
-            self.offsets = np.array(f.offsets(self.scenario.n_agents))
-            self.index = {name: i for i, name in enumerate(self.scenario.agent_names)}
+            self.roles = FormationRoles(self.scenario, f)
+            self.offsets = self.roles.offsets
 
     def _obstacles(self, p: Perception) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
         """Per agent and slot: clearance, unit vector toward the UAV, the obstacle's velocity and
@@ -196,8 +197,7 @@ class DynamicApf(Controller):
         else:
             psi = np.zeros(len(me))
         r = self.offsets[ids] - self.offsets[me][:, None, :]  # r_ij in the formation's frame
-        cs, sn = np.cos(psi)[:, None], np.sin(psi)[:, None]
-        r_world = np.stack([cs * r[..., 0] - sn * r[..., 1], sn * r[..., 0] + cs * r[..., 1], r[..., 2]], axis=-1)
+        r_world = FormationRoles.turned(r, psi[:, None])
         gap = np.where(heard[..., None], p.nb_position - r_world, 0.0)
         size = np.sqrt((gap * gap).sum(axis=-1, keepdims=True))
         gap = gap * (np.minimum(size, c.attraction_range) / np.maximum(size, 1e-9))
@@ -247,7 +247,7 @@ class DynamicApf(Controller):
         out = np.zeros((observations.shape[0], self.action_size), dtype=np.float32)
         me = None
         if self.formation is not None:
-            me = np.array([self.index.get(a, i) for i, a in enumerate(agents)])
+            me = self.roles.indices(agents)
             out[:, 3] = (me + 1) / len(self.offsets)  # the broadcast formation index
         out[:, :3] = forces.force_to_action(
             self.forces(p, me), p.heading, p.gamma, self.low, self.high, self.gamma_bounds, self.response_time,

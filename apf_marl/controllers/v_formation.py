@@ -31,6 +31,7 @@ import numpy as np
 
 from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
+from apf_marl.controllers.formation import FormationRoles
 from apf_marl.controllers.params import ApfParams, ControllerError
 from apf_marl.controllers.perception import Perception
 
@@ -85,9 +86,7 @@ class VFormation(Controller):
             raise ControllerError("v_formation: the scenario has no formation section (docs/scenarios.md)")
         if self.layout.message_size < 1:
             raise ControllerError("v_formation: needs link.message_size >= 1 (the leader's flag)")
-        self.leader = f.leader
-        self.offsets = np.array(f.offsets(self.scenario.n_agents))
-        self.index = {name: i for i, name in enumerate(self.scenario.agent_names)}
+        self.roles = FormationRoles(self.scenario, f)
         self.tan_bank = math.tan(self.scenario.uav.max_bank) if self.scenario.uav.max_bank else None
 
     def _leader_of(self, p: Perception, i: int) -> tuple[np.ndarray, np.ndarray] | None:
@@ -158,17 +157,15 @@ class VFormation(Controller):
         """Agent ``i``'s force (direction and size for the command law) and its role flag."""
         c = self.params
         v_max = float(self.high[0])
-        me = self.index.get(agent, i)
-        role = 1.0 if me == self.leader else -1.0
+        me = self.roles.index.get(agent, i)
+        role = 1.0 if me == self.roles.leader else -1.0
         desired = None
         if role < 0:
             leader = self._leader_of(p, i)
             if leader is not None:
                 rel_l, v_l = leader
                 psi = math.atan2(v_l[1], v_l[0])
-                cs, sn = math.cos(psi), math.sin(psi)
-                off = self.offsets[me]
-                slot = rel_l + np.array([cs * off[0] - sn * off[1], sn * off[0] + cs * off[1], off[2]])
+                slot = rel_l + FormationRoles.turned(self.roles.offsets[me], psi)
                 correction = c.slot_gain * slot
                 size = float(np.linalg.norm(correction))
                 if size > c.slot_speed:

@@ -23,7 +23,7 @@ import numpy as np
 
 from apf_marl._jit import AVAILABLE, njit, prange
 from apf_marl.environment.compiled import observations, step_outcome
-from apf_marl.world.compiled import broadcast_mask, step
+from apf_marl.world.compiled import broadcast_mask, deliver_packets, queue_packets, step
 
 __all__ = ["VectorSlot", "VectorOutput", "eligible", "replace_slot", "slot_list", "slot_of", "step_worlds"]
 
@@ -153,29 +153,8 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
     ring, last_step, pending_mask, pending_step, counters, drop_draw = link
     delay_steps, history, max_age_steps, link_dt, drop = link_settings
     mask, attempted = broadcast_mask(ring, now % history, position, velocity, message, active)
-    counters[1] += attempted  # DataLink._send
-    if drop > 0.0:
-        kept = 0
-        for r in range(n):
-            for c in range(n):
-                mask[r, c] = mask[r, c] and drop_draw[r, c] >= drop
-                kept += mask[r, c]
-        counters[2] += attempted - kept
-    size = pending_step.shape[0]
-    tail = (counters[3] + counters[4]) % size
-    pending_mask[tail] = mask
-    pending_step[tail] = now
-    counters[4] += 1
-    while counters[4] > 0 and pending_step[counters[3]] + delay_steps <= now:  # DataLink.deliver
-        head = counters[3]
-        sent_step = pending_step[head]
-        for r in range(n):
-            for c in range(n):
-                if pending_mask[head, r, c]:
-                    last_step[r, c] = sent_step
-        counters[0] = sent_step
-        counters[3] = (head + 1) % size
-        counters[4] -= 1
+    queue_packets(pending_mask, pending_step, counters, mask, attempted, now, drop, drop_draw)  # DataLink._send
+    deliver_packets(pending_mask, pending_step, counters, last_step, delay_steps, now)  # DataLink.deliver
     # UavSwarmEnv.advance: outcome, then the observations
     d_prev, max_steps, progress_scale, safe_distance, w_progress, w_goal, w_collision, w_separation, w_control = outcome
     goal = ctx[4]

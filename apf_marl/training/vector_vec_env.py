@@ -73,14 +73,21 @@ class VectorSwarmVecEnv(VecEnv):
         self._alive = np.zeros((num_envs, self.n_agents), dtype=bool)
 
     # -- helpers ----------------------------------------------------------------------------------
+    def _inputs(self, obs: np.ndarray, base: np.ndarray | None) -> np.ndarray:
+        """``(B, N, D)`` env observations, with the base command ``(B, N, 3)`` appended for residual
+        RL, → ``(B·N, size)`` policy inputs."""
+        if self.base is not None:
+            obs = np.concatenate([obs, base], axis=-1)
+        flat = obs.reshape(obs.shape[0] * obs.shape[1], -1)
+        return self.features(flat) if self.features is not None else flat.astype(np.float32)
+
     def _encode(self, obs: np.ndarray, alive: np.ndarray) -> np.ndarray:
-        """``(B, N, D)`` env observations → ``(B·N, size)`` policy inputs (0 where not alive)."""
-        b, n = alive.shape
+        """The policy inputs of the live slots (0 elsewhere), the base controller acting on them."""
+        base = None
         if self.base is not None:
             self._base_actions = self.base.act(obs, alive)
-            obs = np.concatenate([obs, self._base_actions[..., :3]], axis=-1)
-        flat = obs.reshape(b * n, -1)
-        out = self.features(flat) if self.features is not None else flat.astype(np.float32)
+            base = self._base_actions[..., :3]
+        out = self._inputs(obs, base)
         out[~alive.reshape(-1)] = 0.0
         return out
 
@@ -131,7 +138,8 @@ class VectorSwarmVecEnv(VecEnv):
         self._length += flat_was
         # the terminal observations of the slots that ended, encoded (base command of that observation)
         last = np.where(reset_envs[:, None, None], info["final_obs"], obs)
-        terminal = self._encode_terminal(last, term | trunc) if ended.any() else None
+        # a finished agent's terminal observation carries no base command (ResidualEnv's zeros)
+        terminal = self._inputs(last, np.zeros(last.shape[:2] + (3,), dtype=np.float32)) if ended.any() else None
         policy_obs = self._encode(obs, self._alive)
         dones = ended | (np.repeat(reset_envs, n) & ~flat_was)
         infos: list[dict[str, Any]] = []
@@ -157,16 +165,6 @@ class VectorSwarmVecEnv(VecEnv):
             infos.append(slot_info)
         self._actions = None
         return policy_obs, rewards, dones, infos
-
-    def _encode_terminal(self, obs: np.ndarray, ended: np.ndarray) -> np.ndarray:
-        """Policy inputs of the terminal observations (the base command of each, for residual RL;
-        the base controller's memory is not advanced: it acts on copies of nothing it keeps)."""
-        b, n = ended.shape
-        if self.base is not None:
-            base = np.zeros(obs.shape[:2] + (3,), dtype=np.float32)
-            obs = np.concatenate([obs, base], axis=-1)
-        flat = obs.reshape(b * n, -1)
-        return self.features(flat) if self.features is not None else flat.astype(np.float32)
 
     def close(self) -> None:
         self.vec.close()

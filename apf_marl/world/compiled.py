@@ -28,6 +28,7 @@ GRAVITY = 9.81
 __all__ = [
     "FlightLimits", "ObstacleGeometry", "ObstacleMotion", "StepContext", "StepResult", "UavState",
     "advance", "bounds_and_obstacles", "broadcast_mask", "box_closest", "box_distance", "clearance_within",
+    "deliver_packets", "queue_packets",
     "cylinder_closest", "cylinder_distance", "events", "first_entry", "fly", "ground_velocity", "integrate",
     "maximum", "minimum",
     "neighbor_block", "obstacle_block", "pairwise_distance", "smallest", "step", "swept_obstacles", "swept_uavs",
@@ -709,6 +710,47 @@ def step(idx, action, uav, limits, motion, ctx, g):
             uav.active[idx[r]] = False
     return (clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, failed, ended,
             ground_velocity(uav.speed, uav.heading, uav.gamma, ctx.wind))
+
+
+@njit
+def queue_packets(pending_mask, pending_step, counters, mask, attempted, step, drop, draw):
+    """:meth:`apf_marl.world.link.DataLink._send` once its pending ring has room: the ``attempted``
+    packets of ``mask`` counted, those whose ``draw (n, n)`` (float32, unread when ``drop`` is 0)
+    is below ``drop`` lost — compared in float32, as numpy compares the float32 draw with ``drop``
+    — and the rest queued as step ``step``'s (``counters``: latest, sent, lost, head, length)."""
+    counters[1] += attempted
+    if drop > 0.0:
+        threshold = np.float32(drop)
+        n = mask.shape[0]
+        kept = 0
+        for r in range(n):
+            for c in range(n):
+                mask[r, c] = mask[r, c] and draw[r, c] >= threshold
+                kept += mask[r, c]
+        counters[2] += attempted - kept
+    size = pending_step.shape[0]
+    tail = (counters[3] + counters[4]) % size
+    pending_mask[tail] = mask
+    pending_step[tail] = step
+    counters[4] += 1
+
+
+@njit
+def deliver_packets(pending_mask, pending_step, counters, last_step, delay_steps, now_step):
+    """:meth:`apf_marl.world.link.DataLink.deliver`: every queued packet whose latency has elapsed
+    by ``now_step`` becomes its receivers' last packet from its sender."""
+    size = pending_step.shape[0]
+    n = last_step.shape[0]
+    while counters[4] > 0 and pending_step[counters[3]] + delay_steps <= now_step:
+        head = counters[3]
+        sent_step = pending_step[head]
+        for r in range(n):
+            for c in range(n):
+                if pending_mask[head, r, c]:
+                    last_step[r, c] = sent_step
+        counters[0] = sent_step
+        counters[3] = (head + 1) % size
+        counters[4] -= 1
 
 
 @njit

@@ -25,6 +25,7 @@ __all__ = ["DataLink"]
 
 _EPS = 1e-9
 _NONE = np.iinfo(np.int64).min // 2  # "never received"
+_NO_DRAW = np.zeros((0, 0), dtype=np.float32)  # the loss draw of a lossless link (never read)
 
 
 class DataLink:
@@ -120,16 +121,20 @@ class DataLink:
     def _send(self, step: int, mask: np.ndarray, attempted: int, rng: np.random.Generator) -> None:
         """Apply loss to the ``attempted`` packets of ``mask`` and queue them."""
         c = self.counters
-        c[1] += attempted
-        if self.drop > 0.0:
-            mask &= rng.random((self.n, self.n), dtype=np.float32) >= self.drop
-            c[2] += attempted - int(np.count_nonzero(mask))
         size = self.pending_step.shape[0]
         if c[4] == size:  # sent without delivering (a caller of broadcast alone): the ring doubles
             order = (c[3] + np.arange(size)) % size
             self.pending_mask = np.concatenate([self.pending_mask[order], np.zeros_like(self.pending_mask)])
             self.pending_step = np.concatenate([self.pending_step[order], np.zeros_like(self.pending_step)])
             c[3], size = 0, 2 * size
+        draw = rng.random((self.n, self.n), dtype=np.float32) if self.drop > 0.0 else _NO_DRAW
+        if _jit.ENABLED:
+            compiled.queue_packets(self.pending_mask, self.pending_step, c, mask, attempted, step, self.drop, draw)
+            return
+        c[1] += attempted
+        if self.drop > 0.0:
+            mask &= draw >= self.drop
+            c[2] += attempted - int(np.count_nonzero(mask))
         tail = (c[3] + c[4]) % size
         self.pending_mask[tail] = mask
         self.pending_step[tail] = step
@@ -138,6 +143,10 @@ class DataLink:
     def deliver(self, now_step: int) -> None:
         """Hand over every queued packet whose latency has elapsed by step ``now_step``."""
         c = self.counters
+        if _jit.ENABLED:
+            compiled.deliver_packets(self.pending_mask, self.pending_step, c, self.last_step, self.delay_steps,
+                                     now_step)
+            return
         size = self.pending_step.shape[0]
         while c[4] and self.pending_step[c[3]] + self.delay_steps <= now_step:
             head = int(c[3])

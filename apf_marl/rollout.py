@@ -106,7 +106,7 @@ def run_episode(env: Any, controller: Any, seed: int | None = None, max_steps: i
     sep = np.full((limit + 1, n), np.inf)
     if world.obstacles.n:
         clear[0] = world.clearance.min(axis=1)
-    sep[0] = world.distance.min(axis=1)  # inf on the diagonal: inf for a lone UAV
+    sep[0] = world.separation  # inf for a lone UAV
     steps, act_time = 0, 0.0
     while env.agents and steps < limit:
         t0 = time.perf_counter()

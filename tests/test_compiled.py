@@ -106,13 +106,12 @@ def test_event_detection_kernel_is_bit_identical(monkeypatch, seed):
     world.goal = b + rng.uniform(-8, 8, (n, 3))
     world.goal_shift = rng.uniform(-2, 2, (n, 3)) if seed % 2 else np.zeros((n, 3))  # moving goals too
     world.position = b
-    world.distance = np.full((n, n), np.inf)  # no UAV–UAV contacts here (see the next test)
     world.clearance = field.clearance_within(b, 50.0)
     start = field.center - rng.uniform(-0.3, 0.3, field.center.shape) if field.moving else None
     idx = np.arange(n)
 
     def detect():
-        e = world._detect(idx, a, b, start)
+        e = world._detect(idx, a, b, start, world.pairwise_distance())
         return e.reached, e.obstacle_hit, e.uav_hit, e.out_of_bounds
 
     fast, ref = both(monkeypatch, detect)
@@ -234,7 +233,7 @@ def test_world_steps_do_not_depend_on_the_kernels(monkeypatch, acceleration):
             events.append((ev.reached, ev.obstacle_hit, ev.uav_hit, ev.out_of_bounds, ev.failed, ev.ended))
         assert_same_bits(*events)
         fast, ref = ([getattr(w, k) for k in ("position", "speed", "heading", "gamma", "velocity", "command",
-                                                "message", "clearance", "distance", "active")]
+                                                "message", "clearance", "separation", "active")]
                      + [getattr(w.obstacles, k) for k in ("center", "velocity", "descriptor")]
                      + [w.link._ring, w.link.last_step, np.array([w.link.sent, w.link.lost])] for w in worlds)
         assert_same_bits(tuple(fast), tuple(ref))
@@ -469,9 +468,9 @@ def test_negotiated_act_is_bit_identical_on_random_observations(monkeypatch, goa
 
 @pytest.mark.parametrize("subset", [False, True])
 def test_uav_contact_kernels_are_bit_identical(monkeypatch, subset):
-    """Pairwise distances and the events of a step among 150 UAVs in a small box: many UAV–UAV
-    contacts, UAVs on top of each other, exact ties of s, goal entries, and (``subset``) some
-    UAVs ended."""
+    """Pairwise distances, separations and the events of a step among 150 UAVs in a small box
+    (enough for the kernels' grid walk): many UAV–UAV contacts, UAVs on top of each other, exact
+    ties of s, goal entries, and (``subset``) some UAVs ended."""
     rng = np.random.default_rng(int(subset))
     env = apf_marl.parallel_env("crossing_3uav")
     env.reset(seed=0)
@@ -486,11 +485,12 @@ def test_uav_contact_kernels_are_bit_identical(monkeypatch, subset):
     world.clearance = world.obstacles.clearance_within(b, 50.0)
     fast, ref = both(monkeypatch, world.pairwise_distance)
     assert_same_bits(fast, ref)
-    world.distance = ref
     idx = np.flatnonzero(rng.random(n) < 0.7) if subset else np.arange(n)
+    fast_sep, ref_sep = both(monkeypatch, lambda: world._separation(idx))
+    assert_same_bits(fast_sep, ref_sep)
 
     def detect():
-        e = world._detect(idx, a[idx], b[idx], None)
+        e = world._detect(idx, a[idx], b[idx], None, ref)
         return e.reached, e.obstacle_hit, e.uav_hit, e.out_of_bounds
 
     fast, ref = both(monkeypatch, detect)
@@ -498,14 +498,14 @@ def test_uav_contact_kernels_are_bit_identical(monkeypatch, subset):
     assert (fast[2] >= 0).sum() > 20 and fast[0].sum() > 5
 
 
+@pytest.mark.parametrize("n", [40, 160])  # 160: the kernel's grid walk
 @pytest.mark.parametrize(("delay", "drop", "comm_range"), [(0.0, 0.0, None), (0.25, 0.3, 60.0)])
-def test_neighbor_block_kernel_is_bit_identical(monkeypatch, delay, drop, comm_range):
+def test_neighbor_block_kernel_is_bit_identical(monkeypatch, delay, drop, comm_range, n):
     """The observation's neighbor slots over 30 steps of a link with latency, loss and range
     (stale, missing and out-of-range senders), for more and fewer slots than senders."""
     from apf_marl.world.link import DataLink
 
     rng = np.random.default_rng(5)
-    n = 40
     link = DataLink(n, 10, 0.1, delay, drop, comm_range, max_age=0.5)
     position = rng.uniform(-100, 100, (n, 3))
     for step in range(30):

@@ -25,6 +25,7 @@ __all__ = [
     "regulating_force",
     "unit",
     "uav_conflicts",
+    "scan_points",
     "virtual_target_scan",
 ]
 
@@ -141,21 +142,27 @@ def regulating_force(
     return compiled.regulating_force(f_rep1, f_att, float(np.cos(np.pi - epsilon)), side)
 
 
+def scan_points(heading: np.ndarray, radius: np.ndarray, step_deg: float = 3.0) -> np.ndarray:
+    """The candidate points of :func:`virtual_target_scan`, ``(N, S, 3)`` relative: at distance
+    ``radius`` clockwise from the heading in ``step_deg`` increments (seed 000 §2.3.4)."""
+    angles = -np.deg2rad(np.arange(0.0, 360.0, step_deg))  # clockwise
+    phi = heading[:, None] + angles[None, :]
+    return np.stack([np.cos(phi), np.sin(phi), np.zeros_like(phi)], axis=-1) * radius[:, None, None]
+
+
 def virtual_target_scan(
     heading: np.ndarray, radius: np.ndarray, clearance_of: callable, influence: float, step_deg: float = 3.0
 ) -> tuple[np.ndarray, np.ndarray]:
     """Virtual target point for concave traps (seed 000 §2.3.4).
 
     From the UAV, at distance ``radius`` (the largest distance to the surrounding obstacles),
-    scan directions clockwise from the current heading in ``step_deg`` increments; the first
-    point outside the influence range of every obstacle is the target.  If none is, the point
-    with the largest clearance is taken (our fallback).  ``clearance_of(points (N, S, 3))``
-    returns the smallest clearance ``(N, S)`` of relative points.  Returns
-    ``(targets (N, 3) relative, found (N,))``.
+    scan directions clockwise from the current heading in ``step_deg`` increments
+    (:func:`scan_points`); the first point outside the influence range of every obstacle is the
+    target.  If none is, the point with the largest clearance is taken (our fallback).
+    ``clearance_of(points (N, S, 3))`` returns the smallest clearance ``(N, S)`` of relative
+    points.  Returns ``(targets (N, 3) relative, found (N,))``.
     """
-    angles = -np.deg2rad(np.arange(0.0, 360.0, step_deg))  # clockwise
-    phi = heading[:, None] + angles[None, :]
-    pts = np.stack([np.cos(phi), np.sin(phi), np.zeros_like(phi)], axis=-1) * radius[:, None, None]
+    pts = scan_points(heading, radius, step_deg)
     clear = clearance_of(pts)  # (N, S)
     ok = clear >= influence
     found = ok.any(axis=1)

@@ -367,8 +367,8 @@ class NegotiatedApf(Controller):
         """The virtual-target scan of trapped agents, then steps 5–6 and the messages for the link."""
         m = self.memory.arrays
         if trap.any():
-            new_vt, _ = self._scan_virtual_target(p, trap)
-            vt_rel = np.where(trap[:, None], new_vt, vt_rel)
+            vt_rel = vt_rel.copy()
+            vt_rel[trap] = self._scan_virtual_target(p, trap)
             vt_active = vt_active | trap
         m["active"][rows] = vt_active
         m["target"][rows] = np.where(vt_active[:, None], p.position + vt_rel, 0.0)
@@ -434,8 +434,13 @@ class NegotiatedApf(Controller):
         course = np.where(horiz > 1e-12, _libm.arctan2(total[:, 1], total[:, 0]), p.heading)
         return command, course
 
-    def _scan_virtual_target(self, p: Perception, rows: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """§2.3.4 sector scan: radius = the largest distance to the sensed obstacles' far sides."""
+    def _scan_virtual_target(self, p: Perception, trapped: np.ndarray) -> np.ndarray:
+        """§2.3.4 sector scan for the ``trapped`` agents (a mask over the batch): radius = the
+        largest distance to the sensed obstacles' far sides.  Returns their targets
+        ``(len(trapped agents), 3)``, relative.  Only the trapped agents are scanned; the
+        spacing of the samples along each candidate segment is set by the farthest candidate of
+        the whole batch, as when every agent was scanned (a step's result does not depend on
+        which agents pay for the scan)."""
         c = self.planning
         g = p.obstacles
         if g.any:
@@ -443,39 +448,43 @@ class NegotiatedApf(Controller):
             radius = np.maximum(far.max(axis=1), c.influence_obstacle * 0.25)
         else:  # nothing sensed (a stall among UAVs): a target a quarter of ρ0 ahead
             radius = np.full(p.position.shape[0], c.influence_obstacle * 0.25)
-
+        rows = np.flatnonzero(trapped)
+        q = p.take(rows)
         lo, hi = np.asarray(self.scenario.bounds.min, float), np.asarray(self.scenario.bounds.max, float)
 
-        def clearance_of(points: np.ndarray) -> np.ndarray:
+        def clearance_of(points: np.ndarray, length: float) -> np.ndarray:
             # a candidate counts only if the straight segment to it stays clear of every
             # obstacle, and it lies neither in a U's cavity nor outside the field (ours)
-            # samples at most L_safe apart, so that no wall (however thin) slips between them
-            length = float(np.sqrt((points * points).sum(axis=-1)).max(initial=0.0))
+            # samples at most L_safe apart along segments up to ``length``, so that no wall
+            # (however thin) slips between them
             frac = np.linspace(0.0, 1.0, max(10, int(np.ceil(length / c.safe_distance)) + 1))[1:]
             seg = points[:, :, None, :] * frac[None, None, :, None]  # (N, S, F, 3)
             n_, s_, f_, _ = seg.shape
-            d_seg = np.min(g.distance(seg.reshape(n_, s_ * f_, 3)), axis=-1, initial=np.inf).reshape(n_, s_, f_)
+            d_seg = np.min(q.obstacles.distance(seg.reshape(n_, s_ * f_, 3)), axis=-1,
+                           initial=np.inf).reshape(n_, s_, f_)
             end_clear = d_seg[..., -1]
-            absolute = p.position[:, None, :] + points
+            absolute = q.position[:, None, :] + points
             outside = ((absolute < lo + c.safe_distance) | (absolute > hi - c.safe_distance)).any(axis=-1)
-            blocked = (d_seg.min(axis=-1) < 2.0 * c.safe_distance) | u_cavity_mask(points, p) | outside
+            blocked = (d_seg.min(axis=-1) < 2.0 * c.safe_distance) | u_cavity_mask(points, q) | outside
             return np.where(blocked, -np.inf, end_clear)
 
         # §2.3.4 at the full radius first; where every candidate there is blocked, the scan is
         # repeated at shorter radii (ours), so a UAV deep in a cavity still finds the way out
-        targets = found = usable = None
+        targets = usable = None
         for shrink in (1.0, 0.5, 0.25, 0.125) if c.scan_retries else (1.0,):
+            candidates = forces.scan_points(p.heading, radius * shrink, c.virtual_target_step_deg)
+            length = float(np.sqrt((candidates * candidates).sum(axis=-1)).max(initial=0.0))
             t, f = forces.virtual_target_scan(
-                p.heading, radius * shrink, clearance_of, c.influence_obstacle, c.virtual_target_step_deg
+                q.heading, radius[rows] * shrink, lambda pts: clearance_of(pts, length), c.influence_obstacle,
+                c.virtual_target_step_deg,
             )
-            ok = f | np.isfinite(clearance_of(t[:, None, :])[:, 0])
+            ok = f | np.isfinite(clearance_of(t[:, None, :], length)[:, 0])
             if targets is None:
-                targets, found, usable = t, f, ok
+                targets, usable = t, ok
             else:
                 take = ~usable & ok
                 targets = np.where(take[:, None], t, targets)
-                found = np.where(take, f, found)
                 usable = usable | ok
             if usable.all():
                 break
-        return targets, found
+        return targets

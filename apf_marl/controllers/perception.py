@@ -8,6 +8,7 @@ the origin), world frame, metres.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from dataclasses import fields as dataclass_fields
 
 import numpy as np
 
@@ -76,6 +77,14 @@ class SlotGeometry:
             c * local_c[..., 0] - s * local_c[..., 1], s * local_c[..., 0] + c * local_c[..., 1], local_c[..., 2]
         )
         self.box_half = local_h
+
+    def take(self, rows: np.ndarray) -> "SlotGeometry":
+        """The slots of the agents ``rows`` (an index array): every per-agent table sliced, the
+        flags kept, so that each query answers for those agents exactly as on the whole batch."""
+        sub = object.__new__(SlotGeometry)
+        for name, value in vars(self).items():
+            setattr(sub, name, value[rows] if isinstance(value, np.ndarray) else value)
+        return sub
 
     def kernel_tables(self) -> compiled.SlotTables:
         """The slots as :mod:`apf_marl.controllers.compiled` reads them (with nothing sensed,
@@ -174,6 +183,11 @@ class Perception:
     nb_age: np.ndarray
     nb_valid: np.ndarray
     obstacles: SlotGeometry
+
+    def take(self, rows: np.ndarray) -> "Perception":
+        """The perception of the agents ``rows`` (an index array) alone."""
+        return Perception(**{f.name: getattr(self, f.name).take(rows) if f.name == "obstacles"
+                             else getattr(self, f.name)[rows] for f in dataclass_fields(self)})
 
     @classmethod
     def from_batch(cls, obs: np.ndarray, layout: ObservationLayout, compensate: bool = True) -> "Perception":

@@ -67,10 +67,10 @@ def observations(position, velocity, speed, heading, gamma, goal, goal_velocity,
 
 
 @njit
-def step_outcome(goal, position, distance, was_active, d_prev, action, reached, failed, progress_scale,
+def step_outcome(goal, position, separation, d_prev, action, reached, failed, progress_scale,
                  safe_distance, w_progress, w_goal, w_collision, w_separation, w_control):
-    """Goal distances, each UAV's nearest separation (to UAVs active before the step) and the
-    rewards of :meth:`UavSwarmEnv.step`: ``(d_now, min_separation, rewards)``."""
+    """Goal distances, each UAV's nearest separation (``separation``, the world's: to UAVs active
+    before the step) and the rewards of :meth:`UavSwarmEnv.step`: ``(d_now, min_separation, rewards)``."""
     n = position.shape[0]
     d_now = np.empty(n)
     min_sep = np.empty(n)
@@ -78,9 +78,7 @@ def step_outcome(goal, position, distance, was_active, d_prev, action, reached, 
     for i in range(n):
         gx, gy, gz = goal[i, 0] - position[i, 0], goal[i, 1] - position[i, 1], goal[i, 2] - position[i, 2]
         d_now[i] = math.sqrt(gx * gx + gy * gy + gz * gz)
-        sep = np.inf
-        for j in range(n):
-            sep = minimum(sep, distance[i, j] if was_active[j] else np.inf)
+        sep = separation[i]
         min_sep[i] = sep
         a_turn = minimum(maximum(action[i, 1], -1.0), 1.0)
         a_climb = minimum(maximum(action[i, 2], -1.0), 1.0)

@@ -39,7 +39,7 @@ class VectorSlot(NamedTuple):
     motion: tuple  # compiled.ObstacleMotion
     ctx: tuple  # compiled.StepContext
     geometry: tuple  # compiled.ObstacleGeometry
-    world_out: tuple  # (clearance (N, M), distance (N, N), velocity (N, 3)): the world's arrays, overwritten
+    world_out: tuple  # (clearance (N, M), separation (N,), velocity (N, 3)): the world's arrays, overwritten
     clock: np.ndarray  # (1,) the world's step count
     link: tuple  # (ring, last_step, pending_mask, pending_step, counters, drop_draw)
     link_settings: tuple  # (delay_steps, history, max_age_steps, dt, drop)
@@ -65,7 +65,7 @@ def eligible(env: Any) -> bool:
     """Whether ``env``'s current world steps entirely in compiled code (module doc)."""
     w = env.world
     return (w.wind_model.steady and not w.goals_move and w.obstacle_steering is None and w.link.range is None
-            and all(a.flags.c_contiguous for a in (w.position, w.clearance, w.distance, w.velocity,
+            and all(a.flags.c_contiguous for a in (w.position, w.clearance, w.separation, w.velocity,
                                                    w.obstacles.descriptor, w.obstacles.center)))
 
 
@@ -81,7 +81,7 @@ def slot_of(env: Any) -> tuple:
         tuple(w.obstacles.motion),
         w._step_context(),
         tuple(w.obstacles.geometry),
-        (w.clearance, w.distance, w.velocity),
+        (w.clearance, w.separation, w.velocity),
         w.clock,
         (link._ring, link.last_step, link.pending_mask, link.pending_step, link.counters, drop_draw),
         (link.delay_steps, link.history, link.max_age_steps, link.dt, link.drop),
@@ -143,9 +143,9 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
             k += 1
     # World.step: the kernel, then the kept arrays, the clock and the broadcast
     res = step(idx, action, uav, limits, motion, ctx, geometry)
-    clearance, distance, velocity = world_out
+    clearance, separation, velocity = world_out
     clearance[:] = res[0]
-    distance[:] = res[1]
+    separation[:] = res[1]
     velocity[:] = res[8]
     reached, obstacle_hit, uav_hit, failed, ended = res[2], res[3], res[4], res[6], res[7]
     clock[0] += 1
@@ -158,7 +158,7 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
     # UavSwarmEnv.advance: outcome, then the observations
     d_prev, max_steps, progress_scale, safe_distance, w_progress, w_goal, w_collision, w_separation, w_control = outcome
     goal = ctx[4]
-    d_now, min_sep, rewards = step_outcome(goal, position, distance, was_active, d_prev, action, reached, failed,
+    d_now, min_sep, rewards = step_outcome(goal, position, separation, d_prev, action, reached, failed,
                                            progress_scale, safe_distance, w_progress, w_goal, w_collision,
                                            w_separation, w_control)
     d_prev[:] = d_now

@@ -212,7 +212,7 @@ class UavSwarmEnv(ParallelEnv):
         self._goal_distance = np.sqrt((to_goal * to_goal).sum(axis=1))
         obs = self.layout.encode(self.world, s.uav.sensing_range)
         observations = {a: obs[i] for i, a in enumerate(self.agents)}
-        separation = self.world.distance.min(axis=1).tolist()
+        separation = self.world.separation.tolist()
         infos = {a: self._info((None, None), self._goal_distance[i], separation[i])
                  for i, a in enumerate(self.agents)}
         if self.render_mode == "human":
@@ -341,17 +341,14 @@ class UavSwarmEnv(ParallelEnv):
         if _jit.ENABLED:
             w = s.rewards
             d_now, min_sep, rewards = compiled_env.step_outcome(
-                world.goal, world.position, world.distance, was_active, d_prev, action, events.reached,
+                world.goal, world.position, world.separation, d_prev, action, events.reached,
                 events.failed, s.uav.speed[1] * s.dt, s.uav.safe_distance, w.progress, w.goal, w.collision,
                 w.separation, w.control,
             )
         else:
             to_goal = world.goal - world.position
             d_now = np.sqrt((to_goal * to_goal).sum(axis=1))
-            dist = world.distance
-            if not was_active.all():
-                dist = np.where(was_active[None, :], dist, np.inf)
-            min_sep = dist.min(axis=1)
+            min_sep = world.separation
             rewards = step_rewards(
                 s.rewards,
                 (d_prev - d_now) / (s.uav.speed[1] * s.dt),

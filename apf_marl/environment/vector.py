@@ -130,7 +130,7 @@ class UavSwarmVectorEnv:
         self.episodes[:] = 0
         infos = self._infos(np.zeros(self.alive.shape, dtype=np.int64), np.full(self.alive.shape, -1),
                             np.stack([e._goal_distance for e in self.envs]),
-                            np.stack([e.world.distance.min(axis=1) for e in self.envs]))
+                            np.stack([e.world.separation for e in self.envs]))
         return obs, infos
 
     # -- step ------------------------------------------------------------------------------------

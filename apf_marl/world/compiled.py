@@ -21,6 +21,9 @@ import numpy as np
 
 from apf_marl._jit import njit
 from apf_marl.slots import NB_POSITION, OB_CENTER, OB_CLEARANCE, OB_VELOCITY
+from apf_marl.world.grid import CellGrid, cell_of, first_ring, ring_bound, ring_cells, ring_covers
+from apf_marl.world.grid import build as build_grid
+from apf_marl.world.grid import close_pairs, nearest_distance
 
 GRAVITY = 9.81
 """m/s², a coordinated turn's g (tan φ_b = ω v / g)."""
@@ -30,7 +33,7 @@ __all__ = [
     "advance", "bounds_and_obstacles", "broadcast_mask", "box_closest", "box_distance", "clearance_within",
     "deliver_packets", "queue_packets",
     "cylinder_closest", "cylinder_distance", "events", "first_entry", "fly", "ground_velocity", "integrate",
-    "maximum", "minimum",
+    "GRID_MIN_UAVS", "maximum", "minimum", "neighbor_block_dense", "neighbor_block_grid", "separation",
     "neighbor_block", "obstacle_block", "pairwise_distance", "smallest", "step", "swept_obstacles", "swept_uavs",
 ]
 
@@ -103,10 +106,10 @@ class StepContext(NamedTuple):
 
 
 class StepResult(NamedTuple):
-    """What :func:`step` returns (``World.step`` keeps the distances and velocities)."""
+    """What :func:`step` returns (``World.step`` keeps the clearances, separations and velocities)."""
 
     clearance: np.ndarray  # (N, n) UAV–obstacle clearance
-    distance: np.ndarray  # (N, N) UAV–UAV centre distance, inf on the diagonal
+    separation: np.ndarray  # (N,) centre distance to the nearest UAV active before the step (inf: none)
     reached: np.ndarray  # (N,) bool
     obstacle_hit: np.ndarray  # (N,) obstacle id or −1
     uav_hit: np.ndarray  # (N,) UAV index or −1
@@ -555,35 +558,100 @@ def first_entry(rx, ry, rz, wx, wy, wz, radius):
 
 
 @njit
-def swept_uavs(idx, distance, a, move, length, reach):
+def swept_uavs(idx, position, a, move, length, reach):
     """:meth:`apf_marl.world.world.World._swept_uavs`: per active UAV the earliest s of a UAV–UAV
     contact and the UAV hit.  Pairs run in the reference's order (row-major ``nonzero``); an
-    equal s later in that order wins, as in its descending-s loop."""
+    equal s later in that order wins, as in its descending-s loop.  ``position``: every UAV's
+    position after the step (the end distances of the broad phase); the candidate pairs come from
+    an all-pairs loop below :data:`GRID_MIN_UAVS` UAVs, from :func:`apf_marl.world.grid.close_pairs`
+    from there on (the same pairs, in the same order)."""
     m = idx.shape[0]
     s_hit = np.full(m, np.inf)
     other = np.full(m, -1, dtype=np.int64)
     broad = reach + 2.0 * np.max(length)
-    for i in range(m):
-        for j in range(i + 1, m):
-            end = distance[idx[i], idx[j]]
-            if not (end < broad and end < reach + length[i] + length[j]):
-                continue
-            s = first_entry(a[j, 0] - a[i, 0], a[j, 1] - a[i, 1], a[j, 2] - a[i, 2], move[j, 0] - move[i, 0],
-                            move[j, 1] - move[i, 1], move[j, 2] - move[i, 2], reach)
-            if not np.isfinite(s):
-                continue
-            if s <= s_hit[i]:
-                s_hit[i], other[i] = s, idx[j]
-            if s <= s_hit[j]:
-                s_hit[j], other[j] = s, idx[i]
+    if position.shape[0] < GRID_MIN_UAVS:
+        pairs, ends = _all_close_pairs(position, idx, broad)
+    else:
+        pairs, ends = close_pairs(position, idx, broad)
+    for p in range(pairs.shape[0]):
+        i, j, end = pairs[p, 0], pairs[p, 1], ends[p]
+        if not end < reach + length[i] + length[j]:
+            continue
+        s = first_entry(a[j, 0] - a[i, 0], a[j, 1] - a[i, 1], a[j, 2] - a[i, 2], move[j, 0] - move[i, 0],
+                        move[j, 1] - move[i, 1], move[j, 2] - move[i, 2], reach)
+        if not np.isfinite(s):
+            continue
+        if s <= s_hit[i]:
+            s_hit[i], other[i] = s, idx[j]
+        if s <= s_hit[j]:
+            s_hit[j], other[j] = s, idx[i]
     return s_hit, other
+
+
+@njit
+def _all_close_pairs(position, idx, radius):
+    """:func:`apf_marl.world.grid.close_pairs` by an all-pairs loop."""
+    m = idx.shape[0]
+    pairs = np.empty((m * (m - 1) // 2, 2), dtype=np.int64)
+    ends = np.empty(m * (m - 1) // 2)
+    p = 0
+    for r in range(m):
+        for q in range(r + 1, m):
+            end = _centre_distance(position, idx[r], idx[q])
+            if end < radius:
+                pairs[p, 0], pairs[p, 1], ends[p] = r, q, end
+                p += 1
+    return pairs[:p], ends[:p]
+
+
+@njit(inline="always")
+def _centre_distance(position, i, j):
+    """UAV i to UAV j, i < j, formed as :func:`pairwise_distance` forms it."""
+    dx = position[i, 0] - position[j, 0]
+    dy = position[i, 1] - position[j, 1]
+    dz = position[i, 2] - position[j, 2]
+    return math.sqrt(dx * dx + dy * dy + dz * dz)
+
+
+@njit
+def separation(position, idx):
+    """Each UAV's centre distance to the nearest other UAV of ``idx`` (ascending indices; inf if
+    none): the row minima of :func:`pairwise_distance` over those columns.  An all-pairs loop below
+    :data:`GRID_MIN_UAVS` UAVs, :func:`apf_marl.world.grid.nearest_distance` from there on."""
+    n = position.shape[0]
+    if n >= GRID_MIN_UAVS:
+        use = np.zeros(n, dtype=np.bool_)
+        for r in range(idx.shape[0]):
+            use[idx[r]] = True
+        return nearest_distance(position, use)
+    out = np.full(n, np.inf)
+    for i in range(n):
+        for r in range(idx.shape[0]):
+            j = idx[r]
+            if j != i:
+                out[i] = minimum(out[i], _centre_distance(position, min(i, j), max(i, j)))
+    return out
+
+
+GRID_MIN_UAVS = 128
+"""From this many UAVs on, the UAV–UAV queries walk a grid (:mod:`apf_marl.world.grid`) instead
+of looping over all pairs; both give the same bits (``tests/test_grid.py``)."""
 
 
 @njit
 def neighbor_block(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
     """The neighbor slots of :meth:`ObservationLayout.encode`: ``(n, k, payload + 2)`` —
     the k nearest valid senders by last received position (``DataLink.nearest``), their payload
-    with the position made relative, the packet's age and 1 (valid); invalid slots all zeros."""
+    with the position made relative, the packet's age and 1 (valid); invalid slots all zeros.
+    An all-pairs loop below :data:`GRID_MIN_UAVS` UAVs, a grid walk from there on."""
+    if last_step.shape[0] < GRID_MIN_UAVS:
+        return neighbor_block_dense(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k)
+    return neighbor_block_grid(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k)
+
+
+@njit
+def neighbor_block_dense(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
+    """:func:`neighbor_block` by an all-pairs loop (the reference of the grid's walk)."""
     n, payload = last_step.shape[0], ring.shape[2]
     d2 = np.empty((n, n))
     g_latest = latest % history  # most entries hold the latest generation
@@ -615,10 +683,109 @@ def neighbor_block(ring, last_step, latest, history, now_step, max_age_steps, dt
 
 
 @njit
-def events(idx, a, b, clearance, shift, l_obs, moving, distance, ctx, g):
+def _insert_smallest(best_v, best_c, count, v, c):
+    """Insert (v, c) into the ascending first ``count`` of ``best_v``/``best_c`` (by value, ties
+    by index: :func:`_before`), keeping at most their length; returns the new count."""
+    k = best_v.shape[0]
+    if count == k and not _before(v, c, best_v[k - 1], best_c[k - 1]):
+        return count
+    pos = count if count < k else k - 1
+    while pos > 0 and _before(v, c, best_v[pos - 1], best_c[pos - 1]):
+        best_v[pos] = best_v[pos - 1]
+        best_c[pos] = best_c[pos - 1]
+        pos -= 1
+    best_v[pos] = v
+    best_c[pos] = c
+    return min(count + 1, k)
+
+
+@njit
+def neighbor_block_grid(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
+    """:func:`neighbor_block` by a grid walk, bit for bit the all-pairs result.
+
+    The senders are binned by their latest packet's horizontal position q; every packet a
+    receiver may hold from a sender lies within E of q, E the sender's largest horizontal
+    displacement since the oldest packet that receiver holds.  A receiver walks the rings of
+    cells around it until it has found all the senders it hears, or k of them nearer than any
+    sender beyond the rings can be (ring bound − E)."""
+    n, payload = last_step.shape[0], ring.shape[2]
+    block = np.zeros((n, k, payload + 2))
+    if k == 0 or now_step - latest > max_age_steps:
+        return block  # no packet still valid
+    g_latest = latest % history
+    heard = np.zeros(n, dtype=np.int64)  # valid senders per receiver
+    oldest = np.full(n, latest)  # send step of the oldest valid packet per receiver
+    first = latest
+    for r in range(n):
+        for c in range(n):
+            sent = last_step[r, c]
+            if now_step - sent <= max_age_steps:
+                heard[r] += 1
+                if sent < oldest[r]:
+                    oldest[r] = sent
+        if heard[r] and oldest[r] < first:
+            first = oldest[r]
+    # drift[t]: the largest horizontal displacement of any sender from generation first + t to
+    # the latest one (over the generations from first + t on)
+    span = latest - first + 1
+    drift = np.zeros(span + 1)
+    for t in range(span - 1, -1, -1):
+        g = (first + t) % history
+        worst = 0.0
+        for c in range(n):
+            dx = ring[g, c, 0] - ring[g_latest, c, 0]
+            dy = ring[g, c, 1] - ring[g_latest, c, 1]
+            worst = max(worst, math.sqrt(dx * dx + dy * dy))
+        drift[t] = max(worst, drift[t + 1])
+    every = np.ones(n, dtype=np.bool_)
+    grid = CellGrid(*build_grid(ring[g_latest, :, 0].copy(), ring[g_latest, :, 1].copy(), every, 1.0))
+    best_v = np.empty(k)
+    best_c = np.empty(k, dtype=np.int64)
+    for r in range(n):
+        if heard[r] == 0:
+            continue
+        reach_in = drift[oldest[r] - first]
+        ix, iy = cell_of(grid, positions[r, 0], positions[r, 1])
+        rho = first_ring(grid, ix, iy)
+        count = seen = 0
+        while True:
+            for cell in ring_cells(grid, ix, iy, rho):
+                for t in range(grid.start[cell], grid.start[cell + 1]):
+                    c = grid.order[t]
+                    sent = last_step[r, c]
+                    if now_step - sent > max_age_steps:
+                        continue
+                    seen += 1
+                    g = g_latest if sent == latest else sent % history
+                    dx = ring[g, c, 0] - positions[r, 0]
+                    dy = ring[g, c, 1] - positions[r, 1]
+                    dz = ring[g, c, 2] - positions[r, 2]
+                    d2 = dx * dx + dy * dy + dz * dz
+                    if d2 == d2 and d2 != np.inf:
+                        count = _insert_smallest(best_v, best_c, count, d2, c)
+            if seen == heard[r] or ring_covers(grid, ix, iy, rho):
+                break
+            beyond = ring_bound(grid, rho) - reach_in
+            if count == k and beyond > 0.0 and best_v[k - 1] < beyond * beyond:
+                break
+            rho += 1
+        for s in range(count):
+            c = best_c[s]
+            g = last_step[r, c] % history
+            for f in range(payload):  # as neighbor_block_dense fills a slot
+                relative = NB_POSITION <= f < NB_POSITION + 3
+                block[r, s, f] = ring[g, c, f] - positions[r, f - NB_POSITION] if relative else ring[g, c, f]
+            block[r, s, payload] = (now_step - last_step[r, c]) * dt  # age
+            block[r, s, payload + 1] = 1.0  # valid
+    return block
+
+
+@njit
+def events(idx, a, b, clearance, shift, l_obs, moving, position, ctx, g):
     """:meth:`apf_marl.world.world.World._detect` whole: ``(reached, obstacle_hit, uav_hit,
     out_of_bounds)`` over all UAVs, from :func:`bounds_and_obstacles`, the goal entry
-    (:func:`first_entry`) and :func:`swept_uavs`, combined as the reference does."""
+    (:func:`first_entry`) and :func:`swept_uavs` (``position``: every UAV's, after the step),
+    combined as the reference does."""
     ctx, g = StepContext(*ctx), ObstacleGeometry(*g)  # named again: Python passes plain tuples
     goal, goal_radius = ctx.goal, ctx.goal_radius
     n = goal.shape[0]
@@ -634,7 +801,7 @@ def events(idx, a, b, clearance, shift, l_obs, moving, distance, ctx, g):
                                     a[r, 2] - goal[i, 2] + gs[i, 2], move[r, 0] - gs[i, 0], move[r, 1] - gs[i, 1],
                                     move[r, 2] - gs[i, 2], goal_radius)
     if idx.shape[0] > 1:
-        s_uav, other = swept_uavs(idx, distance, a, move, length, 2.0 * ctx.radius)
+        s_uav, other = swept_uavs(idx, position, a, move, length, 2.0 * ctx.radius)
         for r in range(idx.shape[0]):
             i = idx[r]
             if s_uav[r] < s_fail[i]:
@@ -674,7 +841,7 @@ def advance(center, velocity, half_extent, descriptor, dt, bounds_min, bounds_ma
 def step(idx, action, uav, limits, motion, ctx, g):
     """:meth:`apf_marl.world.world.World.step` up to the broadcast, in place (``uav``:
     :class:`UavState`, the obstacle centres in ``g`` and ``motion``'s velocities and descriptor):
-    :func:`fly`, :func:`advance`, :func:`clearance_within`, :func:`pairwise_distance`,
+    :func:`fly`, :func:`advance`, :func:`clearance_within`, :func:`separation`,
     :func:`events` and :func:`ground_velocity`.  Returns the fields of a :class:`StepResult`, in
     its order, as a plain tuple: numba boxes a returned named tuple through pickle (~4 µs a
     step), so the caller names them (``StepResult._make``)."""
@@ -697,9 +864,9 @@ def step(idx, action, uav, limits, motion, ctx, g):
                 shift[o, k] = center[o, k] - start[o, k]
             l_obs[o] = math.sqrt(shift[o, 0] * shift[o, 0] + shift[o, 1] * shift[o, 1] + shift[o, 2] * shift[o, 2])
     clearance = clearance_within(uav.position, ctx.clearance_horizon, g)
-    distance = pairwise_distance(uav.position)
+    nearest = separation(uav.position, idx)
     reached, obstacle_hit, uav_hit, out_of_bounds = events(idx, a, b, clearance, shift, l_obs, motion.moving,
-                                                           distance, ctx, g)
+                                                           uav.position, ctx, g)
     failed = np.empty(reached.shape[0], dtype=np.bool_)
     ended = np.empty(reached.shape[0], dtype=np.bool_)
     for i in range(reached.shape[0]):  # StepEvents.failed and .ended
@@ -708,7 +875,7 @@ def step(idx, action, uav, limits, motion, ctx, g):
     for r in range(idx.shape[0]):
         if ended[idx[r]]:
             uav.active[idx[r]] = False
-    return (clearance, distance, reached, obstacle_hit, uav_hit, out_of_bounds, failed, ended,
+    return (clearance, nearest, reached, obstacle_hit, uav_hit, out_of_bounds, failed, ended,
             ground_velocity(uav.speed, uav.heading, uav.gamma, ctx.wind))
 
 

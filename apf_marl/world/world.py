@@ -151,7 +151,9 @@ class World:
         step_reach = (limits.speed[1] + self.wind_model.max_speed() + obstacle_speed) * self.dt
         self.clearance_horizon = max(float(sensing_range), self.radius + 2.0 * step_reach)
         self.clearance = obstacles.clearance_within(self.position, self.clearance_horizon)
-        self.distance = self.pairwise_distance()
+        self.separation = self._separation(np.arange(self.n))
+        """``(N,)`` each UAV's centre distance to the nearest UAV that was active when the last step
+        began (at the start: every UAV; inf for a lone UAV)."""
         self.link.reset()
         self._broadcast()
 
@@ -181,8 +183,19 @@ class World:
         self.link.broadcast_state(self.steps, self.position, self.velocity, self.message, self.active, self.rng)
         self.link.deliver(self.steps)
 
+    def _separation(self, idx: np.ndarray) -> np.ndarray:
+        """Each UAV's distance to the nearest other UAV of ``idx`` (the row minima of
+        :meth:`pairwise_distance` over those columns; a grid walk for large swarms)."""
+        if _jit.ENABLED:
+            return compiled.separation(self.position, idx)
+        d = self.pairwise_distance()
+        keep = np.zeros(self.n, dtype=bool)
+        keep[idx] = True
+        return np.where(keep[None, :], d, np.inf).min(axis=1)
+
     def pairwise_distance(self) -> np.ndarray:
-        """``(N, N)`` centre distances between UAVs now (inf on the diagonal)."""
+        """``(N, N)`` centre distances between UAVs now (inf on the diagonal); all pairs, on demand
+        (the step itself keeps only :attr:`separation`)."""
         if self.n == 1:
             return np.full((1, 1), np.inf)
         if _jit.ENABLED:
@@ -210,7 +223,7 @@ class World:
             out = compiled.StepResult._make(compiled.step(
                 idx, action, uav, tuple(self.limits.kernel()), tuple(field.motion), self._step_context(),
                 tuple(field.geometry)))
-            self.clearance, self.distance, self.velocity = out.clearance, out.distance, out.velocity
+            self.clearance, self.separation, self.velocity = out.clearance, out.separation, out.velocity
             self.wind = self.wind_model.step(self.heading)
             self.clock[0] += 1
             self._broadcast()
@@ -229,8 +242,9 @@ class World:
         obstacle_start = self.obstacles.center.copy() if self.obstacles.moving else None
         self.obstacles.advance(self.dt, self.bounds_min, self.bounds_max)
         self.clearance = self.obstacles.clearance_within(self.position, self.clearance_horizon)
-        self.distance = self.pairwise_distance()
-        events = self._detect(idx, p0, pos, obstacle_start)
+        distance = self.pairwise_distance()
+        self.separation = np.where(self.active[None, :], distance, np.inf).min(axis=1)
+        events = self._detect(idx, p0, pos, obstacle_start, distance)
         self.active[idx] &= ~events.ended[idx]
         self.velocity = self._ground_velocity()  # over the step just flown, in its wind
         self.wind = self.wind_model.step(self.heading)
@@ -261,13 +275,15 @@ class World:
                 self.clearance_horizon)
 
     def _detect(
-        self, idx: np.ndarray, a: np.ndarray, b: np.ndarray, obstacle_start: np.ndarray | None
+        self, idx: np.ndarray, a: np.ndarray, b: np.ndarray, obstacle_start: np.ndarray | None,
+        distance: np.ndarray,
     ) -> StepEvents:
-        """Events along each active UAV's segment a → b (rows of ``idx``); cheap bounds first."""
+        """Events along each active UAV's segment a → b (rows of ``idx``); cheap bounds first.
+        ``distance``: :meth:`pairwise_distance` after the move."""
         if _jit.ENABLED:
             shift, l_obs = self._obstacle_shift(obstacle_start)
             return StepEvents(*compiled.events(idx, a, b, self.clearance, shift, l_obs, obstacle_start is not None,
-                                               self.distance, self._step_context(), tuple(self.obstacles.geometry)))
+                                               self.position, self._step_context(), tuple(self.obstacles.geometry)))
         n = self.n
         s_goal = np.full(n, NO_EVENT)
         hit_uav = np.full(n, -1)
@@ -298,7 +314,7 @@ class World:
             start = self.goal[rows] - self.goal_shift[rows]
             s_goal[rows] = first_entry(a[near] - start, rel_move[near], self.goal_radius)
         if idx.size > 1:
-            s_uav, other = self._swept_uavs(idx, a, move, length)
+            s_uav, other = self._swept_uavs(idx, a, move, length, distance)
             first = s_uav < s_fail[idx]
             if first.any():
                 rows = idx[first]
@@ -373,14 +389,14 @@ class World:
         return s_hit, obstacle
 
     def _swept_uavs(
-        self, idx: np.ndarray, a: np.ndarray, move: np.ndarray, length: np.ndarray
+        self, idx: np.ndarray, a: np.ndarray, move: np.ndarray, length: np.ndarray, distance: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
         """Earliest s with centre distance < 2·radius for each active UAV, and the UAV hit.
 
         Exact for the linear relative motion over the step; broad phase on end distances.
         """
         reach = 2.0 * self.radius
-        end = self.distance if idx.size == self.n else self.distance[np.ix_(idx, idx)]
+        end = distance if idx.size == self.n else distance[np.ix_(idx, idx)]
         ci, cj = np.nonzero(end < reach + 2.0 * length.max())
         keep = (ci < cj) & (end[ci, cj] < reach + length[ci] + length[cj])
         ci, cj = ci[keep], cj[keep]

@@ -612,4 +612,5 @@ def test_negotiated_kernel_perception_equals_perception(monkeypatch):
     assert_same_bits(cc.slot_distance(points, tables), g.distance(points))
     times = np.linspace(0.0, 20.0, points.shape[1])
     assert_same_bits(cc.slot_distance_moving(points, times, tables), g.distance(points, times))
+    assert_same_bits(cc.slot_distance_moving_threads(points, times, tables), g.distance(points, times))
     assert_same_bits(cc.slot_closest(tables), g.closest())

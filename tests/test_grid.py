@@ -9,6 +9,7 @@ import pytest
 from apf_marl.world import compiled, grid
 
 _NONE = np.iinfo(np.int64).min // 2
+NO_LIVE = np.zeros(0, dtype=np.int64)  # a link with per-pair state
 
 
 def _swarm(rng: np.random.Generator, n: int, clustered: bool) -> np.ndarray:
@@ -71,8 +72,8 @@ def test_neighbor_block_grid_walk_is_the_all_pairs_block(drop, old):
         position = track + rng.normal(0, 50, (n, 3))
         position[-5:] += 20000.0  # receivers far outside the grid
         for k in (1, 4, n + 3):
-            dense = compiled.neighbor_block_dense(ring, last, latest, history, now, max_age, 0.1, position, k)
-            walk = compiled.neighbor_block_grid(ring, last, latest, history, now, max_age, 0.1, position, k)
+            dense = compiled.neighbor_block_dense(ring, last, NO_LIVE, latest, history, now, max_age, 0.1, position, k)
+            walk = compiled.neighbor_block_grid(ring, last, NO_LIVE, latest, history, now, max_age, 0.1, position, k)
             assert np.array_equal(dense, walk)
     assert dense[..., -1].any()
 
@@ -82,5 +83,5 @@ def test_a_neighbor_block_with_nothing_valid_is_empty():
     n = 200
     ring = rng.normal(0, 1, (5, n, 10))
     last = np.full((n, n), _NONE, dtype=np.int64)
-    block = compiled.neighbor_block_grid(ring, last, _NONE, 5, 10, 3, 0.1, rng.normal(0, 1, (n, 3)), 4)
+    block = compiled.neighbor_block_grid(ring, last, NO_LIVE, _NONE, 5, 10, 3, 0.1, rng.normal(0, 1, (n, 3)), 4)
     assert not block.any()

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import apf_marl
+from apf_marl.world.link import DataLink
 from conftest import constant_action, scenario
 
 PAIR = [
@@ -98,3 +99,32 @@ def test_stale_entries_expire_after_max_age():
     assert max(a for a, v in zip(ages, valid) if v) == pytest.approx(1.0, abs=1e-5)
     last_fresh = max(k for k, a in enumerate(ages) if valid[k] and a == 0.0)
     assert valid[last_fresh + 10] and not valid[last_fresh + 11]
+
+
+@pytest.mark.parametrize("n", [12, 150])  # 150: the neighbor kernel's grid walk
+def test_a_uniform_link_is_the_per_pair_link(n):
+    """A link without loss or range keeps no per-pair state (``uniform``); step for step it
+    holds what the per-pair link holds — UAVs ending one by one, packets in flight — and when a
+    sender comes back to life it turns into the per-pair form exactly."""
+    rng = np.random.default_rng(n)
+    uniform = DataLink(n, 10, 0.1, 0.3, 0.0, None, max_age=0.6)
+    pairs = DataLink(n, 10, 0.1, 0.3, 0.0, None, max_age=0.6)
+    pairs._to_pairs()
+    assert uniform.uniform and not pairs.uniform and uniform.pair_step.size == 0
+    position = rng.uniform(-500, 500, (n, 3))
+    senders = np.ones(n, dtype=bool)
+    for step in range(40):
+        if step < 25:
+            senders &= rng.random(n) > 0.05  # UAVs end and stay ended
+        elif step == 25:
+            senders[np.flatnonzero(~senders)[:2]] = True  # two come back: the per-pair form from now
+        position = position + rng.uniform(-3, 3, (n, 3))
+        payload = np.concatenate([position, rng.uniform(-5, 5, (n, 7))], axis=1)
+        for link in (uniform, pairs):
+            link.broadcast_state(step, payload[:, :3], payload[:, 3:6], payload[:, 6:], senders.copy(), rng)
+            link.deliver(step)
+        assert uniform.uniform == (step < 25)
+        assert np.array_equal(uniform.last_step, pairs.last_step)
+        assert (uniform.sent, uniform.latest) == (pairs.sent, pairs.latest)
+        assert np.array_equal(uniform.neighbor_block(step, position, 4), pairs.neighbor_block(step, position, 4))
+    assert (~senders).sum() > 2  # ended senders, heard by nobody

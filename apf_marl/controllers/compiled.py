@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from apf_marl._jit import njit
+from apf_marl._jit import njit, prange
 from apf_marl.slots import (
     GAMMA, GOAL_DISTANCE, GOAL_VECTOR, HEADING, NB_FIXED_SIZE, NB_MESSAGE, NB_POSITION, NB_VELOCITY, OB_CENTER,
     OB_DIMENSIONS, OB_THICKNESS, OB_TYPE, OB_VALID, OB_VELOCITY, OBSTACLE_SLOT_SIZE, POSITION, SPEED, VELOCITY,
@@ -21,8 +21,8 @@ from apf_marl.slots import (
 from apf_marl.world.compiled import box_closest, box_distance, cylinder_closest, cylinder_distance, minimum
 from apf_marl.world.obstacles import BOX, CYLINDER, U_SHAPE
 
-__all__ = ["Sensed", "SlotTables", "perceive", "perception", "slot_closest", "slot_distance", "slot_distance_moving",
-           "slot_tables"]
+__all__ = ["THREADS_MIN_AGENTS", "Sensed", "SlotTables", "perceive", "perception", "slot_closest", "slot_distance",
+           "slot_distance_moving", "slot_distance_moving_threads", "slot_tables"]
 
 
 class SlotTables(NamedTuple):
@@ -94,21 +94,41 @@ def slot_distance_moving(points, times, t):
     each slot moved on by its velocity to that time, centre + velocity · times[j] (the negotiated
     APF's ``predict_obstacle_motion``): ``(N, S, M)``."""
     t = SlotTables(*t)
-    center, valid, velocity = t.center, t.valid, t.velocity
-    n, n_pts, m = points.shape[0], points.shape[1], valid.shape[1]
-    out = np.empty((n, n_pts, m))
-    for i in range(n):
-        for k in range(m):
-            if not valid[i, k]:
-                out[i, :, k] = np.inf
-                continue
-            for j in range(n_pts):
-                cx = center[i, k, 0] + velocity[i, k, 0] * times[j]
-                cy = center[i, k, 1] + velocity[i, k, 1] * times[j]
-                cz = center[i, k, 2] + velocity[i, k, 2] * times[j]
-                out[i, j, k] = _slot_distance_at(points[i, j, 0] - cx, points[i, j, 1] - cy, points[i, j, 2] - cz,
-                                                 i, k, t)
+    out = np.empty((points.shape[0], points.shape[1], t.valid.shape[1]))
+    for i in range(points.shape[0]):
+        _slot_distance_row(points, times, t, out, i)
     return out
+
+
+THREADS_MIN_AGENTS = 256
+"""From this many agents on, :func:`slot_distance_moving_threads` spreads the agents over numba's
+threads (each agent's row is computed alone, so the result is the same bits)."""
+
+
+@njit(parallel=True)
+def slot_distance_moving_threads(points, times, t):
+    """:func:`slot_distance_moving` with the agents spread over numba's threads."""
+    t = SlotTables(*t)
+    out = np.empty((points.shape[0], points.shape[1], t.valid.shape[1]))
+    for i in prange(points.shape[0]):
+        _slot_distance_row(points, times, t, out, i)
+    return out
+
+
+@njit(inline=True)
+def _slot_distance_row(points, times, t, out, i):
+    """Row ``i`` of :func:`slot_distance_moving`."""
+    center, valid, velocity = t.center, t.valid, t.velocity
+    for k in range(valid.shape[1]):
+        if not valid[i, k]:
+            out[i, :, k] = np.inf
+            continue
+        for j in range(points.shape[1]):
+            cx = center[i, k, 0] + velocity[i, k, 0] * times[j]
+            cy = center[i, k, 1] + velocity[i, k, 1] * times[j]
+            cz = center[i, k, 2] + velocity[i, k, 2] * times[j]
+            out[i, j, k] = _slot_distance_at(points[i, j, 0] - cx, points[i, j, 1] - cy, points[i, j, 2] - cz,
+                                             i, k, t)
 
 
 @njit

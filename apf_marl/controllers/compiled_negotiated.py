@@ -17,7 +17,9 @@ from typing import NamedTuple
 import numpy as np
 
 from apf_marl._jit import njit
-from apf_marl.controllers.compiled import perception, slot_closest, slot_distance, slot_distance_moving
+from apf_marl.controllers.compiled import (
+    THREADS_MIN_AGENTS, perception, slot_closest, slot_distance, slot_distance_moving, slot_distance_moving_threads,
+)
 from apf_marl.controllers.compiled_forces import (
     conflict_coefficient,
     force_to_action,
@@ -246,7 +248,10 @@ def detect(heading, gamma, velocity, speed, goal_distance, nb_position, nb_veloc
         for s in range(samples):
             path[i, s, 0], path[i, s, 1], path[i, s, 2] = vx * times[s], vy * times[s], vz * times[s]
             beyond[i, s] = pred_speed * times[s] > reach
-    clear_path = slot_distance_moving(path, times, tables) if moving else slot_distance(path, tables)
+    if n >= THREADS_MIN_AGENTS:  # a large swarm: the agents over numba's threads (the same bits)
+        clear_path = slot_distance_moving_threads(path, times if moving else np.zeros(samples), tables)
+    else:
+        clear_path = slot_distance_moving(path, times, tables) if moving else slot_distance(path, tables)
     for i in range(n):
         for s in range(samples):
             if beyond[i, s]:

@@ -24,8 +24,9 @@ __all__ = ["observations", "step_outcome"]
 
 
 @njit
-def observations(position, velocity, speed, heading, gamma, goal, goal_velocity, k, ring, last_step, latest, history,
-                 now_step, max_age_steps, dt, m, has_obstacles, clearance, sensing_range, descriptor, low, high):
+def observations(position, velocity, speed, heading, gamma, goal, goal_velocity, k, ring, pair_step, live_until,
+                 latest, history, now_step, max_age_steps, dt, m, has_obstacles, clearance, sensing_range, descriptor,
+                 low, high):
     """``(N, size)`` float32 observations, as :meth:`ObservationLayout.encode` builds them,
     clipped into ``[low, high]`` (float32 ``(size,)``; empty: no clip) as ``np.clip`` does."""
     n = position.shape[0]
@@ -43,7 +44,8 @@ def observations(position, velocity, speed, heading, gamma, goal, goal_velocity,
         for c in range(3):
             out[i, GOAL_VELOCITY + c] = goal_velocity[i, c]
     if k:
-        block = neighbor_block(ring, last_step, latest, history, now_step, max_age_steps, dt, position, k)
+        block = neighbor_block(ring, pair_step, live_until, latest, history, now_step, max_age_steps, dt, position,
+                               k)
         for i in range(n):
             for s in range(k):
                 for f in range(payload):

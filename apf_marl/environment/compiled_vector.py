@@ -23,7 +23,7 @@ import numpy as np
 
 from apf_marl._jit import AVAILABLE, njit, prange
 from apf_marl.environment.compiled import observations, step_outcome
-from apf_marl.world.compiled import broadcast_mask, deliver_packets, queue_packets, step
+from apf_marl.world.compiled import broadcast_live, broadcast_mask, deliver_packets, queue_packets, step
 
 __all__ = ["VectorSlot", "VectorOutput", "eligible", "replace_slot", "slot_list", "slot_of", "step_worlds"]
 
@@ -41,7 +41,7 @@ class VectorSlot(NamedTuple):
     geometry: tuple  # compiled.ObstacleGeometry
     world_out: tuple  # (clearance (N, M), separation (N,), velocity (N, 3)): the world's arrays, overwritten
     clock: np.ndarray  # (1,) the world's step count
-    link: tuple  # (ring, last_step, pending_mask, pending_step, counters, drop_draw)
+    link: tuple  # (ring, pair_step, live_until, sending, pending_mask, pending_step, counters, drop_draw)
     link_settings: tuple  # (delay_steps, history, max_age_steps, dt, drop)
     observe: tuple  # (n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity)
     outcome: tuple  # (d_prev (N,), max_steps, progress_scale, safe_distance, w_progress, w_goal, w_collision,
@@ -74,7 +74,7 @@ def slot_of(env: Any) -> tuple:
     w, s, link = env.world, env.scenario, env.world.link
     r = s.rewards
     low, high = env.layout._clip_bounds
-    drop_draw = np.ones((w.n, w.n), dtype=np.float32)
+    drop_draw = np.ones((w.n, w.n) if link.drop > 0.0 else (0, 0), dtype=np.float32)
     return (
         (w.position, w.speed, w.heading, w.gamma, w.command, w.message, w.active, w.bank),
         tuple(w.limits.kernel()),
@@ -83,7 +83,8 @@ def slot_of(env: Any) -> tuple:
         tuple(w.obstacles.geometry),
         (w.clearance, w.separation, w.velocity),
         w.clock,
-        (link._ring, link.last_step, link.pending_mask, link.pending_step, link.counters, drop_draw),
+        (link._ring, link.pair_step, link.live_until, link.sending, link.pending_mask, link.pending_step,
+         link.counters, drop_draw),
         (link.delay_steps, link.history, link.max_age_steps, link.dt, link.drop),
         (env.layout.n_neighbors, env.layout.n_obstacles, w.obstacles.n > 0, float(s.uav.sensing_range), low, high,
          w.goal_velocity),
@@ -150,11 +151,18 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
     reached, obstacle_hit, uav_hit, failed, ended = res[2], res[3], res[4], res[6], res[7]
     clock[0] += 1
     now = clock[0]
-    ring, last_step, pending_mask, pending_step, counters, drop_draw = link
+    ring, pair_step, live_until, sending, pending_mask, pending_step, counters, drop_draw = link
     delay_steps, history, max_age_steps, link_dt, drop = link_settings
-    mask, attempted = broadcast_mask(ring, now % history, position, velocity, message, active)
+    if pair_step.shape[0]:
+        mask, attempted = broadcast_mask(ring, now % history, position, velocity, message, active)
+    else:  # a uniform link (DataLink.broadcast_state): UAVs only ever stop sending here
+        revived, attempted = broadcast_live(ring, now % history, position, velocity, message, active, live_until,
+                                            sending, now)
+        if revived:
+            raise RuntimeError("a UAV that had ended sent again")
+        mask = pending_mask[0]
     queue_packets(pending_mask, pending_step, counters, mask, attempted, now, drop, drop_draw)  # DataLink._send
-    deliver_packets(pending_mask, pending_step, counters, last_step, delay_steps, now)  # DataLink.deliver
+    deliver_packets(pending_mask, pending_step, counters, pair_step, delay_steps, now)  # DataLink.deliver
     # UavSwarmEnv.advance: outcome, then the observations
     d_prev, max_steps, progress_scale, safe_distance, w_progress, w_goal, w_collision, w_separation, w_control = outcome
     goal = ctx[4]
@@ -163,9 +171,9 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
                                            w_separation, w_control)
     d_prev[:] = d_now
     n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity = observe
-    obs = observations(position, velocity, speed, heading, gamma, goal, goal_velocity, n_neighbors, ring, last_step,
-                       counters[0], history, now, max_age_steps, link_dt, n_obstacles, has_obstacles, clearance,
-                       sensing_range, motion[3], low, high)
+    obs = observations(position, velocity, speed, heading, gamma, goal, goal_velocity, n_neighbors, ring, pair_step,
+                       live_until, counters[0], history, now, max_age_steps, link_dt, n_obstacles, has_obstacles,
+                       clearance, sensing_range, motion[3], low, high)
     truncated = now >= max_steps
     for i in range(n):
         live = was_active[i]

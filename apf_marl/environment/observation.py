@@ -181,7 +181,7 @@ class ObservationLayout:
             return compiled_env.observations(
                 pos, world.velocity, world.speed, world.heading, world.gamma, world.goal, world.goal_velocity, K,
                 link._ring,
-                link.last_step, link.latest, link.history, world.steps, link.max_age_steps, link.dt, M,
+                link.pair_step, link.live_until, link.latest, link.history, world.steps, link.max_age_steps, link.dt, M,
                 obs.n > 0, world.clearance, float(sensing_range), obs.descriptor, low, high,
             )
         to_goal = world.goal - pos

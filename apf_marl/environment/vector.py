@@ -165,7 +165,7 @@ class UavSwarmVectorEnv:
             if self._lossy:  # the link's losses, drawn where DataLink._send draws them
                 n = self.n_agents
                 for b in fast.tolist():
-                    self._slots[b][7][5][:] = self.envs[b].world.rng.random((n, n), dtype=np.float32)
+                    self._slots[b][7][7][:] = self.envs[b].world.rng.random((n, n), dtype=np.float32)
             compiled_vector.step_worlds(typed, fast, act, self.alive, obs, rewards, terminations, truncations, codes,
                                         other, distance, separation)
         for b in self._slow_rows:

@@ -33,7 +33,8 @@ __all__ = [
     "advance", "bounds_and_obstacles", "broadcast_mask", "box_closest", "box_distance", "clearance_within",
     "deliver_packets", "queue_packets",
     "cylinder_closest", "cylinder_distance", "events", "first_entry", "fly", "ground_velocity", "integrate",
-    "GRID_MIN_UAVS", "maximum", "minimum", "neighbor_block_dense", "neighbor_block_grid", "separation",
+    "GRID_MIN_UAVS", "NO_PACKET", "broadcast_live", "last_packet", "maximum", "minimum", "neighbor_block_dense",
+    "neighbor_block_grid", "separation",
     "neighbor_block", "obstacle_block", "pairwise_distance", "smallest", "step", "swept_obstacles", "swept_uavs",
 ]
 
@@ -633,31 +634,48 @@ def separation(position, idx):
     return out
 
 
+NO_PACKET = np.iinfo(np.int64).min // 2
+"""``DataLink``'s "never received" send step."""
+
 GRID_MIN_UAVS = 128
 """From this many UAVs on, the UAV–UAV queries walk a grid (:mod:`apf_marl.world.grid`) instead
 of looping over all pairs; both give the same bits (``tests/test_grid.py``)."""
 
 
 @njit
-def neighbor_block(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
+def neighbor_block(ring, pair_step, live_until, latest, history, now_step, max_age_steps, dt, positions, k):
     """The neighbor slots of :meth:`ObservationLayout.encode`: ``(n, k, payload + 2)`` —
     the k nearest valid senders by last received position (``DataLink.nearest``), their payload
     with the position made relative, the packet's age and 1 (valid); invalid slots all zeros.
-    An all-pairs loop below :data:`GRID_MIN_UAVS` UAVs, a grid walk from there on."""
-    if last_step.shape[0] < GRID_MIN_UAVS:
-        return neighbor_block_dense(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k)
-    return neighbor_block_grid(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k)
+    ``pair_step``, ``live_until``: ``DataLink``'s (:func:`last_packet`).  An all-pairs loop below
+    :data:`GRID_MIN_UAVS` UAVs, a grid walk from there on."""
+    if positions.shape[0] < GRID_MIN_UAVS:
+        return neighbor_block_dense(ring, pair_step, live_until, latest, history, now_step, max_age_steps, dt,
+                                    positions, k)
+    return neighbor_block_grid(ring, pair_step, live_until, latest, history, now_step, max_age_steps, dt,
+                               positions, k)
+
+
+@njit(inline="always")
+def last_packet(pair_step, live_until, latest, r, c):
+    """:attr:`apf_marl.world.link.DataLink.last_step` ``[r, c]``: stored per pair, or for a
+    uniform link (``pair_step`` empty) the latest delivered step in which both were live."""
+    if pair_step.shape[0]:
+        return pair_step[r, c]
+    if r == c:
+        return NO_PACKET
+    return min(latest, live_until[r], live_until[c])
 
 
 @njit
-def neighbor_block_dense(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
+def neighbor_block_dense(ring, pair_step, live_until, latest, history, now_step, max_age_steps, dt, positions, k):
     """:func:`neighbor_block` by an all-pairs loop (the reference of the grid's walk)."""
-    n, payload = last_step.shape[0], ring.shape[2]
+    n, payload = positions.shape[0], ring.shape[2]
     d2 = np.empty((n, n))
     g_latest = latest % history  # most entries hold the latest generation
     for r in range(n):
         for c in range(n):
-            sent = last_step[r, c]
+            sent = last_packet(pair_step, live_until, latest, r, c)
             if now_step - sent > max_age_steps:
                 d2[r, c] = np.inf
                 continue
@@ -673,11 +691,12 @@ def neighbor_block_dense(ring, last_step, latest, history, now_step, max_age_ste
             if not ok[r, s]:
                 continue
             c = pick[r, s]
-            g = last_step[r, c] % history
+            sent = last_packet(pair_step, live_until, latest, r, c)
+            g = sent % history
             for f in range(payload):  # the packet [position, velocity, message] fills the slot's head
                 relative = NB_POSITION <= f < NB_POSITION + 3
                 block[r, s, f] = ring[g, c, f] - positions[r, f - NB_POSITION] if relative else ring[g, c, f]
-            block[r, s, payload] = (now_step - last_step[r, c]) * dt  # age
+            block[r, s, payload] = (now_step - sent) * dt  # age
             block[r, s, payload + 1] = 1.0  # valid
     return block
 
@@ -700,7 +719,7 @@ def _insert_smallest(best_v, best_c, count, v, c):
 
 
 @njit
-def neighbor_block_grid(ring, last_step, latest, history, now_step, max_age_steps, dt, positions, k):
+def neighbor_block_grid(ring, pair_step, live_until, latest, history, now_step, max_age_steps, dt, positions, k):
     """:func:`neighbor_block` by a grid walk, bit for bit the all-pairs result.
 
     The senders are binned by their latest packet's horizontal position q; every packet a
@@ -708,21 +727,14 @@ def neighbor_block_grid(ring, last_step, latest, history, now_step, max_age_step
     displacement since the oldest packet that receiver holds.  A receiver walks the rings of
     cells around it until it has found all the senders it hears, or k of them nearer than any
     sender beyond the rings can be (ring bound − E)."""
-    n, payload = last_step.shape[0], ring.shape[2]
+    n, payload = positions.shape[0], ring.shape[2]
     block = np.zeros((n, k, payload + 2))
     if k == 0 or now_step - latest > max_age_steps:
         return block  # no packet still valid
     g_latest = latest % history
-    heard = np.zeros(n, dtype=np.int64)  # valid senders per receiver
-    oldest = np.full(n, latest)  # send step of the oldest valid packet per receiver
+    heard, oldest = _heard(pair_step, live_until, latest, now_step, max_age_steps, n)
     first = latest
     for r in range(n):
-        for c in range(n):
-            sent = last_step[r, c]
-            if now_step - sent <= max_age_steps:
-                heard[r] += 1
-                if sent < oldest[r]:
-                    oldest[r] = sent
         if heard[r] and oldest[r] < first:
             first = oldest[r]
     # drift[t]: the largest horizontal displacement of any sender from generation first + t to
@@ -752,7 +764,7 @@ def neighbor_block_grid(ring, last_step, latest, history, now_step, max_age_step
             for cell in ring_cells(grid, ix, iy, rho):
                 for t in range(grid.start[cell], grid.start[cell + 1]):
                     c = grid.order[t]
-                    sent = last_step[r, c]
+                    sent = last_packet(pair_step, live_until, latest, r, c)
                     if now_step - sent > max_age_steps:
                         continue
                     seen += 1
@@ -771,13 +783,43 @@ def neighbor_block_grid(ring, last_step, latest, history, now_step, max_age_step
             rho += 1
         for s in range(count):
             c = best_c[s]
-            g = last_step[r, c] % history
+            sent = last_packet(pair_step, live_until, latest, r, c)
+            g = sent % history
             for f in range(payload):  # as neighbor_block_dense fills a slot
                 relative = NB_POSITION <= f < NB_POSITION + 3
                 block[r, s, f] = ring[g, c, f] - positions[r, f - NB_POSITION] if relative else ring[g, c, f]
-            block[r, s, payload] = (now_step - last_step[r, c]) * dt  # age
+            block[r, s, payload] = (now_step - sent) * dt  # age
             block[r, s, payload + 1] = 1.0  # valid
     return block
+
+
+@njit
+def _heard(pair_step, live_until, latest, now_step, max_age_steps, n):
+    """Per receiver: how many senders it holds a valid packet from, and a send step no later
+    than the oldest of them (for a uniform link the oldest live sender's, over all receivers)."""
+    heard = np.zeros(n, dtype=np.int64)
+    oldest = np.full(n, latest)
+    if pair_step.shape[0]:
+        for r in range(n):
+            for c in range(n):
+                sent = pair_step[r, c]
+                if now_step - sent <= max_age_steps:
+                    heard[r] += 1
+                    oldest[r] = min(oldest[r], sent)
+        return heard, oldest
+    valid_from = now_step - max_age_steps  # a packet sent at or after this step is valid
+    if latest < valid_from:
+        return heard, oldest
+    live, first = 0, latest
+    for c in range(n):
+        if live_until[c] >= valid_from:
+            live += 1
+            first = min(first, live_until[c])
+    for r in range(n):
+        if live_until[r] >= valid_from:
+            heard[r] = live - 1
+            oldest[r] = first
+    return heard, oldest
 
 
 @njit
@@ -918,6 +960,30 @@ def deliver_packets(pending_mask, pending_step, counters, last_step, delay_steps
         counters[0] = sent_step
         counters[3] = (head + 1) % size
         counters[4] -= 1
+
+
+@njit
+def broadcast_live(ring, slot, position, velocity, message, senders, live_until, sending, step):
+    """A uniform link's broadcast (``DataLink._send_live``): the payloads into ring row ``slot``
+    and, unless a sender did not send last time (``(True, 0)``: nothing else done), the live
+    senders noted and the packets counted: ``(False, attempted)``."""
+    n, m = position.shape[0], message.shape[1]
+    for i in range(n):
+        for k in range(3):
+            ring[slot, i, k] = position[i, k]
+            ring[slot, i, 3 + k] = velocity[i, k]
+        for k in range(m):
+            ring[slot, i, 6 + k] = message[i, k]
+    for i in range(n):
+        if senders[i] and not sending[i]:
+            return True, 0
+    live = 0
+    for i in range(n):
+        if senders[i]:
+            live_until[i] = step
+            live += 1
+        sending[i] = senders[i]
+    return False, live * (live - 1)
 
 
 @njit

@@ -9,6 +9,13 @@ is ``now − send time`` (≥ delay).  Entries older than ``max_age`` are report
 
 Storage: senders' payloads live once in a ring of the last H steps; each receiver keeps only the
 send step of the last packet it got from each sender.  Nothing is copied per receiver.
+
+A link without loss or range (:attr:`DataLink.uniform`) keeps no per-pair state at all: every
+live UAV hears every other, so the last packet receiver r holds from sender c is the latest
+delivered one in which both were live, ``min(latest, live_until[r], live_until[c])`` — O(N) a
+step instead of N².  That holds while UAVs only ever stop sending (as in the world, where an
+ended UAV stays ended); a sender that comes back to life turns the link into the per-pair form,
+rebuilt exactly from that state.
 """
 
 from __future__ import annotations
@@ -26,6 +33,7 @@ __all__ = ["DataLink"]
 _EPS = 1e-9
 _NONE = np.iinfo(np.int64).min // 2  # "never received"
 _NO_DRAW = np.zeros((0, 0), dtype=np.float32)  # the loss draw of a lossless link (never read)
+_NO_PAIRS = np.zeros((0, 0), dtype=bool)  # the mask of a uniform link's packet
 
 
 class DataLink:
@@ -62,15 +70,48 @@ class DataLink:
         self.reset()
 
     def reset(self) -> None:
+        self.uniform = self.drop == 0.0 and self.range is None
+        """No loss and no range: no per-pair state (module doc)."""
+        pairs = 0 if self.uniform else self.n
         self._ring = np.zeros((self.history, self.n, self.payload_size))
         # packets in flight: one mask per step sent and not yet delivered, in a ring (a packet waits
-        # delay_steps steps, and one is sent every step)
-        self.pending_mask = np.zeros((self.delay_steps + 1, self.n, self.n), dtype=bool)
+        # delay_steps steps, and one is sent every step); empty masks when uniform
+        self.pending_mask = np.zeros((self.delay_steps + 1, pairs, pairs), dtype=bool)
         self.pending_step = np.zeros(self.delay_steps + 1, dtype=np.int64)
         self.counters = np.array([_NONE, 0, 0, 0, 0], dtype=np.int64)
         """[latest, sent, lost, head, count]: the generation delivered most recently, packets sent
         and lost, and the pending ring's head and length (arrays, so compiled code updates them)."""
-        self.last_step = np.full((self.n, self.n), _NONE, dtype=np.int64)  # [receiver, sender]
+        self.pair_step = np.full((pairs, pairs), _NONE, dtype=np.int64)
+        """``[receiver, sender]`` send step of the last packet received (``(0, 0)`` when uniform:
+        :attr:`last_step` derives it)."""
+        self.live_until = np.full(self.n, _NONE, dtype=np.int64)
+        """Uniform link: the last step each UAV sent as a live sender."""
+        self.sending = np.ones(self.n, dtype=bool)
+        """Uniform link: who sent at the last broadcast (all, before the first)."""
+
+    @property
+    def last_step(self) -> np.ndarray:
+        """``(receiver, sender)`` send step of the last packet received (a large negative number:
+        none); derived from :attr:`live_until` when the link is uniform."""
+        if not self.uniform:
+            return self.pair_step
+        lu = self.live_until
+        last = np.minimum(np.minimum(lu[:, None], lu[None, :]), self.latest)
+        np.fill_diagonal(last, _NONE)
+        return last
+
+    def _to_pairs(self) -> None:
+        """Leave the uniform form: per-pair state rebuilt from it (received and in flight)."""
+        last = self.last_step
+        size = self.pending_step.shape[0]
+        masks = np.zeros((size, self.n, self.n), dtype=bool)
+        lu = self.live_until
+        for q in range(int(self.counters[4])):  # packets in flight: both ends live when sent
+            slot = (int(self.counters[3]) + q) % size
+            live = lu >= self.pending_step[slot]
+            masks[slot] = live[:, None] & live[None, :]
+            np.fill_diagonal(masks[slot], False)
+        self.pair_step, self.pending_mask, self.uniform = last, masks, False
 
     @property
     def latest(self) -> int:
@@ -98,6 +139,8 @@ class DataLink:
         (live UAVs send and receive).
         """
         self._ring[step % self.history] = payload
+        if self.uniform and self._send_live(step, senders, rng):
+            return
         mask = senders[None, :] & senders[:, None]  # [receiver, sender]
         np.fill_diagonal(mask, False)
         if self.range is not None:
@@ -111,12 +154,31 @@ class DataLink:
         rng: np.random.Generator,
     ) -> None:
         """:meth:`broadcast` of the payload [position, velocity, message] (the world's packets)."""
+        if _jit.ENABLED and self.uniform:
+            revived, attempted = compiled.broadcast_live(self._ring, step % self.history, position, velocity,
+                                                         message, senders, self.live_until, self.sending, step)
+            if not revived:
+                self._send(step, _NO_PAIRS, attempted, rng)
+                return
+            self._to_pairs()
         if _jit.ENABLED and self.range is None:
             mask, attempted = compiled.broadcast_mask(self._ring, step % self.history, position, velocity, message,
                                                       senders)
             self._send(step, mask, attempted, rng)
         else:
             self.broadcast(step, np.concatenate([position, velocity, message], axis=1), senders, rng)
+
+    def _send_live(self, step: int, senders: np.ndarray, rng: np.random.Generator) -> bool:
+        """The uniform link's broadcast (numpy): the live senders noted; False (and nothing done)
+        if one of them did not send last time — the caller then leaves the uniform form."""
+        if (senders & ~self.sending).any():
+            self._to_pairs()
+            return False
+        self.live_until[senders] = step
+        self.sending[:] = senders
+        live = int(np.count_nonzero(senders))
+        self._send(step, _NO_PAIRS, live * (live - 1), rng)
+        return True
 
     def _send(self, step: int, mask: np.ndarray, attempted: int, rng: np.random.Generator) -> None:
         """Apply loss to the ``attempted`` packets of ``mask`` and queue them."""
@@ -144,14 +206,15 @@ class DataLink:
         """Hand over every queued packet whose latency has elapsed by step ``now_step``."""
         c = self.counters
         if _jit.ENABLED:
-            compiled.deliver_packets(self.pending_mask, self.pending_step, c, self.last_step, self.delay_steps,
+            compiled.deliver_packets(self.pending_mask, self.pending_step, c, self.pair_step, self.delay_steps,
                                      now_step)
             return
         size = self.pending_step.shape[0]
         while c[4] and self.pending_step[c[3]] + self.delay_steps <= now_step:
             head = int(c[3])
             sent_step = int(self.pending_step[head])
-            np.copyto(self.last_step, sent_step, where=self.pending_mask[head])
+            if not self.uniform:
+                np.copyto(self.pair_step, sent_step, where=self.pending_mask[head])
             c[0] = sent_step
             c[3] = (head + 1) % size
             c[4] -= 1
@@ -185,8 +248,8 @@ class DataLink:
         senders (:meth:`nearest`), the last received payload with its position made relative
         to the receiver, the packet's age (s) and 1 (valid); invalid or padding slots all zeros."""
         if _jit.ENABLED:
-            return compiled.neighbor_block(self._ring, self.last_step, self.latest, self.history, now_step,
-                                            self.max_age_steps, self.dt, positions, k)
+            return compiled.neighbor_block(self._ring, self.pair_step, self.live_until, self.latest, self.history,
+                                           now_step, self.max_age_steps, self.dt, positions, k)
         pick, ok = self.nearest(now_step, positions, k)
         rows = np.arange(self.n)[:, None]
         got = self.received(np.broadcast_to(rows, pick.shape), pick)  # (n, k, payload)

@@ -350,7 +350,10 @@ class WorkerLost(RuntimeError):
 
 def run_ray(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], None]) -> None:
     """Run jobs as Ray tasks (the ``ray`` extra): a local Ray instance with ``workers`` CPUs,
-    or the cluster named by ``RAY_ADDRESS``.  Results are the same as the local executor's."""
+    or the cluster named by ``RAY_ADDRESS``.  Results are the same as the local executor's.  A
+    task whose worker dies is run again by Ray (its default ``max_retries``, 3), from its seed, so
+    the row is the one an undisturbed run writes; if every try dies, :class:`WorkerLost` names the
+    episode, as the local executor does."""
     try:
         import ray
     except ImportError:
@@ -365,10 +368,23 @@ def run_ray(jobs: list[Job], workers: int, finish: Callable[[dict[str, Any]], No
             ray.init(num_cpus=max(1, workers), **kwargs)
     try:
         task = ray.remote(run_job)
-        pending = [task.remote(j) for j in jobs]
+        job_of = {task.remote(j): j for j in jobs}
+        pending = list(job_of)
         while pending:
             done, pending = ray.wait(pending, num_returns=1)
-            finish(ray.get(done[0]))
+            try:
+                row = ray.get(done[0])
+            except (ray.exceptions.WorkerCrashedError, ray.exceptions.RayTaskError) as e:
+                for ref in pending:
+                    ray.cancel(ref, force=True)
+                job = job_of[done[0]]
+                if isinstance(e, ray.exceptions.WorkerCrashedError):
+                    # Ray ran the task again on a fresh worker (its max_retries) and lost that too
+                    raise WorkerLost(f"a Ray worker died (killed or out of memory) while running {job.controller} "
+                                     f"on episode {job.episode}, also on Ray's retries; every finished episode "
+                                     "is kept and --resume runs the rest") from e
+                raise RuntimeError(f"{job.controller} on episode {job.episode} failed: {e}") from e
+            finish(row)
     finally:
         if started:
             ray.shutdown()

@@ -385,3 +385,49 @@ def test_a_full_disk_fails_in_one_line_and_keeps_the_finished_rows(tmp_path, sce
     err = [line for line in capsys.readouterr().err.splitlines() if line.strip() and "episode/s]" not in line]
     assert code == 1 and len(err) == 1 and "No space left on device" in err[0] and "--resume continues" in err[0]
     assert len(rows_without_timing(tmp_path / "episodes.csv")) >= 1
+
+
+def ray_killing_job(job):
+    """Episode 1 of t_apf kills its Ray worker — once, or on every try when its marker file says so."""
+    marker = Path(os.environ["APF_MARL_TEST_MARKER"])
+    if job.controller == "t_apf" and job.episode == 1 and (marker.read_text() == "always" or not marker.exists()
+                                                           or marker.read_text() == ""):
+        if marker.read_text() == "":
+            marker.write_text("killed once")
+        os.kill(os.getpid(), signal.SIGKILL)
+    return REAL_RUN_JOB(job)
+
+
+def test_a_killed_ray_worker_is_retried_or_reported_and_resume_completes_the_run(tmp_path, scenario_file,
+                                                                                 monkeypatch):
+    """Ray runs a task whose worker was killed again, from its seed: the rows are an undisturbed
+    run's.  A task that kills every worker it gets is reported by name, the finished rows kept,
+    and --resume completes them to the undisturbed rows."""
+    ray = pytest.importorskip("ray")
+    from ray import cloudpickle
+
+    cloudpickle.register_pickle_by_value(sys.modules[__name__])  # the workers cannot import this file
+    marker = tmp_path / "marker"
+    marker.write_text("")
+    monkeypatch.setenv("APF_MARL_TEST_MARKER", str(marker))
+    monkeypatch.setattr(evaluation, "run_job", ray_killing_job)
+    ctrls = ["t_apf", "negotiated_apf"]
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False,
+             runtime_env={"env_vars": {"APF_MARL_TEST_MARKER": str(marker)}})
+    try:
+        evaluation.evaluate(ctrls, scenario_file, 3, seed=0, workers=2, out=tmp_path / "retried", executor="ray")
+        assert marker.read_text() == "killed once"
+        marker.write_text("always")
+        with pytest.raises(evaluation.WorkerLost, match=r"Ray worker died .* t_apf on episode 1"):
+            evaluation.evaluate(ctrls, scenario_file, 3, seed=0, workers=2, out=tmp_path / "lost", executor="ray")
+    finally:
+        ray.shutdown()
+        cloudpickle.unregister_pickle_by_value(sys.modules[__name__])
+    kept = rows_without_timing(tmp_path / "lost" / "episodes.csv")
+    assert ("t_apf", "1") not in {(r["controller"], r["episode"]) for r in kept} and len(kept) >= 1
+    monkeypatch.setattr(evaluation, "run_job", REAL_RUN_JOB)
+    evaluation.evaluate(ctrls, scenario_file, 3, seed=0, workers=2, out=tmp_path / "lost", resume=True)
+    evaluation.evaluate(ctrls, scenario_file, 3, seed=0, workers=2, out=tmp_path / "clean")
+    clean = rows_without_timing(tmp_path / "clean" / "episodes.csv")
+    assert rows_without_timing(tmp_path / "retried" / "episodes.csv") == clean
+    assert rows_without_timing(tmp_path / "lost" / "episodes.csv") == clean

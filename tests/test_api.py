@@ -345,6 +345,25 @@ def test_rewards_follow_the_weights():
     assert rew["uav_0"] == pytest.approx(2.0)  # full speed straight at the goal: progress 1
 
 
+@pytest.mark.parametrize("jit", [True, False])
+def test_the_clearance_weight_charges_each_step_closer_than_l_safe_to_an_obstacle(monkeypatch, jit):
+    """A UAV flying along a wall 8 m away (L_safe 10 m) pays ``clearance`` every step, one 12 m
+    away never does; the weight is off by default."""
+    from apf_marl import _jit
+
+    monkeypatch.setattr(_jit, "ENABLED", jit and _jit.ENABLED)
+    wall = {"type": "box", "center": [0.0, 9.0, 100.0], "size": [800.0, 2.0, 200.0], "yaw": 0.0}
+    paid = []
+    for offset, weight in ((0.0, -3.0), (-4.0, -3.0), (0.0, 0.0)):  # wall surface 8 m, 12 m, 8 m away
+        moved = dict(wall, center=[0.0, 9.0 - offset, 100.0])
+        env = apf_marl.parallel_env(scenario(obstacles=[moved], rewards={"progress": 0.0, "control": 0.0,
+                                                                         "clearance": weight}))
+        env.reset(seed=0)
+        _, rew, *_ = env.step({"uav_0": constant_action(env, "uav_0", v=1.0)})
+        paid.append(rew["uav_0"])
+    assert paid == [-3.0, 0.0, 0.0]
+
+
 @pytest.mark.parametrize("name", ["crossing_3uav", "ring_swap_6uav", "complex_u_clutter", "monte_carlo_5km_swarm"])
 def test_observations_stay_inside_finite_bounds(name):
     """Every bound is finite (SuperSuit's normalize_obs and the checkers need it) and random

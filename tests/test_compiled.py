@@ -536,7 +536,8 @@ def test_env_steps_do_not_depend_on_the_kernels(monkeypatch):
     """What ``UavSwarmEnv.step`` returns — observations, rewards, terminations, truncations and
     infos — with the kernels and with numpy, the same actions in both (noisy negotiated APF
     commands: close encounters, separation penalties, agents ending)."""
-    envs = [apf_marl.parallel_env(FOUR_WAY, link={"delay": 0.2, "drop": 0.2}) for _ in range(2)]
+    envs = [apf_marl.parallel_env(FOUR_WAY, link={"delay": 0.2, "drop": 0.2}, rewards={"clearance": -2.0})
+            for _ in range(2)]
     ctrl = controllers.make("negotiated_apf", envs[0])
     out = [env.reset(seed=7)[0] for env in envs]
     rng = np.random.default_rng(7)

@@ -10,6 +10,7 @@ that the results are bit-identical.
 from __future__ import annotations
 
 import math
+from typing import Any, NamedTuple
 
 import numpy as np
 
@@ -20,7 +21,7 @@ from apf_marl.slots import (
 )
 from apf_marl.world.compiled import maximum, minimum, neighbor_block, obstacle_block
 
-__all__ = ["observations", "step_outcome"]
+__all__ = ["RewardWeights", "observations", "reward_weights", "step_outcome"]
 
 
 @njit
@@ -68,11 +69,29 @@ def observations(position, velocity, speed, heading, gamma, goal, goal_velocity,
     return out
 
 
+class RewardWeights(NamedTuple):
+    """A scenario's ``rewards`` weights as :func:`step_outcome` reads them (``RewardSpec``)."""
+
+    progress: float
+    goal: float
+    collision: float
+    separation: float
+    clearance: float
+    control: float
+
+
+def reward_weights(spec: Any) -> tuple:
+    """A :class:`RewardWeights` of a ``RewardSpec``, as the plain tuple a kernel takes."""
+    return (spec.progress, spec.goal, spec.collision, spec.separation, spec.clearance, spec.control)
+
+
 @njit
-def step_outcome(goal, position, separation, d_prev, action, reached, failed, progress_scale,
-                 safe_distance, w_progress, w_goal, w_collision, w_separation, w_control):
+def step_outcome(goal, position, separation, clearance, d_prev, action, reached, failed, progress_scale,
+                 safe_distance, weights):
     """Goal distances, each UAV's nearest separation (``separation``, the world's: to UAVs active
-    before the step) and the rewards of :meth:`UavSwarmEnv.step`: ``(d_now, min_separation, rewards)``."""
+    before the step) and the rewards of :meth:`UavSwarmEnv.step` (``clearance (N, M)``, the
+    world's; ``weights``: :class:`RewardWeights`): ``(d_now, min_separation, rewards)``."""
+    w = RewardWeights(*weights)
     n = position.shape[0]
     d_now = np.empty(n)
     min_sep = np.empty(n)
@@ -86,7 +105,11 @@ def step_outcome(goal, position, separation, d_prev, action, reached, failed, pr
         a_climb = minimum(maximum(action[i, 2], -1.0), 1.0)
         effort = (0.0 + a_turn * a_turn + a_climb * a_climb) / 2
         progress = (d_prev[i] - d_now[i]) / progress_scale
-        rewards[i] = (w_progress * progress + w_goal * (1.0 if reached[i] else 0.0)
-                      + w_collision * (1.0 if failed[i] else 0.0)
-                      + w_separation * (1.0 if sep < safe_distance else 0.0) + w_control * effort)
+        nearest = np.inf
+        for k in range(clearance.shape[1]):
+            nearest = minimum(nearest, clearance[i, k])
+        rewards[i] = (w.progress * progress + w.goal * (1.0 if reached[i] else 0.0)
+                      + w.collision * (1.0 if failed[i] else 0.0)
+                      + w.separation * (1.0 if sep < safe_distance else 0.0)
+                      + w.clearance * (1.0 if nearest < safe_distance else 0.0) + w.control * effort)
     return d_now, min_sep, rewards

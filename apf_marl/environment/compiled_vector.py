@@ -22,7 +22,7 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from apf_marl._jit import AVAILABLE, njit, prange
-from apf_marl.environment.compiled import observations, step_outcome
+from apf_marl.environment.compiled import observations, reward_weights, step_outcome
 from apf_marl.world.compiled import broadcast_live, broadcast_mask, deliver_packets, queue_packets, step
 
 __all__ = ["VectorSlot", "VectorOutput", "eligible", "replace_slot", "slot_list", "slot_of", "step_worlds"]
@@ -44,8 +44,7 @@ class VectorSlot(NamedTuple):
     link: tuple  # (ring, pair_step, live_until, sending, pending_mask, pending_step, counters, drop_draw)
     link_settings: tuple  # (delay_steps, history, max_age_steps, dt, drop)
     observe: tuple  # (n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity)
-    outcome: tuple  # (d_prev (N,), max_steps, progress_scale, safe_distance, w_progress, w_goal, w_collision,
-    #                  w_separation, w_control)
+    outcome: tuple  # (d_prev (N,), max_steps, progress_scale, safe_distance, RewardWeights)
 
 
 class VectorOutput(NamedTuple):
@@ -88,8 +87,7 @@ def slot_of(env: Any) -> tuple:
         (link.delay_steps, link.history, link.max_age_steps, link.dt, link.drop),
         (env.layout.n_neighbors, env.layout.n_obstacles, w.obstacles.n > 0, float(s.uav.sensing_range), low, high,
          w.goal_velocity),
-        (env._goal_distance, s.max_steps, s.uav.speed[1] * s.dt, s.uav.safe_distance, r.progress, r.goal,
-         r.collision, r.separation, r.control),
+        (env._goal_distance, s.max_steps, s.uav.speed[1] * s.dt, s.uav.safe_distance, reward_weights(r)),
     )
 
 
@@ -164,11 +162,10 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
     queue_packets(pending_mask, pending_step, counters, mask, attempted, now, drop, drop_draw)  # DataLink._send
     deliver_packets(pending_mask, pending_step, counters, pair_step, delay_steps, now)  # DataLink.deliver
     # UavSwarmEnv.advance: outcome, then the observations
-    d_prev, max_steps, progress_scale, safe_distance, w_progress, w_goal, w_collision, w_separation, w_control = outcome
+    d_prev, max_steps, progress_scale, safe_distance, weights = outcome
     goal = ctx[4]
-    d_now, min_sep, rewards = step_outcome(goal, position, separation, d_prev, action, reached, failed,
-                                           progress_scale, safe_distance, w_progress, w_goal, w_collision,
-                                           w_separation, w_control)
+    d_now, min_sep, rewards = step_outcome(goal, position, separation, clearance, d_prev, action, reached, failed,
+                                           progress_scale, safe_distance, weights)
     d_prev[:] = d_now
     n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity = observe
     obs = observations(position, velocity, speed, heading, gamma, goal, goal_velocity, n_neighbors, ring, pair_step,

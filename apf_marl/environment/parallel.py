@@ -339,11 +339,9 @@ class UavSwarmEnv(ParallelEnv):
         d_prev = self._goal_distance
         events = world.step(action)
         if _jit.ENABLED:
-            w = s.rewards
             d_now, min_sep, rewards = compiled_env.step_outcome(
-                world.goal, world.position, world.separation, d_prev, action, events.reached,
-                events.failed, s.uav.speed[1] * s.dt, s.uav.safe_distance, w.progress, w.goal, w.collision,
-                w.separation, w.control,
+                world.goal, world.position, world.separation, world.clearance, d_prev, action, events.reached,
+                events.failed, s.uav.speed[1] * s.dt, s.uav.safe_distance, compiled_env.reward_weights(s.rewards),
             )
         else:
             to_goal = world.goal - world.position
@@ -355,6 +353,7 @@ class UavSwarmEnv(ParallelEnv):
                 events.reached,
                 events.failed,
                 min_sep < s.uav.safe_distance,
+                world.clearance.min(axis=1, initial=np.inf) < s.uav.safe_distance,
                 clip(action[:, 1:3], -1.0, 1.0),
             )
         self._goal_distance = d_now

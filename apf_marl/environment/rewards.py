@@ -15,9 +15,11 @@ def step_rewards(
     reached: np.ndarray,
     failed: np.ndarray,
     separation_violation: np.ndarray,
+    clearance_violation: np.ndarray,
     turn_climb_action: np.ndarray,
 ) -> np.ndarray:
-    """r = w_p·progress + w_g·reached + w_c·failed + w_s·violation + w_u·mean(a_ω², a_μ²).
+    """r = w_p·progress + w_g·reached + w_c·failed + w_s·(UAV closer than L_safe)
+    + w_o·(obstacle closer than L_safe) + w_u·mean(a_ω², a_μ²).
 
     ``progress`` is the reduction of the goal distance over the step in units of v_max·dt (1 at
     full speed straight at the goal); ``turn_climb_action (N, 2)`` the clipped normalised ω, μ.
@@ -28,5 +30,6 @@ def step_rewards(
         + weights.goal * reached
         + weights.collision * failed
         + weights.separation * separation_violation
+        + weights.clearance * clearance_violation
         + weights.control * effort
     )

@@ -393,6 +393,9 @@ class RewardSpec(Spec):
     """On a collision or leaving the bounds."""
     separation: Weight = -1.0
     """Per step with a neighbor closer than safe_distance."""
+    clearance: Weight = 0.0
+    """Per step with an obstacle closer than safe_distance (off by default; the training fields
+    of learned policies turn it on)."""
     control: Weight = -0.01
     """Times the mean square of the normalised turn and climb commands."""
 

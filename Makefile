@@ -99,18 +99,22 @@ baselines-papers: $(STAMP)
 baselines-report: $(STAMP)
 	$(BIN)/python -m apf_marl.baselines_report $(B)
 
-# PPO and residual PPO on the Monte Carlo fields (skipped where baselines/rl holds a model;
-# `rm -r baselines/rl/*_mc5km` retrains), then scored on 50 held-out fields beside the APFs
-# (baselines/rl/README.md; about 40 minutes on 2 cores from scratch).
+# The learned baselines of baselines/rl/README.md (docs/training.md).
 RL := baselines/rl
+# PPO from scratch, three training seeds (one thread each, as they were trained: torch's sums
+# depend on its thread count; ~8 min a seed on 2 cores; a seed whose model.zip is committed is
+# not retrained), scored on the 300 test fields, then the README
+RL_SEEDS := 0 1 2
+comma := ,
+space := $(subst ,, )
 rl-baselines: $(STAMP)
-	test -f $(RL)/residual_mc5km/model.zip || $(BIN)/apf-marl train --config configs/residual_mc5km.yaml \
-		--out $(RL)/residual_mc5km $$(test -d $(RL)/residual_mc5km/checkpoints && echo --resume)
-	test -f $(RL)/ppo_mc5km/model.zip || $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml \
-		--out $(RL)/ppo_mc5km $$(test -d $(RL)/ppo_mc5km/checkpoints && echo --resume)
-	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,ppo:$(RL)/ppo_mc5km/model.zip,residual:$(RL)/residual_mc5km/model.zip \
-		--scenario monte_carlo_5km --episodes 50 --seed 0 --workers 2 --out $(RL)/eval_50_fields --resume
-	$(BIN)/python -c "from apf_marl import plots; plots.learning_curves({'ppo': '$(RL)/ppo_mc5km', 'residual ppo': '$(RL)/residual_mc5km'}, '$(RL)/learning_curves.png')"
+	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || \
+		OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1 $(BIN)/apf-marl train \
+		--config configs/ppo_mc5km.yaml --seed $$s --out $(RL)/ppo_mc5km_seed$$s \
+		$$(test -d $(RL)/ppo_mc5km_seed$$s/checkpoints && echo --resume) || exit 1; done
+	$(BIN)/apf-marl eval --controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_mc5km_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/ppo_mc5km_test --resume --no-plots
+	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.
 bench: $(STAMP)

@@ -1,19 +1,21 @@
-# Plain PPO on seed 000's Monte Carlo fields, from scratch (no base controller): the
-# learned baseline beside the APFs. Training fields come from the training seed range,
-# disjoint from every evaluation field (apf_marl.training.splits).
+# PPO from scratch (no base controller), the learned baseline beside the APFs on
+# monte_carlo_5km's test fields. Trained on train_fields_2km (smaller, denser fields of the same
+# obstacles, rewards that charge every step inside L_safe; docs/training.md), with reset seeds
+# of the training range, disjoint from every evaluation field (apf_marl.training.splits).
+# baselines/rl trains seeds 0, 1 and 2 of it (make rl-baselines).
 algo: ppo
-scenario: monte_carlo_5km
-timesteps: 200000
+scenario: train_fields_2km
+timesteps: 2000000
 seed: 0
-n_envs: 2
-checkpoint_every: 25000
+n_envs: 32
+checkpoint_every: 500000
 learning_rate: 0.0003
-n_steps: 1024
-batch_size: 256
+n_steps: 256
+batch_size: 1024
 n_epochs: 10
 gamma: 0.99
 gae_lambda: 0.95
 clip_range: 0.2
 ent_coef: 0.0
 log_std_init: -0.5
-net_arch: [64, 64]
+net_arch: [128, 128]

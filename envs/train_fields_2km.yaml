@@ -4,8 +4,9 @@ description: >
   shrunk to 2000 m x 2000 m with about twice its obstacle density (5-10 or 15-25 cylinders of the
   test fields' sizes, one U-shape of 400-800 m, or none, or facing the start; goals near an
   obstacle or clear), one UAV corner to corner (~2.3 km, a third of a test mission). Every
-  obstacle a UAV meets on a test field it meets here three times as often. Trained on with reset
-  seeds of the training range only (docs/training.md); all values are ours.
+  obstacle a UAV meets on a test field it meets here three times as often. Rewards charge a
+  collision -200 and every step closer than L_safe to an obstacle -1 (what safe success forbids).
+  Trained on with reset seeds of the training range only (docs/training.md); all values are ours.
 dt: 0.1
 max_steps: 3000
 bounds: {min: [0.0, 0.0, 0.0], max: [2000.0, 2000.0, 600.0]}
@@ -27,3 +28,4 @@ generator:
   start_region: [100.0, 300.0]
   goal_region: [1700.0, 1900.0]
 link: {delay: 0.1, drop: 0.0, range: null, message_size: 4}
+rewards: {collision: -200.0, clearance: -1.0}

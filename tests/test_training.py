@@ -158,6 +158,24 @@ def test_training_fields_are_disjoint_from_evaluation_fields():
     assert len(eval_fields) == 60 and len(train_fields) == 3 and not train_fields & eval_fields
 
 
+def test_the_training_fields_of_the_learned_baselines_are_never_test_fields():
+    """``train_fields_2km`` (configs/ppo_mc5km.yaml) as ``train`` steps it: the first resets and
+    the automatic ones draw training seeds, and its fields are 2 km ones, unlike any of
+    ``monte_carlo_5km``'s test fields."""
+    from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
+
+    venv = VectorSwarmVecEnv("train_fields_2km", 4, seed=3)
+    venv.reset()
+    seeds = [e._np_random_seed for e in venv.vec.envs]
+    assert all(is_train_seed(x) for x in seeds)
+    assert all(is_train_seed(venv.vec.autoreset_seed(b, k)) for b in range(4) for k in range(1, 50))
+    for e in venv.vec.envs:
+        assert np.all(e.world.goal[:, :2] < 2000.0) and e.world.obstacles.n <= 26
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    env.reset(seed=evaluation.episode_seed(1000, 0))
+    assert np.all(env.world.goal[:, :2] > 4000.0)  # a test field's goal lies 4.4-4.8 km out
+
+
 def test_residual_command_bounds_and_message_slots():
     base = np.array([[0.9, -0.2, 0.0, 0.3, -0.4, 0.5, 1.0]], dtype=np.float32)
     out = residual_command(base, np.array([[1.0, 1.0, -3.0]]), alpha=0.5)

@@ -1,15 +1,15 @@
 algo: ppo
-scenario: monte_carlo_5km
+scenario: train_fields_2km
 max_steps: null
 residual: null
 alpha: 0.5
-timesteps: 200000
-seed: 0
-n_envs: 2
-checkpoint_every: 25000
+timesteps: 2000000
+seed: 1
+n_envs: 32
+checkpoint_every: 500000
 learning_rate: 0.0003
-n_steps: 1024
-batch_size: 256
+n_steps: 256
+batch_size: 1024
 n_epochs: 10
 gamma: 0.99
 gae_lambda: 0.95
@@ -17,5 +17,5 @@ clip_range: 0.2
 ent_coef: 0.0
 log_std_init: -0.5
 net_arch:
-- 64
-- 64
+- 128
+- 128

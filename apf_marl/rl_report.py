@@ -1,0 +1,131 @@
+"""``baselines/rl/README.md``: learned policies beside the APFs on the held-out test fields.
+
+    python -m apf_marl.rl_report baselines/rl
+
+Reads ``<base>/<run>_test/episodes.csv`` (one ``ppo:`` controller per training seed, scored on
+the ``monte_carlo_5km`` test split) and the APF rows of the same fields in
+``baselines/monte_carlo_5km_test``; writes per-seed tables, the interquartile mean across seeds
+with a 95 % stratified-bootstrap interval (rliable, the ``rl`` extra), paired tests against the
+APFs on the same fields, the targets, and the learning curves of every seed.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from apf_marl import plots
+from apf_marl.evaluation import read_episodes, summarize
+from apf_marl.report import _num, _table, display_name, rate_cell, results_table
+from apf_marl.statistics import mcnemar
+
+__all__ = ["across_seeds", "main", "write_readme"]
+
+APFS = ("t_apf", "negotiated_apf", "im_apf")
+"""The scripted rows shown beside the learned ones (their test rows, same fields)."""
+
+
+def across_seeds(rates: list[float], reps: int = 5000, seed: int = 0) -> tuple[float, float, float]:
+    """Interquartile mean of per-seed rates and its 95 % stratified-bootstrap interval (rliable;
+    one task, the runs resampled).  Returns ``(iqm, low, high)`` in the rates' unit."""
+    from rliable import library as rly
+    from rliable import metrics
+
+    np.random.seed(seed)  # rliable's bootstrap draws from numpy's global stream
+    scores = {"runs": np.asarray(rates, dtype=float)[:, None]}
+    point, ci = rly.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=reps)
+    return float(point["runs"][0]), float(ci["runs"][0, 0]), float(ci["runs"][1, 0])
+
+
+def _wall_time(run: Path) -> float:
+    """Seconds the training run took (SB3's time/time_elapsed at its last log line)."""
+    with (run / "logs" / "progress.csv").open(newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r.get("time/time_elapsed")]
+    return float(rows[-1]["time/time_elapsed"]) if rows else float("nan")
+
+
+def _steps(run: Path) -> int:
+    with (run / "logs" / "progress.csv").open(newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r.get("time/total_timesteps")]
+    return int(float(rows[-1]["time/total_timesteps"])) if rows else 0
+
+
+def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dict[str, Any]]) -> str:
+    """One learned method: its seeds on the test fields beside the APFs, across-seed IQM, pairs."""
+    rows = read_episodes(base / f"{method}_test" / "episodes.csv")
+    learned = list(dict.fromkeys(r["controller"] for r in rows))
+    fields = {r["episode"] for r in rows}
+    apfs = [r for r in apf_rows if r["controller"] in APFS and r["episode"] in fields]
+    summary = {s["controller"]: s for s in summarize(rows + apfs)}
+    order = learned + [a for a in APFS if a in summary]
+    out = [f"### `{method}`: {len(learned)} training seeds on the {len(fields)} test fields",
+           "", results_table([summary[c] for c in order]), ""]
+    for key in ("safe_success", "success"):
+        iqm, lo, hi = across_seeds([summary[c][f"{key}_rate"] for c in learned])
+        out.append(f"- {key.replace('_', ' ')} across seeds: IQM **{100 * iqm:.1f} %** [{100 * lo:.1f}, "
+                   f"{100 * hi:.1f}] (rliable, stratified bootstrap over the {len(learned)} seeds); per seed "
+                   + ", ".join(f"{100 * summary[c][f'{key}_rate']:.1f} %" for c in learned) + ".")
+    walls = [_wall_time(r) for r in runs]
+    out.append(f"- Budget: {', '.join(f'{_steps(r):,}' for r in runs)} agent-steps, "
+               f"{', '.join(f'{w / 60:.0f}' for w in walls)} min of wall-clock per seed on 2 cores "
+               "(the seeds trained side by side).")
+    out += ["", "Paired on the same fields (exact McNemar on safe success: fields only the learned policy "
+            "passes / only the APF passes):", ""]
+    lines = []
+    for c in learned:
+        for a in ("t_apf", "negotiated_apf"):
+            if a in summary:
+                m = mcnemar(rows + apfs, a, c, key="safe_success")
+                lines.append([display_name(c), display_name(a), str(m.fields), str(m.only_b), str(m.only_a),
+                              f"{m.p_value:.2g}"])
+    out += [_table(["learned", "APF", "fields", "only learned", "only APF", "p"], lines), ""]
+    best = max(learned, key=lambda c: (summary[c]["safe_success_rate"], c))
+    t, neg = summary.get("t_apf"), summary.get("negotiated_apf")
+    if t is not None and neg is not None:
+        iqm = across_seeds([summary[c]["safe_success_rate"] for c in learned])[0]
+        beats = iqm > t["safe_success_rate"]
+        close = iqm >= neg["safe_success_rate"] - 0.05
+        out.append(f"Targets (safe success, IQM across seeds): beat T-APF's {100 * t['safe_success_rate']:.1f} % — "
+                   f"**{'met' if beats else 'not met'}** ({100 * iqm:.1f} %); within 5 points of the negotiated "
+                   f"APF's {100 * neg['safe_success_rate']:.1f} % — **{'met' if close else 'not met'}**. Best seed: "
+                   f"{display_name(best)} ({rate_cell(summary[best], 'safe_success')}).")
+    return "\n".join(out)
+
+
+def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_carlo_5km_test",
+                 methods: dict[str, list[Path]] | None = None, intro: str = "") -> Path:
+    """Write ``<base>/README.md`` and ``<base>/learning_curves.png`` for ``methods`` (name → the
+    training run folders of its seeds)."""
+    base = Path(base)
+    apf_rows = read_episodes(Path(apf_folder) / "episodes.csv")
+    methods = methods or {}
+    curves = {f"{m} seed {k}": r for m, runs in methods.items() for k, r in enumerate(runs)}
+    parts = [intro.strip(), ""]
+    for method, runs in methods.items():
+        parts += [method_section(base, method, runs, apf_rows), ""]
+    if curves:
+        plots.learning_curves(curves, base / "learning_curves.png")
+        parts += ["![learning curves of every seed](learning_curves.png)", ""]
+    path = base / "README.md"
+    path.write_text("\n".join(parts).rstrip() + "\n")
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("base", nargs="?", default="baselines/rl")
+    parser.add_argument("--intro", default=None, help="a markdown file to open the page with")
+    args = parser.parse_args(argv)
+    base = Path(args.base)
+    runs = sorted(p for p in base.glob("ppo_mc5km_seed*") if (p / "logs" / "progress.csv").exists())
+    intro = Path(args.intro).read_text() if args.intro else (base / "INTRO.md").read_text()
+    print(write_readme(base, methods={"ppo_mc5km": runs}, intro=intro))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -20,7 +20,7 @@ import numpy as np
 
 from apf_marl import plots
 from apf_marl.evaluation import read_episodes, summarize
-from apf_marl.report import _num, _table, display_name, rate_cell, results_table
+from apf_marl.report import _table, display_name, rate_cell, results_table
 from apf_marl.statistics import mcnemar
 
 __all__ = ["across_seeds", "main", "write_readme"]
@@ -35,9 +35,9 @@ def across_seeds(rates: list[float], reps: int = 5000, seed: int = 0) -> tuple[f
     from rliable import library as rly
     from rliable import metrics
 
-    np.random.seed(seed)  # rliable's bootstrap draws from numpy's global stream
     scores = {"runs": np.asarray(rates, dtype=float)[:, None]}
-    point, ci = rly.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=reps)
+    point, ci = rly.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=reps,
+                                           random_state=np.random.RandomState(seed))  # rliable takes this type
     return float(point["runs"][0]), float(ci["runs"][0, 0]), float(ci["runs"][1, 0])
 
 

@@ -340,3 +340,13 @@ def test_a_config_file_cannot_name_a_model_to_load(tmp_path):
     with pytest.raises(TrainConfigError, match="residual: .*a config file cannot name a model to load"):
         TrainConfig.from_file(bad)
     assert TrainConfig.parse({"residual": "negotiated_apf[safety_margin=0]"}, "x").residual.startswith("negotiated")
+
+
+def test_the_rl_report_takes_the_interquartile_mean_across_seeds():
+    """rliable's IQM of per-seed rates, with an interval inside the seeds' range."""
+    pytest.importorskip("rliable")
+    from apf_marl.rl_report import across_seeds
+
+    iqm, lo, hi = across_seeds([0.2, 0.4, 0.9, 0.5], reps=500)
+    assert iqm == pytest.approx(0.45)  # the middle two of four
+    assert 0.2 <= lo <= iqm <= hi <= 0.9

@@ -387,45 +387,58 @@ def test_a_full_disk_fails_in_one_line_and_keeps_the_finished_rows(tmp_path, sce
     assert len(rows_without_timing(tmp_path / "episodes.csv")) >= 1
 
 
+RAY_FAULTS = """
+import os, signal, sys
+from pathlib import Path
+
+import pytest
+import ray
+from ray import cloudpickle
+
+from apf_marl import evaluation
+
+REAL_RUN_JOB = evaluation.run_job
+MARKER = Path(sys.argv[2])
+
+
 def ray_killing_job(job):
-    """Episode 1 of t_apf kills its Ray worker — once, or on every try when its marker file says so."""
-    marker = Path(os.environ["APF_MARL_TEST_MARKER"])
-    if job.controller == "t_apf" and job.episode == 1 and (marker.read_text() == "always" or not marker.exists()
-                                                           or marker.read_text() == ""):
-        if marker.read_text() == "":
-            marker.write_text("killed once")
+    # episode 1 of t_apf kills its Ray worker: once, or on every try when the marker says so
+    if job.controller == "t_apf" and job.episode == 1 and MARKER.read_text() in ("", "always"):
+        if MARKER.read_text() == "":
+            MARKER.write_text("killed once")
         os.kill(os.getpid(), signal.SIGKILL)
     return REAL_RUN_JOB(job)
 
 
-def test_a_killed_ray_worker_is_retried_or_reported_and_resume_completes_the_run(tmp_path, scenario_file,
-                                                                                 monkeypatch):
+cloudpickle.register_pickle_by_value(sys.modules[__name__])  # Ray's workers cannot import this script
+evaluation.run_job = ray_killing_job
+scenario, out = sys.argv[1], Path(sys.argv[3])
+ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+evaluation.evaluate(["t_apf", "negotiated_apf"], scenario, 3, seed=0, workers=2, out=out / "retried", executor="ray")
+assert MARKER.read_text() == "killed once"
+MARKER.write_text("always")
+with pytest.raises(evaluation.WorkerLost, match=r"Ray worker died .* t_apf on episode 1") as lost:
+    evaluation.evaluate(["t_apf", "negotiated_apf"], scenario, 3, seed=0, workers=2, out=out / "lost", executor="ray")
+ray.shutdown()
+print(lost.value)
+"""
+
+
+def test_a_killed_ray_worker_is_retried_or_reported_and_resume_completes_the_run(tmp_path, scenario_file):
     """Ray runs a task whose worker was killed again, from its seed: the rows are an undisturbed
     run's.  A task that kills every worker it gets is reported by name, the finished rows kept,
-    and --resume completes them to the undisturbed rows."""
-    ray = pytest.importorskip("ray")
-    from ray import cloudpickle
-
-    cloudpickle.register_pickle_by_value(sys.modules[__name__])  # the workers cannot import this file
-    marker = tmp_path / "marker"
+    and --resume completes them to the undisturbed rows.  (Ray runs in a process of its own.)"""
+    pytest.importorskip("ray")
+    script, marker = tmp_path / "ray_faults.py", tmp_path / "marker"
+    script.write_text(RAY_FAULTS)
     marker.write_text("")
-    monkeypatch.setenv("APF_MARL_TEST_MARKER", str(marker))
-    monkeypatch.setattr(evaluation, "run_job", ray_killing_job)
-    ctrls = ["t_apf", "negotiated_apf"]
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False,
-             runtime_env={"env_vars": {"APF_MARL_TEST_MARKER": str(marker)}})
-    try:
-        evaluation.evaluate(ctrls, scenario_file, 3, seed=0, workers=2, out=tmp_path / "retried", executor="ray")
-        assert marker.read_text() == "killed once"
-        marker.write_text("always")
-        with pytest.raises(evaluation.WorkerLost, match=r"Ray worker died .* t_apf on episode 1"):
-            evaluation.evaluate(ctrls, scenario_file, 3, seed=0, workers=2, out=tmp_path / "lost", executor="ray")
-    finally:
-        ray.shutdown()
-        cloudpickle.unregister_pickle_by_value(sys.modules[__name__])
+    done = subprocess.run([sys.executable, str(script), str(scenario_file), str(marker), str(tmp_path)],
+                          capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "t_apf on episode 1, also on Ray's retries" in done.stdout
     kept = rows_without_timing(tmp_path / "lost" / "episodes.csv")
     assert ("t_apf", "1") not in {(r["controller"], r["episode"]) for r in kept} and len(kept) >= 1
-    monkeypatch.setattr(evaluation, "run_job", REAL_RUN_JOB)
+    ctrls = ["t_apf", "negotiated_apf"]
     evaluation.evaluate(ctrls, scenario_file, 3, seed=0, workers=2, out=tmp_path / "lost", resume=True)
     evaluation.evaluate(ctrls, scenario_file, 3, seed=0, workers=2, out=tmp_path / "clean")
     clean = rows_without_timing(tmp_path / "clean" / "episodes.csv")

@@ -286,6 +286,11 @@ def test_train_resume_continues_from_the_newest_checkpoint(tmp_path):
 
     assert PPO.load(str(path)).num_timesteps == 2048
     assert (tmp_path / "run" / "checkpoints" / "model_2048_steps.zip").is_file()
+    with (tmp_path / "run" / "logs" / "progress.csv").open() as f:  # one log of both parts
+        logged = [r for r in csv.DictReader(f)]
+    steps = [int(float(r["time/total_timesteps"])) for r in logged]
+    elapsed = [float(r["time/time_elapsed"]) for r in logged]
+    assert steps[0] <= 256 and steps[-1] == 2048 and steps == sorted(steps) and elapsed == sorted(elapsed)
 
 
 @pytest.mark.parametrize(

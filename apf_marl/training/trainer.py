@@ -88,6 +88,34 @@ def _logger(folder: Path) -> Any:
     return configure(str(folder), formats)
 
 
+def merge_progress(logs: Path, earlier: list[dict[str, str]]) -> None:
+    """Put the ``progress.csv`` rows of the run before a resume back in front of the resumed
+    run's (SB3 rewrites the file), with the resumed rows' ``time/time_elapsed`` counted on from
+    the earlier run's last value, so one file holds the whole curve and the whole wall time."""
+    import csv
+
+    path = logs / "progress.csv"
+    later = list(csv.DictReader(path.open(newline=""))) if path.exists() else []
+    if not earlier:
+        return
+    offset = max((float(r["time/time_elapsed"]) for r in earlier if r.get("time/time_elapsed")), default=0.0)
+    for r in later:
+        if r.get("time/time_elapsed"):
+            r["time/time_elapsed"] = f"{float(r['time/time_elapsed']) + offset:g}"
+    fields = list(dict.fromkeys([k for r in earlier + later for k in r]))
+    with path.open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields)
+        w.writeheader()
+        w.writerows(earlier + later)
+
+
+def _earlier_progress(logs: Path) -> list[dict[str, str]]:
+    import csv
+
+    path = logs / "progress.csv"
+    return list(csv.DictReader(path.open(newline=""))) if path.exists() else []
+
+
 def train(
     config: TrainConfig,
     out: str | Path,
@@ -149,6 +177,9 @@ def train(
             device="cpu",
             verbose=0,
         )
+    # the log up to the checkpoint resumed from (a killed run may have logged past it)
+    earlier = [r for r in _earlier_progress(out / "logs") if checkpoint is not None
+               and float(r.get("time/total_timesteps") or 0) <= start]
     model.set_logger(_logger(out / "logs"))
     callbacks = [
         CheckpointCallback(save_freq=max(config.checkpoint_every // venv.num_envs, 1),
@@ -160,6 +191,8 @@ def train(
     remaining = max(config.timesteps - start, 0)
     if remaining:
         model.learn(total_timesteps=remaining, callback=callbacks, reset_num_timesteps=checkpoint is None)
+    model.logger.close()
+    merge_progress(out / "logs", earlier)
     path = out / "model.zip"
     model.save(str(path))
     venv.close()

@@ -102,18 +102,23 @@ baselines-report: $(STAMP)
 # The learned baselines of baselines/rl/README.md (docs/training.md).
 RL := baselines/rl
 # PPO from scratch, three training seeds (one thread each, as they were trained: torch's sums
-# depend on its thread count; ~8 min a seed on 2 cores; a seed whose model.zip is committed is
-# not retrained), scored on the 300 test fields, then the README
+# depend on its thread count; a seed whose model.zip is committed is not retrained): 2 M
+# agent-steps (kept as ppo_mc5km_2m_seedS), then resumed to 5 M; both scored on the 300 test
+# fields, then the README. About 8 + 12 minutes a seed on 2 cores.
 RL_SEEDS := 0 1 2
 comma := ,
 space := $(subst ,, )
+RL_TRAIN := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1 $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
 rl-baselines: $(STAMP)
-	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || \
-		OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1 $(BIN)/apf-marl train \
-		--config configs/ppo_mc5km.yaml --seed $$s --out $(RL)/ppo_mc5km_seed$$s \
-		$$(test -d $(RL)/ppo_mc5km_seed$$s/checkpoints && echo --resume) || exit 1; done
-	$(BIN)/apf-marl eval --controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_mc5km_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/ppo_mc5km_test --resume --no-plots
+	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
+		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
+			$$(test -d $(RL)/ppo_mc5km_seed$$s/checkpoints && echo --resume) && \
+		rm -rf $(RL)/ppo_mc5km_2m_seed$$s && cp -r $(RL)/ppo_mc5km_seed$$s $(RL)/ppo_mc5km_2m_seed$$s && \
+		$(RL_TRAIN) --seed $$s --timesteps 5000000 --out $(RL)/ppo_mc5km_seed$$s --resume; } || exit 1; done
+	for run in ppo_mc5km_2m ppo_mc5km; do $(BIN)/apf-marl eval \
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$${run}_test --resume \
+		--no-plots || exit 1; done
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -25,6 +25,11 @@ from apf_marl.statistics import mcnemar
 
 __all__ = ["across_seeds", "main", "write_readme"]
 
+METHODS = ("ppo_mc5km", "ppo_mc5km_2m")
+"""The learned methods of the page: ``<base>/<method>_seed*/`` (training runs) and
+``<base>/<method>_test/`` (their test rows); the first one's learning curves are drawn (the
+2 M-step runs are the first part of the 5 M-step ones)."""
+
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
@@ -97,13 +102,15 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
 
 
 def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_carlo_5km_test",
-                 methods: dict[str, list[Path]] | None = None, intro: str = "") -> Path:
+                 methods: dict[str, list[Path]] | None = None, intro: str = "",
+                 curves_of: tuple[str, ...] | None = None) -> Path:
     """Write ``<base>/README.md`` and ``<base>/learning_curves.png`` for ``methods`` (name → the
-    training run folders of its seeds)."""
+    training run folders of its seeds; the curves of the methods ``curves_of``, default all)."""
     base = Path(base)
     apf_rows = read_episodes(Path(apf_folder) / "episodes.csv")
     methods = methods or {}
-    curves = {f"{m} seed {k}": r for m, runs in methods.items() for k, r in enumerate(runs)}
+    curves = {f"{m} seed {k}": r for m, runs in methods.items() if curves_of is None or m in curves_of
+              for k, r in enumerate(runs)}
     parts = [intro.strip(), ""]
     for method, runs in methods.items():
         parts += [method_section(base, method, runs, apf_rows), ""]
@@ -121,9 +128,10 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--intro", default=None, help="a markdown file to open the page with")
     args = parser.parse_args(argv)
     base = Path(args.base)
-    runs = sorted(p for p in base.glob("ppo_mc5km_seed*") if (p / "logs" / "progress.csv").exists())
+    methods = {m: sorted(p for p in base.glob(f"{m}_seed*") if (p / "logs" / "progress.csv").exists())
+               for m in METHODS if (base / f"{m}_test" / "episodes.csv").exists()}
     intro = Path(args.intro).read_text() if args.intro else (base / "INTRO.md").read_text()
-    print(write_readme(base, methods={"ppo_mc5km": runs}, intro=intro))
+    print(write_readme(base, methods=methods, intro=intro, curves_of=METHODS[:1]))
     return 0
 
 

@@ -2,10 +2,11 @@
 # monte_carlo_5km's test fields. Trained on train_fields_2km (smaller, denser fields of the same
 # obstacles, rewards that charge every step inside L_safe; docs/training.md), with reset seeds
 # of the training range, disjoint from every evaluation field (apf_marl.training.splits).
-# baselines/rl trains seeds 0, 1 and 2 of it (make rl-baselines).
+# baselines/rl trains seeds 0, 1 and 2 of it: to 2 M agent-steps (--timesteps 2000000), then
+# resumed to these 5 M (make rl-baselines).
 algo: ppo
 scenario: train_fields_2km
-timesteps: 2000000
+timesteps: 5000000
 seed: 0
 n_envs: 32
 checkpoint_every: 500000

@@ -3,7 +3,7 @@ scenario: train_fields_2km
 max_steps: null
 residual: null
 alpha: 0.5
-timesteps: 2000000
+timesteps: 5000000
 seed: 1
 n_envs: 32
 checkpoint_every: 500000

@@ -963,17 +963,23 @@ def deliver_packets(pending_mask, pending_step, counters, last_step, delay_steps
 
 
 @njit
+def _write_payloads(ring, slot, position, velocity, message):
+    """Every UAV's packet [position, velocity, message] into ring row ``slot``."""
+    for i in range(position.shape[0]):
+        for k in range(3):
+            ring[slot, i, k] = position[i, k]
+            ring[slot, i, 3 + k] = velocity[i, k]
+        for k in range(message.shape[1]):
+            ring[slot, i, 6 + k] = message[i, k]
+
+
+@njit
 def broadcast_live(ring, slot, position, velocity, message, senders, live_until, sending, step):
     """A uniform link's broadcast (``DataLink._send_live``): the payloads into ring row ``slot``
     and, unless a sender did not send last time (``(True, 0)``: nothing else done), the live
     senders noted and the packets counted: ``(False, attempted)``."""
-    n, m = position.shape[0], message.shape[1]
-    for i in range(n):
-        for k in range(3):
-            ring[slot, i, k] = position[i, k]
-            ring[slot, i, 3 + k] = velocity[i, k]
-        for k in range(m):
-            ring[slot, i, 6 + k] = message[i, k]
+    n = position.shape[0]
+    _write_payloads(ring, slot, position, velocity, message)
     for i in range(n):
         if senders[i] and not sending[i]:
             return True, 0
@@ -991,13 +997,8 @@ def broadcast_mask(ring, slot, position, velocity, message, senders):
     """:meth:`apf_marl.world.link.DataLink.broadcast` without a range limit, before loss: the
     senders' payloads (position, velocity, message) into ring row ``slot``, and the
     ``(receiver, sender)`` mask of live pairs with its count."""
-    n, m = position.shape[0], message.shape[1]
-    for i in range(n):
-        for k in range(3):
-            ring[slot, i, k] = position[i, k]
-            ring[slot, i, 3 + k] = velocity[i, k]
-        for k in range(m):
-            ring[slot, i, 6 + k] = message[i, k]
+    n = position.shape[0]
+    _write_payloads(ring, slot, position, velocity, message)
     mask = np.empty((n, n), dtype=np.bool_)
     count = 0
     for r in range(n):

@@ -234,6 +234,8 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         return 1
     if bar is not None:
         bar.close()
+    if args.resume:  # the folder's summary covers every controller it holds, not only this call's
+        rows = _folder_rows(out, args.seed, args.episodes, rows)
     summary = evaluation.summarize(rows)
     _write_summary(out, summary)
     (out / "summary.md").write_text(report.summary_markdown(summary, scenario.name, args.episodes, args.seed))
@@ -250,6 +252,17 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         except ImportError:
             print("plots skipped: matplotlib is not installed (pip install 'apf-marl[viz]')", file=sys.stderr)
     return 0
+
+
+def _folder_rows(out: Path, seed: int, episodes: int, rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Every row of ``out/episodes.csv`` on this run's fields (same seed, episodes 0 … n−1): the
+    controllers an earlier call put in the folder first, in the order they appear there."""
+    from apf_marl import evaluation
+
+    mine = {r["controller"] for r in rows}
+    earlier = [r for r in evaluation.read_episodes(out / "episodes.csv")
+               if r["controller"] not in mine and int(r["seed"]) == seed and int(r["episode"]) < episodes]
+    return earlier + rows
 
 
 def _write_run(out: Path, args: argparse.Namespace, wall: float) -> None:

@@ -181,6 +181,22 @@ def test_a_resume_with_another_controller_keeps_the_folders_other_rows(tmp_path,
     assert len(alone) == 2
 
 
+def test_a_resumed_cli_run_summarises_every_controller_of_the_folder(tmp_path, scenario_file):
+    """``apf-marl eval --resume --controllers other`` into a folder writes summary.csv/md for
+    every controller there on the same fields (the earlier ones first), not only its own."""
+    out = tmp_path / "both"
+    common = ["--scenario", scenario_file, "--episodes", "2", "--seed", "2", "--out", str(out), "--no-plots"]
+    assert main(["eval", "--controllers", "t_apf", *common]) == 0
+    assert main(["eval", "--controllers", "t_apf", "--scenario", scenario_file, "--episodes", "1", "--seed", "5",
+                 "--out", str(out), "--no-plots", "--resume"]) == 0  # another seed's row: not these fields
+    assert main(["eval", "--controllers", "negotiated_apf", *common, "--resume"]) == 0
+    with (out / "summary.csv").open(newline="") as f:
+        summary = list(csv.DictReader(f))
+    assert [(s["controller"], s["episodes"]) for s in summary] == [("t_apf", "2"), ("negotiated_apf", "2")]
+    markdown = (out / "summary.md").read_text()
+    assert "t_apf" in markdown and "negotiated_apf" in markdown
+
+
 def test_a_metric_added_after_a_run_reads_as_nan_and_its_rows_are_kept(tmp_path, scenario_file):
     """An episodes.csv written before a metric existed keeps its rows on resume (the new column
     is nan there); only the missing episodes run."""

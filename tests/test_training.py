@@ -219,6 +219,23 @@ def test_policy_features_are_bounded_and_rotation_invariant():
         np.testing.assert_allclose(f(raw)[:3], [1.0, 0.0, 0.0], atol=1e-6)
 
 
+def test_policy_features_pad_missing_neighbor_slots_as_empty_ones():
+    """A policy trained with more neighbor slots than a scenario has sees those slots empty: the
+    features of 3 UAVs with 2 slots padded to 5 equal the features of the same UAVs observed with
+    5 slots (3 of them invalid)."""
+    crossing = apf_marl.scenarios.load("crossing_3uav")
+    narrow = apf_marl.parallel_env(crossing, observation={"neighbors": 2})
+    wide = apf_marl.parallel_env(crossing, observation={"neighbors": 5})
+    obs_n, _ = narrow.reset(seed=4)
+    obs_w, _ = wide.reset(seed=4)
+    padded = PolicyFeatures(narrow.layout, narrow.scenario, n_neighbors=5)
+    plain = PolicyFeatures(wide.layout, wide.scenario)
+    assert padded.size == plain.size
+    np.testing.assert_array_equal(padded(np.stack(list(obs_n.values()))), plain(np.stack(list(obs_w.values()))))
+    with pytest.raises(ValueError, match="fewer than the observation's 5"):
+        PolicyFeatures(wide.layout, wide.scenario, n_neighbors=2)
+
+
 def write_scenario(tmp_path: Path, spec: dict) -> str:
     path = tmp_path / f"{spec['name']}.yaml"
     path.write_text(yaml.safe_dump(spec))
@@ -250,6 +267,9 @@ def test_smoke_ppo_and_residual_train_save_reload_evaluate(tmp_path):
         policies.make(f"ppo:{res}", apf_marl.parallel_env(crossing))
     with pytest.raises(controllers.ControllerError, match="expects observations of shape"):
         policies.make(f"ppo:{ppo}", apf_marl.parallel_env("u_trap"))
+    # trained with a neighbor slot, it flies a single UAV (no slot) as one that hears nobody
+    rows = evaluation.evaluate([f"residual:{res}"], "u_trap", episodes=1, seed=0, max_steps=100)
+    assert np.isfinite(rows[0]["path_length"])
 
 
 def test_ppo_learns_the_open_air_turn(tmp_path):

@@ -42,12 +42,21 @@ class PolicyFeatures:
     ``min(d, ρ0)/ρ0``, normalised speed, γ/γ_max, climb rate v_z/v_max; per neighbor slot its
     relative position/ρ0 and velocity/v_max (heading frame), message, age (s) and valid flag; per
     obstacle slot the type one-hot, centre/ρ0 (heading frame), size/ρ0, thickness/ρ0, the yaw
-    relative to φ as (cos, sin), velocity/v_max, clearance/ρ0 and valid flag. Invalid slots stay 0.
+    relative to φ as (cos, sin), velocity/v_max, clearance/ρ0 and valid flag. Invalid slots stay 0,
+    and so do the ``n_neighbors`` − K slots beyond the layout's K (a swarm policy trained with 6
+    neighbor slots flies a 4-UAV scenario, whose observation has 3).
     """
 
-    def __init__(self, layout: ObservationLayout, scenario: Scenario, extra: int = 0) -> None:
+    def __init__(self, layout: ObservationLayout, scenario: Scenario, extra: int = 0,
+                 n_neighbors: int | None = None) -> None:
         self.layout = layout
         self.extra = int(extra)
+        self.n_neighbors = layout.n_neighbors if n_neighbors is None else int(n_neighbors)
+        """Neighbor slots fed to the policy: the layout's, or more for a policy trained with more
+        (the extra slots are empty, as when nobody more is heard; fewer would drop neighbours)."""
+        if self.n_neighbors < layout.n_neighbors:
+            raise ValueError(f"n_neighbors={self.n_neighbors} is fewer than the observation's "
+                             f"{layout.n_neighbors} neighbor slots")
         u = scenario.uav
         self.reach = float(u.sensing_range)
         self.v_min, self.v_max = float(u.speed[0]), float(u.speed[1])
@@ -55,7 +64,7 @@ class PolicyFeatures:
         m = layout.message_size
         self.neighbor_size = 6 + m + 2
         self.obstacle_size = 3 + 3 + 3 + 1 + 2 + 3 + 1 + 1
-        self.size = 8 + layout.n_neighbors * self.neighbor_size + layout.n_obstacles * self.obstacle_size + self.extra
+        self.size = 8 + self.n_neighbors * self.neighbor_size + layout.n_obstacles * self.obstacle_size + self.extra
 
     @property
     def space(self) -> spaces.Box:
@@ -97,6 +106,8 @@ class PolicyFeatures:
             message = nb[..., S.NB_MESSAGE:S.NB_MESSAGE + m]
             block = np.concatenate([rel, vel, message, nb[..., age:age + 1], nb[..., valid:valid + 1]], axis=-1)
             parts.append((block * nb[..., valid:valid + 1]).reshape(n, -1))
+        if self.n_neighbors > K:
+            parts.append(np.zeros((n, (self.n_neighbors - K) * self.neighbor_size)))
         M = L.n_obstacles
         if M:
             ob = obs[:, L.obstacle_slice].reshape(n, M, S.OBSTACLE_SLOT_SIZE)

@@ -75,11 +75,17 @@ class LearnedPolicy(Controller):
         self.name = f"{kind}:{path}"
         if self.config.residual is not None:
             self.base = controllers.make(self.config.residual, scenario=self.scenario, layout=self.layout)
-        self.features = PolicyFeatures(self.layout, self.scenario, extra=3 if self.base is not None else 0)
+        extra = 3 if self.base is not None else 0
+        self.features = PolicyFeatures(self.layout, self.scenario, extra=extra)
         expected = self.model.observation_space.shape
+        more = (expected[0] - self.features.size) / self.features.neighbor_size if len(expected) == 1 else -1
+        if more > 0 and more == int(more):  # trained with more neighbor slots: those are empty here
+            self.features = PolicyFeatures(self.layout, self.scenario, extra=extra,
+                                           n_neighbors=self.layout.n_neighbors + int(more))
         if expected != self.features.space.shape:
             raise ControllerError(f"{self.name}: the model expects observations of shape {expected}, this "
-                                  f"scenario gives {self.features.space.shape} (neighbor/obstacle slot counts differ)")
+                                  f"scenario gives {self.features.space.shape} (neighbor/obstacle slot counts differ; a "
+                                  "scenario may have fewer neighbor slots than the model, not more)")
 
     def reset(self, seed: int | None = None) -> None:
         super().reset(seed)

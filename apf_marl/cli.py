@@ -155,7 +155,8 @@ def _load_scenario(parser: argparse.ArgumentParser, name: str, overrides: list[s
         parser.error(" ".join(str(e).split()))
 
 
-def _table(summary: list[dict[str, Any]]) -> str:
+def terminal_table(summary: list[dict[str, Any]]) -> str:
+    """The results table ``apf-marl eval`` and ``make demo`` print: one line per controller."""
     head = (f"{'controller':<26}{'episodes':>9}{'safe success %':>15}{'95 % CI':>15}{'success %':>11}"
             f"{'95 % CI':>15}{'path length [m]':>17}{'mission wall [s]':>18}")
     lines = [head]
@@ -239,7 +240,7 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     summary = evaluation.summarize(rows)
     _write_summary(out, summary)
     (out / "summary.md").write_text(report.summary_markdown(summary, scenario.name, args.episodes, args.seed))
-    print(_table(summary))
+    print(terminal_table(summary))
     wall = time.perf_counter() - t0
     print(f"wall time {wall:.1f} s on {args.workers} worker(s); results in {out}/")
     _write_run(out, args, wall)

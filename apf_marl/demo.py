@@ -17,7 +17,7 @@ from pathlib import Path
 from tqdm import tqdm
 
 from apf_marl import evaluation, report
-from apf_marl.cli import _table
+from apf_marl.cli import terminal_table
 from apf_marl.controllers import BASELINES, RE_IMPLEMENTED
 
 CONTROLLERS = list(BASELINES)
@@ -52,7 +52,7 @@ def main(episodes: int = 20, workers: int = 2, out: str = "results/demo") -> Non
     summary = evaluation.summarize(mc)
     (root / MONTE_CARLO / "summary.md").write_text(report.summary_markdown(summary, MONTE_CARLO, episodes, 0))
     print(f"{MONTE_CARLO}, the first {episodes} development fields (seed 0; baselines/README.md has the test fields):")
-    print(_table(summary))
+    print(terminal_table(summary))
     print()
     print("seed 000 scenarios (one episode each, 100 ms latency):")
     print(f"{'scenario':<22}" + "".join(f"{c + ('*' if c in RE_IMPLEMENTED else ''):>22}" for c in CONTROLLERS))

@@ -13,8 +13,8 @@ from typing import Any, Iterable
 from apf_marl.controllers import RE_IMPLEMENTED, display_name
 from apf_marl.metrics import FAILURE_MODES
 
-__all__ = ["category_table", "rate_cell", "failure_table", "paired_table", "results_table", "summary_markdown",
-           "swarm_table"]
+__all__ = ["category_table", "failure_table", "markdown_table", "paired_table", "rate_cell", "results_table",
+           "summary_markdown", "swarm_table"]
 
 
 def rate_cell(s: dict[str, Any], key: str) -> str:
@@ -28,7 +28,8 @@ def _num(x: float, digits: int = 1) -> str:
     return "–" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:.{digits}f}"
 
 
-def _table(head: list[str], lines: Iterable[list[str]]) -> str:
+def markdown_table(head: list[str], lines: Iterable[list[str]]) -> str:
+    """A markdown table of a header and rows of cells."""
     out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
     out += ["| " + " | ".join(cells) + " |" for cells in lines]
     return "\n".join(out)
@@ -40,7 +41,7 @@ def results_table(summary: list[dict[str, Any]]) -> str:
     head = ["method", "safe success (95 % CI)", "success (95 % CI)", "collisions", "min clearance [m]",
             "inside L_safe, mean [s]", "path, successes [m] (95 % CI)", "energy, successes [kJ]",
             "heading change, successes [rad]", "mission wall, median [s]"]
-    return _table(head, ([
+    return markdown_table(head, ([
         display_name(s["controller"]), rate_cell(s, "safe_success"), rate_cell(s, "success"), str(s["collisions"]),
         _num(s["min_clearance_min"]), _num(s["lsafe_violation_time_mean"]),
         f"{_num(s['path_length_mean'])} [{_num(s['path_length_ci_low'])}, {_num(s['path_length_ci_high'])}]",
@@ -56,7 +57,7 @@ def failure_table(summary: list[dict[str, Any]]) -> str:
         base, sep, rest = name.partition(" ")
         return display_name(base) + sep + rest
 
-    return _table(head, ([label(s["controller"])] + [str(s[f"failures_{m}"]) for m in FAILURE_MODES]
+    return markdown_table(head, ([label(s["controller"])] + [str(s[f"failures_{m}"]) for m in FAILURE_MODES]
                          for s in summary))
 
 
@@ -70,7 +71,7 @@ def category_table(summary: list[dict[str, Any]]) -> str:
         lines.append([s["category"], display_name(s["controller"]), rate_cell(s, "safe_success"),
                       rate_cell(s, "success"),
                       f"{main} ({fails[main]})" if fails else "–"])
-    return _table(head, lines)
+    return markdown_table(head, lines)
 
 
 def swarm_table(summary: list[dict[str, Any]]) -> str:
@@ -84,7 +85,7 @@ def swarm_table(summary: list[dict[str, Any]]) -> str:
                       rate_cell(s, "success"), f"{100 * s['agent_success_rate']:.1f} %", str(s["collisions_uav"]),
                       _num(s["min_separation_min"]), _num(s["maneuvering_agents_mean"]), _num(s["path_length_mean"]),
                       _num(s["energy_mean"] / 1000)])
-    return _table(head, lines)
+    return markdown_table(head, lines)
 
 
 def paired_table(rows: list[dict[str, Any]], reference: str, others: list[str]) -> str:
@@ -112,7 +113,7 @@ def paired_table(rows: list[dict[str, Any]], reference: str, others: list[str]) 
             f"{_num(h.difference, 2)} [{_num(h.ci_low, 2)}, {_num(h.ci_high, 2)}]",
             _num(e.ratio, 2), _num(h.ratio, 2),
         ])
-    return _table(head, lines)
+    return markdown_table(head, lines)
 
 
 def summary_markdown(summary: list[dict[str, Any]], scenario: str, episodes: int, seed: int) -> str:

@@ -20,7 +20,7 @@ import numpy as np
 
 from apf_marl import plots
 from apf_marl.evaluation import read_episodes, summarize
-from apf_marl.report import _table, display_name, rate_cell, results_table
+from apf_marl.report import display_name, markdown_table, rate_cell, results_table
 from apf_marl.statistics import mcnemar
 
 __all__ = ["across_seeds", "main", "write_readme"]
@@ -87,7 +87,7 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
                 m = mcnemar(rows + apfs, a, c, key="safe_success")
                 lines.append([display_name(c), display_name(a), str(m.fields), str(m.only_b), str(m.only_a),
                               f"{m.p_value:.2g}"])
-    out += [_table(["learned", "APF", "fields", "only learned", "only APF", "p"], lines), ""]
+    out += [markdown_table(["learned", "APF", "fields", "only learned", "only APF", "p"], lines), ""]
     best = max(learned, key=lambda c: (summary[c]["safe_success_rate"], c))
     t, neg = summary.get("t_apf"), summary.get("negotiated_apf")
     if t is not None and neg is not None:

@@ -25,7 +25,8 @@ from apf_marl._jit import AVAILABLE, njit, prange
 from apf_marl.environment.compiled import observations, reward_weights, step_outcome
 from apf_marl.world.compiled import broadcast_live, broadcast_mask, deliver_packets, queue_packets, step
 
-__all__ = ["VectorSlot", "VectorOutput", "eligible", "replace_slot", "slot_list", "slot_of", "step_worlds"]
+__all__ = ["VectorSlot", "VectorOutput", "eligible", "loss_draw_array", "replace_slot", "slot_list", "slot_of",
+           "step_worlds"]
 
 CODE_GOAL, CODE_OBSTACLE, CODE_UAV, CODE_OUT = 1, 2, 3, 4  # parallel.EVENT_CODES
 
@@ -68,12 +69,19 @@ def eligible(env: Any) -> bool:
                                                    w.obstacles.descriptor, w.obstacles.center)))
 
 
-def slot_of(env: Any) -> tuple:
-    """The :class:`VectorSlot` of ``env``'s current world, as the plain tuple the kernel takes."""
+def loss_draw_array(env: Any) -> np.ndarray:
+    """The array a lossy link's per-pair draws of a step are written into before the compiled step
+    (``(N, N)``; ``(0, 0)`` for a lossless link), handed to :func:`slot_of`."""
+    n = env.world.n
+    return np.ones((n, n) if env.world.link.drop > 0.0 else (0, 0), dtype=np.float32)
+
+
+def slot_of(env: Any, drop_draw: np.ndarray) -> tuple:
+    """The :class:`VectorSlot` of ``env``'s current world, as the plain tuple the kernel takes;
+    ``drop_draw`` (:func:`loss_draw_array`) is where the caller writes the step's loss draws."""
     w, s, link = env.world, env.scenario, env.world.link
     r = s.rewards
     low, high = env.layout._clip_bounds
-    drop_draw = np.ones((w.n, w.n) if link.drop > 0.0 else (0, 0), dtype=np.float32)
     return (
         (w.position, w.speed, w.heading, w.gamma, w.command, w.message, w.active, w.bank),
         tuple(w.limits.kernel()),

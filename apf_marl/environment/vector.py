@@ -75,6 +75,7 @@ class UavSwarmVectorEnv:
         self.reset_seeds: list[int | None] = [None] * b
         """The seed each env's current episode was reset with (None: its generator continued)."""
         self._slots: list[tuple | None] = [None] * b  # compiled_vector slots of the envs that step in one call
+        self._loss_draws: list[np.ndarray | None] = [None] * b  # where each slot's link reads its loss draws
         self._typed: Any = None  # those slots as a numba typed list, and their env indices
         self._stale = True
         self._fast_rows = np.zeros(0, dtype=np.int64)
@@ -102,7 +103,10 @@ class UavSwarmVectorEnv:
         for i, a in enumerate(self.possible_agents):
             obs[b, i] = observations[a]
         self.alive[b] = True
-        slot = compiled_vector.slot_of(env) if _jit.ENABLED and compiled_vector.eligible(env) else None
+        slot = None
+        if _jit.ENABLED and compiled_vector.eligible(env):
+            self._loss_draws[b] = compiled_vector.loss_draw_array(env)
+            slot = compiled_vector.slot_of(env, self._loss_draws[b])
         was_fast = self._slots[b] is not None
         self._slots[b] = slot
         if slot is not None and was_fast and self._typed is not None and b in self._fast_position:
@@ -165,7 +169,7 @@ class UavSwarmVectorEnv:
             if self._lossy:  # the link's losses, drawn where DataLink._send draws them
                 n = self.n_agents
                 for b in fast.tolist():
-                    self._slots[b][7][7][:] = self.envs[b].world.rng.random((n, n), dtype=np.float32)
+                    self._loss_draws[b][:] = self.envs[b].world.rng.random((n, n), dtype=np.float32)
             compiled_vector.step_worlds(typed, fast, act, self.alive, obs, rewards, terminations, truncations, codes,
                                         other, distance, separation)
         for b in self._slow_rows:

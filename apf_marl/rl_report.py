@@ -6,7 +6,9 @@ Reads ``<base>/<run>_test/episodes.csv`` (one ``ppo:`` controller per training s
 the ``monte_carlo_5km`` test split) and the APF rows of the same fields in
 ``baselines/monte_carlo_5km_test``; writes per-seed tables, the interquartile mean across seeds
 with a 95 % stratified-bootstrap interval (rliable, the ``rl`` extra), paired tests against the
-APFs on the same fields, the targets, and the learning curves of every seed.
+APFs on the same fields, the targets, and the learning curves of every seed; then the swarm
+methods (``<base>/<run>_test_n<N>/``, the ``monte_carlo_5km_swarm`` test split at N = 8, 4, 16)
+beside the APF rows of ``baselines/swarm_<N>``, with the swarm columns.
 """
 
 from __future__ import annotations
@@ -20,10 +22,10 @@ import numpy as np
 
 from apf_marl import plots
 from apf_marl.evaluation import read_episodes, summarize
-from apf_marl.report import display_name, markdown_table, rate_cell, results_table
+from apf_marl.report import display_name, markdown_table, rate_cell, results_table, swarm_table
 from apf_marl.statistics import mcnemar
 
-__all__ = ["across_seeds", "main", "write_readme"]
+__all__ = ["across_seeds", "main", "swarm_method_section", "write_readme"]
 
 METHODS = ("ppo_mc5km", "ppo_mc5km_2m")
 """The learned methods of the page: ``<base>/<method>_seed*/`` (training runs) and
@@ -32,6 +34,15 @@ METHODS = ("ppo_mc5km", "ppo_mc5km_2m")
 
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
+
+SWARM_METHODS = ("ppo_swarm_mc5km",)
+"""The learned swarm methods: ``<base>/<method>_seed*/`` and ``<base>/<method>_test_n<N>/`` (the
+``monte_carlo_5km_swarm`` test split at N UAVs), scored beside ``baselines/swarm_<N>``."""
+
+SWARM_SIZES = (8, 4, 16)
+"""The swarm sizes scored: the one trained at first, then the generalisation to fewer and more."""
+
+SWARM_APFS = ("t_apf", "negotiated_apf", "a_apf", "b_apf", "im_apf")
 
 
 def across_seeds(rates: list[float], reps: int = 5000, seed: int = 0) -> tuple[float, float, float]:
@@ -101,11 +112,64 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     return "\n".join(out)
 
 
+def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Path) -> str:
+    """One learned swarm method at every N of :data:`SWARM_SIZES`: its seeds beside the APFs on the
+    same test fields (the swarm columns), across-seed IQMs, UAV–UAV collisions, paired tests."""
+    out = [f"### `{method}`: {len(runs)} training seeds on `monte_carlo_5km_swarm`'s test fields", ""]
+    table: list[dict[str, Any]] = []
+    notes: list[str] = []
+    pairs: list[list[str]] = []
+    for n in SWARM_SIZES:
+        path = base / f"{method}_test_n{n}" / "episodes.csv"
+        if not path.exists():
+            notes.append(f"- N = {n}: not scored yet.")
+            continue
+        rows = read_episodes(path)
+        learned = list(dict.fromkeys(r["controller"] for r in rows))
+        fields = {r["episode"] for r in rows}
+        apf_path = apf_base / f"swarm_{n}" / "episodes.csv"
+        apfs = [r for r in read_episodes(apf_path) if r["controller"] in SWARM_APFS and r["episode"] in fields] \
+            if apf_path.exists() else []
+        summary = {s["controller"]: {**s, "n_uavs": n} for s in summarize(rows + apfs)}
+        table += [summary[c] for c in learned + [a for a in SWARM_APFS if a in summary]]
+        parts = []
+        for key, what in (("safe_success", "safe success"), ("agent_success", "agents at their goal")):
+            iqm, lo, hi = across_seeds([summary[c][f"{key}_rate"] for c in learned])
+            parts.append(f"{what} IQM **{100 * iqm:.1f} %** [{100 * lo:.1f}, {100 * hi:.1f}]")
+        uav = [summary[c]["collisions_uav"] for c in learned]
+        notes.append(f"- N = {n}, {len(fields)} fields: " + "; ".join(parts) + " (across the seeds); UAV–UAV "
+                     f"collisions per seed {', '.join(map(str, uav))}.")
+        for c in learned:
+            if "negotiated_apf" in summary:
+                m = mcnemar(rows + apfs, "negotiated_apf", c, key="safe_success")
+                pairs.append([str(n), display_name(c), str(m.fields), str(m.only_b), str(m.only_a),
+                              f"{m.p_value:.2g}"])
+    out += [swarm_table(table), ""] if table else []
+    out += notes + [""]
+    if pairs:
+        out += ["Paired with the negotiated APF on the same fields (exact McNemar on safe success):", "",
+                markdown_table(["N", "learned", "fields", "only learned", "only negotiated APF", "p"], pairs), ""]
+    eight = [s for s in table if s["n_uavs"] == 8 and s["controller"] not in SWARM_APFS]
+    if eight:
+        zero = all(s["collisions_uav"] == 0 for s in eight)
+        out.append(f"Target (no UAV–UAV collision on the 100 N = 8 test fields, every seed): "
+                   f"**{'met' if zero else 'not met'}**.")
+    if runs:
+        walls = [_wall_time(r) for r in runs]
+        out.append(f"Budget: {', '.join(f'{_steps(r):,}' for r in runs)} agent-steps, "
+                   f"{', '.join(f'{w / 60:.0f}' for w in walls)} min of wall-clock per seed on 2 cores "
+                   "(the seeds trained side by side).")
+    return "\n".join(out)
+
+
 def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_carlo_5km_test",
                  methods: dict[str, list[Path]] | None = None, intro: str = "",
-                 curves_of: tuple[str, ...] | None = None) -> Path:
+                 curves_of: tuple[str, ...] | None = None,
+                 swarm_methods: dict[str, list[Path]] | None = None) -> Path:
     """Write ``<base>/README.md`` and ``<base>/learning_curves.png`` for ``methods`` (name → the
-    training run folders of its seeds; the curves of the methods ``curves_of``, default all)."""
+    training run folders of its seeds; the curves of the methods ``curves_of``, default all) and
+    the swarm ``swarm_methods`` (scored beside the APFs of ``<apf_folder>/../swarm_<N>``; their
+    curves in ``learning_curves_swarm.png``)."""
     base = Path(base)
     apf_rows = read_episodes(Path(apf_folder) / "episodes.csv")
     methods = methods or {}
@@ -117,6 +181,15 @@ def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_car
     if curves:
         plots.learning_curves(curves, base / "learning_curves.png")
         parts += ["![learning curves of every seed](learning_curves.png)", ""]
+    swarm_methods = swarm_methods or {}
+    if swarm_methods:
+        parts += ["## Swarms: one policy for every UAV", ""]
+    for method, runs in swarm_methods.items():
+        parts += [swarm_method_section(base, method, runs, Path(apf_folder).parent), ""]
+    swarm_curves = {f"{m} seed {k}": r for m, runs in swarm_methods.items() for k, r in enumerate(runs)}
+    if swarm_curves:
+        plots.learning_curves(swarm_curves, base / "learning_curves_swarm.png")
+        parts += ["![learning curves of every swarm seed](learning_curves_swarm.png)", ""]
     path = base / "README.md"
     path.write_text("\n".join(parts).rstrip() + "\n")
     return path
@@ -128,10 +201,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--intro", default=None, help="a markdown file to open the page with")
     args = parser.parse_args(argv)
     base = Path(args.base)
-    methods = {m: sorted(p for p in base.glob(f"{m}_seed*") if (p / "logs" / "progress.csv").exists())
-               for m in METHODS if (base / f"{m}_test" / "episodes.csv").exists()}
+    def seeds(m: str) -> list[Path]:
+        return sorted(p for p in base.glob(f"{m}_seed*") if (p / "logs" / "progress.csv").exists())
+
+    methods = {m: seeds(m) for m in METHODS if (base / f"{m}_test" / "episodes.csv").exists()}
+    swarm = {m: seeds(m) for m in SWARM_METHODS if any((base / f"{m}_test_n{n}").is_dir() for n in SWARM_SIZES)}
     intro = Path(args.intro).read_text() if args.intro else (base / "INTRO.md").read_text()
-    print(write_readme(base, methods=methods, intro=intro, curves_of=METHODS[:1]))
+    print(write_readme(base, methods=methods, intro=intro, curves_of=METHODS[:1], swarm_methods=swarm))
     return 0
 
 

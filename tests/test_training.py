@@ -375,3 +375,26 @@ def test_the_rl_report_takes_the_interquartile_mean_across_seeds():
     iqm, lo, hi = across_seeds([0.2, 0.4, 0.9, 0.5], reps=500)
     assert iqm == pytest.approx(0.45)  # the middle two of four
     assert 0.2 <= lo <= iqm <= hi <= 0.9
+
+
+def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(tmp_path):
+    """The swarm section reads ``<run>_test_n<N>`` and ``swarm_<N>`` and keeps only the APF rows
+    of the fields the learned seeds flew; it counts UAV–UAV collisions per seed for the target."""
+    pytest.importorskip("rliable")
+    from apf_marl.rl_report import swarm_method_section
+
+    scenario = apf_marl.scenarios.load("monte_carlo_5km_swarm", **{"generator": {"type": "monte_carlo_5km_swarm_v1",
+                                                                                "n_uavs": 3}}, max_steps=40)
+    path = tmp_path / "swarm3.yaml"
+    path.write_text(yaml.safe_dump(scenario.model_dump(mode="json")))
+    apf = evaluation.evaluate(["t_apf", "negotiated_apf"], str(path), 3, seed=1, out=tmp_path / "apfs" / "swarm_8")
+    learned = [{**r, "controller": f"ppo:{tmp_path}/run_seed{k}/model.zip"} for k in range(3)
+               for r in apf if r["controller"] == "t_apf" and r["episode"] < 2]
+    learned[0]["collisions_uav"] = 1
+    (tmp_path / "rl" / "run_test_n8").mkdir(parents=True)
+    evaluation.write_episodes(tmp_path / "rl" / "run_test_n8" / "episodes.csv", learned)
+    text = swarm_method_section(tmp_path / "rl", "run", [], tmp_path / "apfs")
+    assert "N = 8, 2 fields" in text and "UAV–UAV collisions per seed 1, 0, 0" in text
+    assert "N = 4: not scored yet" in text and "**not met**" in text
+    assert text.count("| 8 | t_apf |") == 1 and text.count("| 8 | negotiated_apf |") == 1
+    assert text.count("| 8 | ppo:run_seed") == 6  # each seed in the swarm table and in the pairs

@@ -23,7 +23,7 @@ from apf_marl._jit import njit
 from apf_marl.slots import NB_POSITION, OB_CENTER, OB_CLEARANCE, OB_VELOCITY
 from apf_marl.world.grid import CellGrid, cell_of, first_ring, ring_bound, ring_cells, ring_covers
 from apf_marl.world.grid import build as build_grid
-from apf_marl.world.grid import close_pairs, nearest_distance
+from apf_marl.world.grid import centre_distance, close_pairs, nearest_distance
 
 GRAVITY = 9.81
 """m/s², a coordinated turn's g (tan φ_b = ω v / g)."""
@@ -536,10 +536,7 @@ def pairwise_distance(position):
     for i in range(n):
         out[i, i] = np.inf
         for j in range(i + 1, n):  # p_j − p_i is exactly −(p_i − p_j): the same squares
-            dx = position[i, 0] - position[j, 0]
-            dy = position[i, 1] - position[j, 1]
-            dz = position[i, 2] - position[j, 2]
-            out[i, j] = out[j, i] = math.sqrt(dx * dx + dy * dy + dz * dz)
+            out[i, j] = out[j, i] = centre_distance(position, i, j)
     return out
 
 
@@ -598,20 +595,11 @@ def _all_close_pairs(position, idx, radius):
     p = 0
     for r in range(m):
         for q in range(r + 1, m):
-            end = _centre_distance(position, idx[r], idx[q])
+            end = centre_distance(position, idx[r], idx[q])
             if end < radius:
                 pairs[p, 0], pairs[p, 1], ends[p] = r, q, end
                 p += 1
     return pairs[:p], ends[:p]
-
-
-@njit(inline="always")
-def _centre_distance(position, i, j):
-    """UAV i to UAV j, i < j, formed as :func:`pairwise_distance` forms it."""
-    dx = position[i, 0] - position[j, 0]
-    dy = position[i, 1] - position[j, 1]
-    dz = position[i, 2] - position[j, 2]
-    return math.sqrt(dx * dx + dy * dy + dz * dz)
 
 
 @njit
@@ -630,7 +618,7 @@ def separation(position, idx):
         for r in range(idx.shape[0]):
             j = idx[r]
             if j != i:
-                out[i] = minimum(out[i], _centre_distance(position, min(i, j), max(i, j)))
+                out[i] = minimum(out[i], centre_distance(position, min(i, j), max(i, j)))
     return out
 
 

@@ -132,6 +132,16 @@ def ring_cells(grid, ix, iy, rho):
     return out[:m]
 
 
+@njit(inline="always")
+def centre_distance(position, i, j):
+    """UAV i to UAV j, i < j: the coordinates differenced lower index first, as
+    :func:`apf_marl.world.compiled.pairwise_distance` forms them (every query here and there)."""
+    dx = position[i, 0] - position[j, 0]
+    dy = position[i, 1] - position[j, 1]
+    dz = position[i, 2] - position[j, 2]
+    return math.sqrt(dx * dx + dy * dy + dz * dz)
+
+
 @njit
 def nearest_distance(position, use):
     """Each point's distance to the nearest other point ``j`` with ``use[j]`` (inf if none):
@@ -152,11 +162,7 @@ def nearest_distance(position, use):
                     j = grid.order[t]
                     if j == i:
                         continue
-                    a, b = (i, j) if i < j else (j, i)
-                    dx = position[a, 0] - position[b, 0]
-                    dy = position[a, 1] - position[b, 1]
-                    dz = position[a, 2] - position[b, 2]
-                    d = math.sqrt(dx * dx + dy * dy + dz * dz)
+                    d = centre_distance(position, min(i, j), max(i, j))
                     if d < best:
                         best = d
             if best < ring_bound(grid, rho) or ring_covers(grid, ix, iy, rho):
@@ -193,10 +199,7 @@ def close_pairs(position, idx, radius):
                     j = grid.order[t]
                     if j <= i:
                         continue
-                    dx = position[i, 0] - position[j, 0]
-                    dy = position[i, 1] - position[j, 1]
-                    dz = position[i, 2] - position[j, 2]
-                    d = math.sqrt(dx * dx + dy * dy + dz * dz)
+                    d = centre_distance(position, i, j)
                     if not d < radius:
                         continue
                     if p == found.shape[0]:

@@ -398,3 +398,28 @@ def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(
     assert "N = 4: not scored yet" in text and "**not met**" in text
     assert text.count("| 8 | t_apf |") == 1 and text.count("| 8 | negotiated_apf |") == 1
     assert text.count("| 8 | ppo:run_seed") == 6  # each seed in the swarm table and in the pairs
+
+
+def test_the_bounds_features_see_the_walls_floor_and_ceiling_in_the_heading_frame():
+    """Far from every face the wall vectors are 0; at 100 m from the east wall, heading north,
+    the east wall lies to the right (−y) at proximity 1 − 100/ρ0; floor and ceiling read
+    min(d, ρ0)/ρ0.  Off by default, so runs saved before it load unchanged."""
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    env.reset(seed=0)
+    plain = PolicyFeatures(env.layout, env.scenario)
+    f = PolicyFeatures(env.layout, env.scenario, bounds=True)
+    assert f.size == plain.size + 10
+    raw = np.zeros((2, env.layout.size), dtype=np.float32)
+    raw[:, 12] = 100.0  # a goal distance
+    raw[0, 0:3] = (2500.0, 2500.0, 100.0)  # the middle of the field, 100 m up
+    raw[1, 0:3] = (4900.0, 2500.0, 500.0)  # 100 m from the east wall and from the ceiling
+    raw[:, 7] = np.pi / 2  # heading north
+    block = f(raw)[:, plain.size:]
+    rho = env.scenario.uav.sensing_range
+    np.testing.assert_allclose(block[0, :8], 0.0, atol=1e-7)
+    np.testing.assert_allclose(block[0, 8:], [100.0 / rho, 1.0], atol=1e-6)
+    east = block[1, 2:4]  # the +x wall, in the frame of a UAV heading +y: to its right
+    np.testing.assert_allclose(east, [0.0, -(1.0 - 100.0 / rho)], atol=1e-6)
+    np.testing.assert_allclose(block[1, 8:], [1.0, 100.0 / rho], atol=1e-6)
+    np.testing.assert_array_equal(f(raw)[:, :plain.size], plain(raw))
+    assert TrainConfig().bounds_features is False

@@ -61,6 +61,10 @@ class TrainConfig(BaseModel):
     log_std_init: float = 0.0
     """Initial log σ of the Gaussian policy (a residual starts quieter with a negative value)."""
     net_arch: list[Annotated[int, Field(gt=0)]] = [64, 64]
+    bounds_features: bool = False
+    """Feed the policy the bounds block of :class:`~apf_marl.training.features.PolicyFeatures`
+    (distances to the walls, floor and ceiling).  Off by default so that runs saved before it
+    existed load as they were trained; the committed configs turn it on."""
 
     @classmethod
     def parse(cls, data: dict[str, Any], source: str = "config") -> "TrainConfig":

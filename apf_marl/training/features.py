@@ -23,6 +23,9 @@ __all__ = ["PolicyFeatures"]
 
 CLIP = 5.0
 
+BOUNDS_SIZE = 10
+"""The bounds block: 4 walls × 2 (heading frame) + floor + ceiling."""
+
 
 def _to_heading_frame(xy: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
     """Rotate ``(..., 2)`` world vectors by −φ; ``cos``/``sin`` broadcast over the leading axes."""
@@ -45,12 +48,23 @@ class PolicyFeatures:
     relative to φ as (cos, sin), velocity/v_max, clearance/ρ0 and valid flag. Invalid slots stay 0,
     and so do the ``n_neighbors`` − K slots beyond the layout's K (a swarm policy trained with 6
     neighbor slots flies a 4-UAV scenario, whose observation has 3).
+
+    ``bounds=True`` adds what leaving the field costs (a failure like a collision): for each of
+    the four walls the heading-frame vector (1 − min(d, ρ0)/ρ0)·û toward it (0 farther than ρ0,
+    unit at the wall), then the floor and ceiling clearances min(d, ρ0)/ρ0.  The env's own
+    observation has the position but not the bounds, and a policy without them cannot tell 500 m
+    of altitude from 100 m (``baselines/rl``: policies trained without them climb out through
+    the ceiling).
     """
 
     def __init__(self, layout: ObservationLayout, scenario: Scenario, extra: int = 0,
-                 n_neighbors: int | None = None) -> None:
+                 n_neighbors: int | None = None, bounds: bool = False) -> None:
         self.layout = layout
         self.extra = int(extra)
+        self.bounds = bool(bounds)
+        """Append the bounds block (class doc): off for policies trained before it existed."""
+        self.low = np.asarray(scenario.bounds.min, dtype=np.float64)
+        self.high = np.asarray(scenario.bounds.max, dtype=np.float64)
         self.n_neighbors = layout.n_neighbors if n_neighbors is None else int(n_neighbors)
         """Neighbor slots fed to the policy: the layout's, or more for a policy trained with more
         (the extra slots are empty, as when nobody more is heard; fewer would drop neighbours)."""
@@ -64,7 +78,21 @@ class PolicyFeatures:
         m = layout.message_size
         self.neighbor_size = 6 + m + 2
         self.obstacle_size = 3 + 3 + 3 + 1 + 2 + 3 + 1 + 1
-        self.size = 8 + self.n_neighbors * self.neighbor_size + layout.n_obstacles * self.obstacle_size + self.extra
+        self.bounds_size = BOUNDS_SIZE if self.bounds else 0
+        self.size = (8 + self.n_neighbors * self.neighbor_size + layout.n_obstacles * self.obstacle_size
+                     + self.bounds_size + self.extra)
+
+    def _bounds_block(self, position: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
+        """The four walls as proximity vectors in the heading frame, then floor and ceiling
+        clearances (class doc)."""
+        gap = np.stack([position[:, 0] - self.low[0], self.high[0] - position[:, 0],
+                        position[:, 1] - self.low[1], self.high[1] - position[:, 1]], axis=1)
+        toward = np.array([[-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0]])  # world direction to each wall
+        near = 1.0 - np.minimum(np.maximum(gap, 0.0), self.reach) / self.reach
+        walls = _to_heading_frame(toward[None, :, :] * near[..., None], cos[:, None], sin[:, None])
+        floor = np.minimum(np.maximum(position[:, 2] - self.low[2], 0.0), self.reach) / self.reach
+        ceiling = np.minimum(np.maximum(self.high[2] - position[:, 2], 0.0), self.reach) / self.reach
+        return np.concatenate([walls.reshape(len(position), -1), floor[:, None], ceiling[:, None]], axis=1)
 
     @property
     def space(self) -> spaces.Box:
@@ -131,6 +159,8 @@ class PolicyFeatures:
                 axis=-1,
             )
             parts.append((block * valid).reshape(n, -1))
+        if self.bounds:
+            parts.append(self._bounds_block(obs[:, S.POSITION:S.POSITION + 3], cos, sin))
         if self.extra:
             parts.append(obs[:, L.size :])
         out = np.clip(np.concatenate(parts, axis=1), -CLIP, CLIP).astype(np.float32)

@@ -45,7 +45,8 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
     PPO what :class:`SwarmVecEnv` over ``n_envs`` :func:`make_env` envs does, only faster."""
     overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
     return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
-                             residual=config.residual, alpha=config.alpha, **overrides)
+                             residual=config.residual, alpha=config.alpha,
+                             bounds_features=config.bounds_features, **overrides)
 
 
 def latest_checkpoint(out: Path) -> Path | None:

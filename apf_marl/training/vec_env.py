@@ -39,7 +39,7 @@ class SwarmVecEnv(VecEnv):
     ``env_fns``: callables making the envs (all with the same agents and spaces).
     ``features``: feed :class:`PolicyFeatures` rather than the raw observation.
     ``command_only``: the policy outputs the 3 command slots [v, ω, μ]; any message slots of
-    the env's action are sent as 0.
+    the env's action are sent as 0.  ``bounds_features``: with the features' bounds block.
     """
 
     def __init__(
@@ -48,6 +48,7 @@ class SwarmVecEnv(VecEnv):
         seed: int | None = None,
         features: bool = True,
         command_only: bool = True,
+        bounds_features: bool = False,
     ) -> None:
         if not env_fns:
             raise ValueError("env_fns must hold at least one env factory")
@@ -63,7 +64,8 @@ class SwarmVecEnv(VecEnv):
         raw_obs = first.observation_space(a0)
         self.raw_action_space = first.action_space(a0)
         self.features = (
-            PolicyFeatures(first.layout, first.scenario, extra=raw_obs.shape[0] - first.layout.size)
+            PolicyFeatures(first.layout, first.scenario, extra=raw_obs.shape[0] - first.layout.size,
+                           bounds=bounds_features)
             if features else None
         )
         obs_space = self.features.space if features else raw_obs

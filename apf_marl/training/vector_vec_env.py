@@ -35,11 +35,13 @@ class VectorSwarmVecEnv(VecEnv):
 
     ``features``: feed :class:`PolicyFeatures` rather than the raw observation; the policy outputs
     the 3 command slots [v, ω, μ] (message slots are sent as 0, or as the base controller's for
-    residual RL); ``overrides`` patch the scenario.
+    residual RL); ``bounds_features``: with the features' bounds block; ``overrides`` patch the
+    scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
-                 residual: str | None = None, alpha: float = 0.5, **overrides: Any) -> None:
+                 residual: str | None = None, alpha: float = 0.5, bounds_features: bool = False,
+                 **overrides: Any) -> None:
         import apf_marl
         from apf_marl import controllers
 
@@ -54,7 +56,8 @@ class VectorSwarmVecEnv(VecEnv):
         self.agent_names = self.vec.possible_agents
         extra = 3 if self.base is not None else 0
         self.raw_size = self.vec.layout.size
-        self.features = PolicyFeatures(self.vec.layout, self.vec.scenario, extra=extra) if features else None
+        self.features = PolicyFeatures(self.vec.layout, self.vec.scenario, extra=extra,
+                                       bounds=bounds_features) if features else None
         if self.features is not None:
             obs_space = self.features.space
         else:

@@ -109,6 +109,8 @@ RL_SEEDS := 0 1 2
 comma := ,
 space := $(subst ,, )
 RL_TRAIN := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1 $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
+SWARM_RUN := ppo_swarm_mc5km
+RL_TRAIN_SWARM := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1 $(BIN)/apf-marl train --config configs/$(SWARM_RUN).yaml
 rl-baselines: $(STAMP)
 	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
 		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
@@ -119,6 +121,14 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$${run}_test --resume \
 		--no-plots || exit 1; done
+	@# the swarm policy: trained on 8 UAVs, scored on 100 test fields at N = 8, 4 and 16
+	for s in $(RL_SEEDS); do test -f $(RL)/$(SWARM_RUN)_seed$$s/model.zip || \
+		$(RL_TRAIN_SWARM) --seed $$s --out $(RL)/$(SWARM_RUN)_seed$$s \
+			$$(test -d $(RL)/$(SWARM_RUN)_seed$$s/checkpoints && echo --resume) || exit 1; done
+	for n in 8 4 16; do $(BIN)/apf-marl eval \
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$(SWARM_RUN)_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
+		--out $(RL)/$(SWARM_RUN)_test_n$$n --resume --no-plots || exit 1; done
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

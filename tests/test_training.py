@@ -176,6 +176,27 @@ def test_the_training_fields_of_the_learned_baselines_are_never_test_fields():
     assert np.all(env.world.goal[:, :2] > 4000.0)  # a test field's goal lies 4.4-4.8 km out
 
 
+def test_the_swarm_training_fields_share_the_test_generator_but_never_a_test_field():
+    """``train_swarm_5km`` (configs/ppo_swarm_mc5km.yaml) draws from ``monte_carlo_5km_swarm``'s
+    generator, so only the seed split keeps its fields apart: every reset seed ``train`` uses is a
+    training seed, and none of the fields it builds is one of the swarm test fields."""
+    from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
+
+    venv = VectorSwarmVecEnv("train_swarm_5km", 3, seed=11, bounds_features=True)
+    venv.reset()
+    assert all(is_train_seed(e._np_random_seed) for e in venv.vec.envs)
+    assert all(is_train_seed(venv.vec.autoreset_seed(b, k)) for b in range(3) for k in range(1, 50))
+    test = apf_marl.parallel_env("monte_carlo_5km_swarm")
+    test_starts = []
+    for k in range(100):
+        test.reset(seed=evaluation.episode_seed(evaluation.SPLITS["test"], k))
+        test_starts.append(test.world.position.copy())
+    for e in venv.vec.envs:
+        assert e.scenario.generator == test.scenario.generator  # the same generator ...
+        assert not any(np.array_equal(e.world.position, p) for p in test_starts)  # ... never a test field
+    assert venv.observation_space.shape == (venv.features.size,) and venv.features.bounds
+
+
 def test_residual_command_bounds_and_message_slots():
     base = np.array([[0.9, -0.2, 0.0, 0.3, -0.4, 0.5, 1.0]], dtype=np.float32)
     out = residual_command(base, np.array([[1.0, 1.0, -3.0]]), alpha=0.5)

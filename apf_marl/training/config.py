@@ -64,7 +64,7 @@ class TrainConfig(BaseModel):
     bounds_features: bool = False
     """Feed the policy the bounds block of :class:`~apf_marl.training.features.PolicyFeatures`
     (distances to the walls, floor and ceiling).  Off by default so that runs saved before it
-    existed load as they were trained; the committed configs turn it on."""
+    existed load as they were trained; ``configs/ppo_swarm_mc5km.yaml`` turns it on."""
 
     @classmethod
     def parse(cls, data: dict[str, Any], source: str = "config") -> "TrainConfig":

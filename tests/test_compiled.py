@@ -615,3 +615,14 @@ def test_negotiated_kernel_perception_equals_perception(monkeypatch):
     assert_same_bits(cc.slot_distance_moving(points, times, tables), g.distance(points, times))
     assert_same_bits(cc.slot_distance_moving_threads(points, times, tables), g.distance(points, times))
     assert_same_bits(cc.slot_closest(tables), g.closest())
+
+
+def test_the_kernels_reward_weights_are_every_reward_field_by_name():
+    """A weight added to ``RewardSpec`` must reach the compiled step: the kernel's named tuple
+    holds exactly the spec's fields, and the tuple it is given reads each by name."""
+    from apf_marl.environment.compiled import RewardWeights, reward_weights
+    from apf_marl.scenarios.spec import RewardSpec
+
+    assert set(RewardWeights._fields) == set(RewardSpec.model_fields)
+    spec = RewardSpec(progress=2.0, goal=50.0, collision=-7.0, separation=-0.5, clearance=-3.0, control=-0.25)
+    assert RewardWeights(*reward_weights(spec))._asdict() == spec.model_dump()

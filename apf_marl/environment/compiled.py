@@ -81,8 +81,9 @@ class RewardWeights(NamedTuple):
 
 
 def reward_weights(spec: Any) -> tuple:
-    """A :class:`RewardWeights` of a ``RewardSpec``, as the plain tuple a kernel takes."""
-    return (spec.progress, spec.goal, spec.collision, spec.separation, spec.clearance, spec.control)
+    """A :class:`RewardWeights` of a ``RewardSpec``, as the plain tuple a kernel takes (read by
+    the field names, which ``tests/test_compiled.py`` holds equal to ``RewardSpec``'s)."""
+    return tuple(float(getattr(spec, name)) for name in RewardWeights._fields)
 
 
 @njit

@@ -21,15 +21,65 @@ from apf_marl.slots import (
 )
 from apf_marl.world.compiled import maximum, minimum, neighbor_block, obstacle_block
 
-__all__ = ["RewardWeights", "observations", "reward_weights", "step_outcome"]
+__all__ = ["LinkView", "ObstacleView", "OwnState", "RewardWeights", "SlotSettings", "observations", "reward_weights",
+           "step_outcome"]
+
+
+class OwnState(NamedTuple):
+    """The UAVs' own block of the observation (``World``'s arrays)."""
+
+    position: np.ndarray
+    velocity: np.ndarray
+    speed: np.ndarray
+    heading: np.ndarray
+    gamma: np.ndarray
+    goal: np.ndarray
+    goal_velocity: np.ndarray
+
+
+class LinkView(NamedTuple):
+    """What the neighbor slots read of the ``DataLink`` at step ``now_step``
+    (:func:`apf_marl.world.compiled.neighbor_block`)."""
+
+    ring: np.ndarray
+    pair_step: np.ndarray
+    live_until: np.ndarray
+    latest: int
+    history: int
+    now_step: int
+    max_age_steps: int
+    dt: float
+
+
+class SlotSettings(NamedTuple):
+    """The layout's slot counts, the sensing range and the clip bounds (float32 ``(size,)``;
+    empty: no clip) of :class:`~apf_marl.environment.observation.ObservationLayout`."""
+
+    n_neighbors: int
+    n_obstacles: int
+    sensing_range: float
+    low: np.ndarray
+    high: np.ndarray
+
+
+class ObstacleView(NamedTuple):
+    """The world's clearances ``(N, M)`` and obstacle descriptors (``ObstacleSet.descriptor``)."""
+
+    present: bool
+    clearance: np.ndarray
+    descriptor: np.ndarray
 
 
 @njit
-def observations(position, velocity, speed, heading, gamma, goal, goal_velocity, k, ring, pair_step, live_until,
-                 latest, history, now_step, max_age_steps, dt, m, has_obstacles, clearance, sensing_range, descriptor,
-                 low, high):
+def observations(own, link, slots, obstacles):
     """``(N, size)`` float32 observations, as :meth:`ObservationLayout.encode` builds them,
-    clipped into ``[low, high]`` (float32 ``(size,)``; empty: no clip) as ``np.clip`` does."""
+    clipped into ``[slots.low, slots.high]`` as ``np.clip`` does; ``own`` an :class:`OwnState`,
+    ``link`` a :class:`LinkView`, ``slots`` a :class:`SlotSettings`, ``obstacles`` an
+    :class:`ObstacleView`."""
+    position, velocity, speed, heading, gamma = own.position, own.velocity, own.speed, own.heading, own.gamma
+    goal, goal_velocity = own.goal, own.goal_velocity
+    ring = link.ring
+    k, m, low, high = slots.n_neighbors, slots.n_obstacles, slots.low, slots.high
     n = position.shape[0]
     payload = ring.shape[2] + 2
     size = NEIGHBORS_START + k * payload + m * OBSTACLE_SLOT_SIZE
@@ -45,14 +95,14 @@ def observations(position, velocity, speed, heading, gamma, goal, goal_velocity,
         for c in range(3):
             out[i, GOAL_VELOCITY + c] = goal_velocity[i, c]
     if k:
-        block = neighbor_block(ring, pair_step, live_until, latest, history, now_step, max_age_steps, dt, position,
-                               k)
+        block = neighbor_block(ring, link.pair_step, link.live_until, link.latest, link.history, link.now_step,
+                               link.max_age_steps, link.dt, position, k)
         for i in range(n):
             for s in range(k):
                 for f in range(payload):
                     out[i, NEIGHBORS_START + s * payload + f] = block[i, s, f]
-    if m and has_obstacles:
-        block = obstacle_block(clearance, sensing_range, descriptor, position, m)
+    if m and obstacles.present:
+        block = obstacle_block(obstacles.clearance, slots.sensing_range, obstacles.descriptor, position, m)
         start = NEIGHBORS_START + k * payload
         for i in range(n):
             for s in range(m):

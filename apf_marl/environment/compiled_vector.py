@@ -22,7 +22,9 @@ from typing import Any, NamedTuple
 import numpy as np
 
 from apf_marl._jit import AVAILABLE, njit, prange
-from apf_marl.environment.compiled import observations, reward_weights, step_outcome
+from apf_marl.environment.compiled import (
+    LinkView, ObstacleView, OwnState, SlotSettings, observations, reward_weights, step_outcome,
+)
 from apf_marl.world.compiled import broadcast_live, broadcast_mask, deliver_packets, queue_packets, step
 
 __all__ = ["VectorSlot", "VectorOutput", "eligible", "loss_draw_array", "replace_slot", "slot_list", "slot_of",
@@ -176,9 +178,10 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
                                            progress_scale, safe_distance, weights)
     d_prev[:] = d_now
     n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity = observe
-    obs = observations(position, velocity, speed, heading, gamma, goal, goal_velocity, n_neighbors, ring, pair_step,
-                       live_until, counters[0], history, now, max_age_steps, link_dt, n_obstacles, has_obstacles,
-                       clearance, sensing_range, motion[3], low, high)
+    obs = observations(OwnState(position, velocity, speed, heading, gamma, goal, goal_velocity),
+                       LinkView(ring, pair_step, live_until, counters[0], history, now, max_age_steps, link_dt),
+                       SlotSettings(n_neighbors, n_obstacles, sensing_range, low, high),
+                       ObstacleView(has_obstacles, clearance, motion[3]))
     truncated = now >= max_steps
     for i in range(n):
         live = was_active[i]

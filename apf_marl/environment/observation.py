@@ -179,10 +179,12 @@ class ObservationLayout:
         if _jit.ENABLED:
             link, obs = world.link, world.obstacles
             return compiled_env.observations(
-                pos, world.velocity, world.speed, world.heading, world.gamma, world.goal, world.goal_velocity, K,
-                link._ring,
-                link.pair_step, link.live_until, link.latest, link.history, world.steps, link.max_age_steps, link.dt, M,
-                obs.n > 0, world.clearance, float(sensing_range), obs.descriptor, low, high,
+                compiled_env.OwnState(pos, world.velocity, world.speed, world.heading, world.gamma, world.goal,
+                                      world.goal_velocity),
+                compiled_env.LinkView(link._ring, link.pair_step, link.live_until, link.latest, link.history,
+                                      world.steps, link.max_age_steps, link.dt),
+                compiled_env.SlotSettings(K, M, float(sensing_range), low, high),
+                compiled_env.ObstacleView(obs.n > 0, world.clearance, obs.descriptor),
             )
         to_goal = world.goal - pos
         parts = [

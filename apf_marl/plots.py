@@ -7,7 +7,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["learning_curves", "summary_plots", "swarm_plot", "trajectory_plots"]
+__all__ = ["learning_curves", "learning_curves_across_seeds", "summary_plots", "swarm_plot", "trajectory_plots"]
 
 
 def _plt():
@@ -121,6 +121,46 @@ def learning_curves(runs: dict[str, Path], out: Path, window: int = 5) -> Path:
         ax.set_xlabel("agent-steps")
         ax.grid(alpha=0.3)
         ax.legend()
+    fig.tight_layout()
+    out = Path(out)
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out
+
+
+def _curve(folder: Path, key: str) -> tuple[np.ndarray, np.ndarray]:
+    """Agent-steps and one logged column of a training run's ``logs/progress.csv``."""
+    import csv
+
+    with (Path(folder) / "logs" / "progress.csv").open(newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r.get(key)]
+    return (np.array([float(r["time/total_timesteps"]) for r in rows]), np.array([float(r[key]) for r in rows]))
+
+
+def learning_curves_across_seeds(methods: dict[str, list[Path]], out: Path, points: int = 200) -> Path:
+    """``out`` (a PNG): per method, the mean over its seeds of the training success rate and the
+    mean episode return (SB3's rollout statistics, last 100 episodes) against agent-steps, with the
+    range across seeds shaded; each seed's curve is interpolated onto a common grid of ``points``
+    steps up to the shortest seed's last logged step."""
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(10, 4))
+    for name, runs in methods.items():
+        for ax, key, scale in zip(axes, ("rollout/ep_rew_mean", "rollout/success_rate"), (1.0, 100.0)):
+            curves = [_curve(r, key) for r in runs]
+            curves = [(x, y) for x, y in curves if len(x) > 1]
+            if not curves:
+                continue
+            grid = np.linspace(max(x[0] for x, _ in curves), min(x[-1] for x, _ in curves), points)
+            ys = np.stack([np.interp(grid, x, y) for x, y in curves]) * scale
+            line, = ax.plot(grid, ys.mean(axis=0), label=f"{name} ({len(curves)} seeds)")
+            ax.fill_between(grid, ys.min(axis=0), ys.max(axis=0), color=line.get_color(), alpha=0.2)
+    axes[0].set_ylabel("mean episode return (last 100 episodes)")
+    axes[1].set_ylabel("training success rate [%] (last 100 episodes)")
+    for ax in axes:
+        ax.set_xlabel("agent-steps")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.suptitle("mean across seeds, range shaded")
     fig.tight_layout()
     out = Path(out)
     fig.savefig(out, dpi=100)

@@ -35,7 +35,7 @@ METHODS = ("ppo_mc5km", "ppo_mc5km_2m")
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
-SWARM_METHODS = ("ppo_swarm_mc5km",)
+SWARM_METHODS = ("ppo_swarm_mc5km", "ppo_swarm_2km")
 """The learned swarm methods: ``<base>/<method>_seed*/`` and ``<base>/<method>_test_n<N>/`` (the
 ``monte_carlo_5km_swarm`` test split at N UAVs), scored beside ``baselines/swarm_<N>``."""
 
@@ -190,6 +190,13 @@ def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_car
     if swarm_curves:
         plots.learning_curves(swarm_curves, base / "learning_curves_swarm.png")
         parts += ["![learning curves of every swarm seed](learning_curves_swarm.png)", ""]
+    spread = {m: runs for m, runs in {**methods, **swarm_methods}.items()
+              if runs and (m in swarm_methods or curves_of is None or m in curves_of)}
+    if spread:
+        plots.learning_curves_across_seeds(spread, base / "learning_curves_spread.png")
+        parts += ["Every method's mean across its seeds, with the range across seeds shaded (the training "
+                  "success rate is per UAV, on the training fields):", "",
+                  "![learning curves, mean and range across seeds](learning_curves_spread.png)", ""]
     path = base / "README.md"
     path.write_text("\n".join(parts).rstrip() + "\n")
     return path

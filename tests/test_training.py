@@ -444,3 +444,20 @@ def test_the_bounds_features_see_the_walls_floor_and_ceiling_in_the_heading_fram
     np.testing.assert_allclose(block[1, 8:], [1.0, 100.0 / rho], atol=1e-6)
     np.testing.assert_array_equal(f(raw)[:, :plain.size], plain(raw))
     assert TrainConfig().bounds_features is False
+
+
+def test_learning_curves_across_seeds_draw_the_mean_and_range(tmp_path):
+    """Two seeds logged at different steps: one figure, interpolated onto a common grid."""
+    pytest.importorskip("matplotlib")
+    from apf_marl import plots
+
+    runs = []
+    for k, steps in enumerate(([1000, 2000, 3000], [1500, 2500, 3500])):
+        logs = tmp_path / f"seed{k}" / "logs"
+        logs.mkdir(parents=True)
+        lines = ["time/total_timesteps,rollout/ep_rew_mean,rollout/success_rate"]
+        lines += [f"{s},{s / 100 + k},{0.1 * i}" for i, s in enumerate(steps)]
+        (logs / "progress.csv").write_text("\n".join(lines) + "\n")
+        runs.append(tmp_path / f"seed{k}")
+    out = plots.learning_curves_across_seeds({"ppo": runs}, tmp_path / "spread.png")
+    assert out.stat().st_size > 1000

@@ -152,8 +152,11 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
     eight = [s for s in table if s["n_uavs"] == 8 and s["controller"] not in SWARM_APFS]
     if eight:
         zero = all(s["collisions_uav"] == 0 for s in eight)
+        reached = ", ".join(f"{100 * s['agent_success_rate']:.1f} %" for s in eight)
         out.append(f"Target (no UAV–UAV collision on the 100 N = 8 test fields, every seed): "
-                   f"**{'met' if zero else 'not met'}**.")
+                   f"**{'met' if zero else 'not met'}** — read it with the UAVs that got anywhere: agents at "
+                   f"their goal {reached} per seed; a UAV that hits an obstacle or leaves the field early "
+                   "meets few others.")
     if runs:
         walls = [_wall_time(r) for r in runs]
         out.append(f"Budget: {', '.join(f'{_steps(r):,}' for r in runs)} agent-steps, "

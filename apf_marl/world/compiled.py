@@ -425,7 +425,9 @@ def _before(a: float, ia: int, b: float, ib: int) -> bool:
 @njit
 def _ahead(v: float, b: float) -> bool:
     """``_before(v, j, b, i)`` for an index j above i — as in :func:`smallest`, where columns
-    arrive in index order: by value, nan last (an equal value stays behind)."""
+    arrive in index order: by value, nan last (an equal value stays behind).  Why ``smallest``
+    does not call :func:`_insert_smallest`: without the index comparison it is 1.9× faster at
+    30 columns and 2.6× at 100 (same results; measured against each other in one process)."""
     return v < b or (b != b and v == v)
 
 

@@ -108,9 +108,10 @@ RL := baselines/rl
 RL_SEEDS := 0 1 2
 comma := ,
 space := $(subst ,, )
-RL_TRAIN := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1 $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
+RL_THREADS := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
+RL_TRAIN := $(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
 SWARM_RUN := ppo_swarm_mc5km
-RL_TRAIN_SWARM := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1 $(BIN)/apf-marl train --config configs/$(SWARM_RUN).yaml
+RL_TRAIN_SWARM := $(RL_THREADS) $(BIN)/apf-marl train --config configs/$(SWARM_RUN).yaml
 rl-baselines: $(STAMP)
 	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
 		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
@@ -129,6 +130,15 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$(SWARM_RUN)_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
 		--out $(RL)/$(SWARM_RUN)_test_n$$n --resume --no-plots || exit 1; done
+	@# residual PPO on the negotiated APF for swarms (N = 8)
+	for s in $(RL_SEEDS); do test -f $(RL)/residual_swarm_mc5km_seed$$s/model.zip || \
+		$(RL_THREADS) $(BIN)/apf-marl train --config configs/residual_swarm_mc5km.yaml --seed $$s \
+			--out $(RL)/residual_swarm_mc5km_seed$$s $$(test -d $(RL)/residual_swarm_mc5km_seed$$s/checkpoints && echo --resume) \
+			|| exit 1; done
+	$(BIN)/apf-marl eval \
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/residual_swarm_mc5km_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --episodes 100 --split test --workers 2 \
+		--out $(RL)/residual_swarm_mc5km_test_n8 --resume --no-plots
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -22,7 +22,7 @@ import numpy as np
 
 from apf_marl import plots
 from apf_marl.evaluation import read_episodes, summarize
-from apf_marl.report import display_name, markdown_table, rate_cell, results_table, swarm_table
+from apf_marl.report import display_name, markdown_table, paired_table, rate_cell, results_table, swarm_table
 from apf_marl.statistics import mcnemar
 
 __all__ = ["across_seeds", "main", "swarm_method_section", "write_readme"]
@@ -35,7 +35,7 @@ METHODS = ("ppo_mc5km", "ppo_mc5km_2m")
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
-SWARM_METHODS = ("ppo_swarm_mc5km", "ppo_swarm_2km")
+SWARM_METHODS = ("ppo_swarm_mc5km", "residual_swarm_mc5km", "ppo_swarm_2km")
 """The learned swarm methods: ``<base>/<method>_seed*/`` and ``<base>/<method>_test_n<N>/`` (the
 ``monte_carlo_5km_swarm`` test split at N UAVs), scored beside ``baselines/swarm_<N>``."""
 
@@ -119,6 +119,7 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
     table: list[dict[str, Any]] = []
     notes: list[str] = []
     pairs: list[list[str]] = []
+    differences: list[str] = []
     for n in SWARM_SIZES:
         path = base / f"{method}_test_n{n}" / "episodes.csv"
         if not path.exists():
@@ -144,11 +145,17 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
                 m = mcnemar(rows + apfs, "negotiated_apf", c, key="safe_success")
                 pairs.append([str(n), display_name(c), str(m.fields), str(m.only_b), str(m.only_a),
                               f"{m.p_value:.2g}"])
+        residuals = [c for c in learned if c.startswith("residual:")]
+        if residuals and "negotiated_apf" in summary:  # what the correction changes on its base controller
+            differences.append(f"N = {n}, each residual seed against its base controller on the same fields "
+                               "(bootstrap CIs over the fields both solve):")
+            differences += ["", paired_table(rows + apfs, "negotiated_apf", residuals), ""]
     out += [swarm_table(table), ""] if table else []
     out += notes + [""]
     if pairs:
         out += ["Paired with the negotiated APF on the same fields (exact McNemar on safe success):", "",
                 markdown_table(["N", "learned", "fields", "only learned", "only negotiated APF", "p"], pairs), ""]
+    out += differences
     eight = [s for s in table if s["n_uavs"] == 8 and s["controller"] not in SWARM_APFS]
     if eight:
         zero = all(s["collisions_uav"] == 0 for s in eight)

@@ -419,6 +419,13 @@ def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(
     assert "N = 4: not scored yet" in text and "**not met**" in text
     assert text.count("| 8 | t_apf |") == 1 and text.count("| 8 | negotiated_apf |") == 1
     assert text.count("| 8 | ppo:run_seed") == 6  # each seed in the swarm table and in the pairs
+    assert "against its base controller" not in text
+    residual = [{**r, "controller": f"residual:{tmp_path}/res_seed0/model.zip"} for r in apf
+                if r["controller"] == "negotiated_apf"]
+    (tmp_path / "rl" / "res_test_n8").mkdir()
+    evaluation.write_episodes(tmp_path / "rl" / "res_test_n8" / "episodes.csv", residual)
+    text = swarm_method_section(tmp_path / "rl", "res", [], tmp_path / "apfs")
+    assert "each residual seed against its base controller" in text and "Δ heading change" in text
 
 
 def test_the_bounds_features_see_the_walls_floor_and_ceiling_in_the_heading_frame():

@@ -123,7 +123,7 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
     for n in SWARM_SIZES:
         path = base / f"{method}_test_n{n}" / "episodes.csv"
         if not path.exists():
-            notes.append(f"- N = {n}: not scored yet.")
+            notes.append(f"- N = {n}: not scored.")
             continue
         rows = read_episodes(path)
         learned = list(dict.fromkeys(r["controller"] for r in rows))

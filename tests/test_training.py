@@ -416,7 +416,7 @@ def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(
     evaluation.write_episodes(tmp_path / "rl" / "run_test_n8" / "episodes.csv", learned)
     text = swarm_method_section(tmp_path / "rl", "run", [], tmp_path / "apfs")
     assert "N = 8, 2 fields" in text and "UAV–UAV collisions per seed 1, 0, 0" in text
-    assert "N = 4: not scored yet" in text and "**not met**" in text
+    assert "N = 4: not scored." in text and "**not met**" in text
     assert text.count("| 8 | t_apf |") == 1 and text.count("| 8 | negotiated_apf |") == 1
     assert text.count("| 8 | ppo:run_seed") == 6  # each seed in the swarm table and in the pairs
     assert "against its base controller" not in text

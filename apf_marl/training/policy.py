@@ -85,8 +85,8 @@ class LearnedPolicy(Controller):
                                            n_neighbors=self.layout.n_neighbors + int(more))
         if expected != self.features.space.shape:
             raise ControllerError(f"{self.name}: the model expects observations of shape {expected}, this "
-                                  f"scenario gives {self.features.space.shape} (neighbor/obstacle slot counts differ; a "
-                                  "scenario may have fewer neighbor slots than the model, not more)")
+                                  f"scenario gives {self.features.space.shape} (neighbor/obstacle slot counts "
+                                  "differ; a scenario may have fewer neighbor slots than the model, not more)")
 
     def reset(self, seed: int | None = None) -> None:
         super().reset(seed)

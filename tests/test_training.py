@@ -182,7 +182,7 @@ def test_the_swarm_training_fields_share_the_test_generator_but_never_a_test_fie
     training seed, and none of the fields it builds is one of the swarm test fields."""
     from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
 
-    venv = VectorSwarmVecEnv("train_swarm_5km", 3, seed=11, bounds_features=True)
+    venv = VectorSwarmVecEnv("train_swarm_5km", 3, seed=11, feature_switches={"bounds": True})
     venv.reset()
     assert all(is_train_seed(e._np_random_seed) for e in venv.vec.envs)
     assert all(is_train_seed(venv.vec.autoreset_seed(b, k)) for b in range(3) for k in range(1, 50))

@@ -65,6 +65,15 @@ class TrainConfig(BaseModel):
     """Feed the policy the bounds block of :class:`~apf_marl.training.features.PolicyFeatures`
     (distances to the walls, floor and ceiling).  Off by default so that runs saved before it
     existed load as they were trained; ``configs/ppo_swarm_mc5km.yaml`` turns it on."""
+    surface_features: bool = False
+    """Feed the policy the surface block of :class:`~apf_marl.training.features.PolicyFeatures`
+    (13 range rays and each obstacle slot's closest surface point).  Off by default, like
+    ``bounds_features``; ``configs/ppo_mc5km_rays.yaml`` turns it on."""
+
+    def feature_switches(self) -> dict[str, bool]:
+        """The optional blocks of :class:`~apf_marl.training.features.PolicyFeatures` this run's
+        policy reads, as its keyword arguments."""
+        return {"bounds": self.bounds_features, "surface": self.surface_features}
 
     @classmethod
     def parse(cls, data: dict[str, Any], source: str = "config") -> "TrainConfig":

@@ -18,6 +18,7 @@ from apf_marl import _libm
 from apf_marl import slots as S
 from apf_marl.environment.observation import ObservationLayout
 from apf_marl.scenarios.spec import Scenario
+from apf_marl.training.surface import SurfaceView
 
 __all__ = ["PolicyFeatures"]
 
@@ -55,10 +56,14 @@ class PolicyFeatures:
     observation has the position but not the bounds, and a policy without them cannot tell 500 m
     of altitude from 100 m (``baselines/rl``: policies trained without them climb out through
     the ceiling).
+
+    ``surface=True`` adds :class:`~apf_marl.training.surface.SurfaceView`'s block after it: the
+    free range along 13 rays (the field's bounds count as walls) and each obstacle slot's
+    closest surface point, both in the heading frame (13 + 3·M values).
     """
 
     def __init__(self, layout: ObservationLayout, scenario: Scenario, extra: int = 0,
-                 n_neighbors: int | None = None, bounds: bool = False) -> None:
+                 n_neighbors: int | None = None, bounds: bool = False, surface: bool = False) -> None:
         self.layout = layout
         self.extra = int(extra)
         self.bounds = bool(bounds)
@@ -79,8 +84,11 @@ class PolicyFeatures:
         self.neighbor_size = 6 + m + 2
         self.obstacle_size = 3 + 3 + 3 + 1 + 2 + 3 + 1 + 1
         self.bounds_size = BOUNDS_SIZE if self.bounds else 0
+        self.surface = SurfaceView(layout, self.low, self.high, self.reach) if surface else None
+        """The range rays and closest points (class doc), or None."""
+        self.surface_size = self.surface.size if self.surface is not None else 0
         self.size = (8 + self.n_neighbors * self.neighbor_size + layout.n_obstacles * self.obstacle_size
-                     + self.bounds_size + self.extra)
+                     + self.bounds_size + self.surface_size + self.extra)
 
     def _bounds_block(self, position: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
         """The four walls as proximity vectors in the heading frame, then floor and ceiling
@@ -161,6 +169,8 @@ class PolicyFeatures:
             parts.append((block * valid).reshape(n, -1))
         if self.bounds:
             parts.append(self._bounds_block(obs[:, S.POSITION:S.POSITION + 3], cos, sin))
+        if self.surface is not None:
+            parts.append(self.surface(obs))
         if self.extra:
             parts.append(obs[:, L.size :])
         out = np.clip(np.concatenate(parts, axis=1), -CLIP, CLIP).astype(np.float32)

@@ -76,12 +76,12 @@ class LearnedPolicy(Controller):
         if self.config.residual is not None:
             self.base = controllers.make(self.config.residual, scenario=self.scenario, layout=self.layout)
         extra = 3 if self.base is not None else 0
-        bounds = self.config.bounds_features
-        self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, bounds=bounds)
+        switches = self.config.feature_switches()
+        self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, **switches)
         expected = self.model.observation_space.shape
         more = (expected[0] - self.features.size) / self.features.neighbor_size if len(expected) == 1 else -1
         if more > 0 and more == int(more):  # trained with more neighbor slots: those are empty here
-            self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, bounds=bounds,
+            self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, **switches,
                                            n_neighbors=self.layout.n_neighbors + int(more))
         if expected != self.features.space.shape:
             raise ControllerError(f"{self.name}: the model expects observations of shape {expected}, this "

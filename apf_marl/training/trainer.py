@@ -46,7 +46,7 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
     overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
     return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
                              residual=config.residual, alpha=config.alpha,
-                             bounds_features=config.bounds_features, **overrides)
+                             feature_switches=config.feature_switches(), **overrides)
 
 
 def latest_checkpoint(out: Path) -> Path | None:

@@ -21,7 +21,7 @@ itself:
 from __future__ import annotations
 
 import time
-from typing import Any, Callable, Sequence
+from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 from gymnasium import spaces
@@ -39,7 +39,8 @@ class SwarmVecEnv(VecEnv):
     ``env_fns``: callables making the envs (all with the same agents and spaces).
     ``features``: feed :class:`PolicyFeatures` rather than the raw observation.
     ``command_only``: the policy outputs the 3 command slots [v, ω, μ]; any message slots of
-    the env's action are sent as 0.  ``bounds_features``: with the features' bounds block.
+    the env's action are sent as 0.  ``feature_switches``: the features' optional blocks
+    (:meth:`TrainConfig.feature_switches`).
     """
 
     def __init__(
@@ -48,7 +49,7 @@ class SwarmVecEnv(VecEnv):
         seed: int | None = None,
         features: bool = True,
         command_only: bool = True,
-        bounds_features: bool = False,
+        feature_switches: Mapping[str, bool] | None = None,
     ) -> None:
         if not env_fns:
             raise ValueError("env_fns must hold at least one env factory")
@@ -65,7 +66,7 @@ class SwarmVecEnv(VecEnv):
         self.raw_action_space = first.action_space(a0)
         self.features = (
             PolicyFeatures(first.layout, first.scenario, extra=raw_obs.shape[0] - first.layout.size,
-                           bounds=bounds_features)
+                           **(feature_switches or {}))
             if features else None
         )
         obs_space = self.features.space if features else raw_obs

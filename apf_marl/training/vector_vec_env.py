@@ -17,7 +17,7 @@ env flies ``residual_command(base, r, α)`` with the base controller over the wh
 from __future__ import annotations
 
 import time
-from typing import Any, Sequence
+from typing import Any, Mapping, Sequence
 
 import numpy as np
 from gymnasium import spaces
@@ -35,12 +35,14 @@ class VectorSwarmVecEnv(VecEnv):
 
     ``features``: feed :class:`PolicyFeatures` rather than the raw observation; the policy outputs
     the 3 command slots [v, ω, μ] (message slots are sent as 0, or as the base controller's for
-    residual RL); ``bounds_features``: with the features' bounds block; ``overrides`` patch the
+    residual RL); ``feature_switches``: the features' optional blocks
+    (:meth:`TrainConfig.feature_switches`, e.g. ``{"bounds": True}``); ``overrides`` patch the
     scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
-                 residual: str | None = None, alpha: float = 0.5, bounds_features: bool = False,
+                 residual: str | None = None, alpha: float = 0.5,
+                 feature_switches: Mapping[str, bool] | None = None,
                  **overrides: Any) -> None:
         import apf_marl
         from apf_marl import controllers
@@ -57,7 +59,7 @@ class VectorSwarmVecEnv(VecEnv):
         extra = 3 if self.base is not None else 0
         self.raw_size = self.vec.layout.size
         self.features = PolicyFeatures(self.vec.layout, self.vec.scenario, extra=extra,
-                                       bounds=bounds_features) if features else None
+                                       **(feature_switches or {})) if features else None
         if self.features is not None:
             obs_space = self.features.space
         else:

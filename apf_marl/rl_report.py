@@ -25,7 +25,7 @@ from apf_marl.evaluation import read_episodes, summarize
 from apf_marl.report import display_name, markdown_table, paired_table, rate_cell, results_table, swarm_table
 from apf_marl.statistics import mcnemar
 
-__all__ = ["across_seeds", "main", "swarm_method_section", "write_readme"]
+__all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
 
 METHODS = ("ppo_mc5km", "ppo_mc5km_2m")
 """The learned methods of the page: ``<base>/<method>_seed*/`` (training runs) and
@@ -70,6 +70,38 @@ def _steps(run: Path) -> int:
     return int(float(rows[-1]["time/total_timesteps"])) if rows else 0
 
 
+def _iqm_cell(summary: dict[str, dict[str, Any]], learned: list[str], key: str) -> str:
+    """``IQM **x %** [lo, hi]`` of the rate ``key`` across the seeds ``learned``."""
+    iqm, lo, hi = across_seeds([summary[c][f"{key}_rate"] for c in learned])
+    return f"IQM **{100 * iqm:.1f} %** [{100 * lo:.1f}, {100 * hi:.1f}]"
+
+
+def _mcnemar_rows(rows: list[dict[str, Any]], learned: list[str], apfs: tuple[str, ...],
+                  lead: tuple[str, ...] = ()) -> list[list[str]]:
+    """One table row per (seed, APF) pair: ``lead`` cells, the two names, the fields, the fields only
+    the learned policy / only the APF passes safely, and the exact McNemar p-value."""
+    out = []
+    for c in learned:
+        for a in apfs:
+            m = mcnemar(rows, a, c, key="safe_success")
+            out.append([*lead, display_name(c), display_name(a), str(m.fields), str(m.only_b), str(m.only_a),
+                        f"{m.p_value:.2g}"])
+    return out
+
+
+def base_controller(controller: str) -> str | None:
+    """The base controller of a ``residual:PATH`` row, read from the ``train_config.yaml`` saved
+    beside its model (None for any other row, or when the file is missing)."""
+    if not controller.startswith("residual:"):
+        return None
+    config = Path(controller.split(":", 1)[1]).parent / "train_config.yaml"
+    if not config.exists():
+        return None
+    import yaml
+
+    return (yaml.safe_load(config.read_text()) or {}).get("residual")
+
+
 def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dict[str, Any]]) -> str:
     """One learned method: its seeds on the test fields beside the APFs, across-seed IQM, pairs."""
     rows = read_episodes(base / f"{method}_test" / "episodes.csv")
@@ -81,9 +113,8 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     out = [f"### `{method}`: {len(learned)} training seeds on the {len(fields)} test fields",
            "", results_table([summary[c] for c in order]), ""]
     for key in ("safe_success", "success"):
-        iqm, lo, hi = across_seeds([summary[c][f"{key}_rate"] for c in learned])
-        out.append(f"- {key.replace('_', ' ')} across seeds: IQM **{100 * iqm:.1f} %** [{100 * lo:.1f}, "
-                   f"{100 * hi:.1f}] (rliable, stratified bootstrap over the {len(learned)} seeds); per seed "
+        out.append(f"- {key.replace('_', ' ')} across seeds: {_iqm_cell(summary, learned, key)} (rliable, "
+                   f"stratified bootstrap over the {len(learned)} seeds); per seed "
                    + ", ".join(f"{100 * summary[c][f'{key}_rate']:.1f} %" for c in learned) + ".")
     walls = [_wall_time(r) for r in runs]
     out.append(f"- Budget: {', '.join(f'{_steps(r):,}' for r in runs)} agent-steps, "
@@ -91,13 +122,7 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
                "(the seeds trained side by side).")
     out += ["", "Paired on the same fields (exact McNemar on safe success: fields only the learned policy "
             "passes / only the APF passes):", ""]
-    lines = []
-    for c in learned:
-        for a in ("t_apf", "negotiated_apf"):
-            if a in summary:
-                m = mcnemar(rows + apfs, a, c, key="safe_success")
-                lines.append([display_name(c), display_name(a), str(m.fields), str(m.only_b), str(m.only_a),
-                              f"{m.p_value:.2g}"])
+    lines = _mcnemar_rows(rows + apfs, learned, tuple(a for a in ("t_apf", "negotiated_apf") if a in summary))
     out += [markdown_table(["learned", "APF", "fields", "only learned", "only APF", "p"], lines), ""]
     best = max(learned, key=lambda c: (summary[c]["safe_success_rate"], c))
     t, neg = summary.get("t_apf"), summary.get("negotiated_apf")
@@ -133,23 +158,22 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
             if apf_path.exists() else []
         summary = {s["controller"]: {**s, "n_uavs": n} for s in summarize(rows + apfs)}
         table += [summary[c] for c in learned + [a for a in SWARM_APFS if a in summary]]
-        parts = []
-        for key, what in (("safe_success", "safe success"), ("agent_success", "agents at their goal")):
-            iqm, lo, hi = across_seeds([summary[c][f"{key}_rate"] for c in learned])
-            parts.append(f"{what} IQM **{100 * iqm:.1f} %** [{100 * lo:.1f}, {100 * hi:.1f}]")
+        parts = [f"{what} {_iqm_cell(summary, learned, key)}"
+                 for key, what in (("safe_success", "safe success"), ("agent_success", "agents at their goal"))]
         uav = [summary[c]["collisions_uav"] for c in learned]
         notes.append(f"- N = {n}, {len(fields)} fields: " + "; ".join(parts) + " (across the seeds); UAV–UAV "
                      f"collisions per seed {', '.join(map(str, uav))}.")
-        for c in learned:
-            if "negotiated_apf" in summary:
-                m = mcnemar(rows + apfs, "negotiated_apf", c, key="safe_success")
-                pairs.append([str(n), display_name(c), str(m.fields), str(m.only_b), str(m.only_a),
-                              f"{m.p_value:.2g}"])
-        residuals = [c for c in learned if c.startswith("residual:")]
-        if residuals and "negotiated_apf" in summary:  # what the correction changes on its base controller
-            differences.append(f"N = {n}, each residual seed against its base controller on the same fields "
-                               "(bootstrap CIs over the fields both solve):")
-            differences += ["", paired_table(rows + apfs, "negotiated_apf", residuals), ""]
+        if "negotiated_apf" in summary:
+            paired = _mcnemar_rows(rows + apfs, learned, ("negotiated_apf",), (str(n),))
+            pairs += [[row[0], row[1], *row[3:]] for row in paired]  # one APF: its name column dropped
+        by_base: dict[str, list[str]] = {}
+        for c in learned:  # what each correction changes on its own base controller
+            if (b := base_controller(c)) is not None and b in summary:
+                by_base.setdefault(b, []).append(c)
+        for b, residuals in by_base.items():
+            differences.append(f"N = {n}, each residual seed against its base controller ({display_name(b)}) on "
+                               "the same fields (bootstrap CIs over the fields both solve):")
+            differences += ["", paired_table(rows + apfs, b, residuals), ""]
     out += [swarm_table(table), ""] if table else []
     out += notes + [""]
     if pairs:

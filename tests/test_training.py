@@ -400,7 +400,8 @@ def test_the_rl_report_takes_the_interquartile_mean_across_seeds():
 
 def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(tmp_path):
     """The swarm section reads ``<run>_test_n<N>`` and ``swarm_<N>`` and keeps only the APF rows
-    of the fields the learned seeds flew; it counts UAV–UAV collisions per seed for the target."""
+    of the fields the learned seeds flew; it counts UAV–UAV collisions per seed for the target,
+    and pairs a residual seed with the base controller its ``train_config.yaml`` names."""
     pytest.importorskip("rliable")
     from apf_marl.rl_report import swarm_method_section
 
@@ -424,6 +425,10 @@ def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(
                 if r["controller"] == "negotiated_apf"]
     (tmp_path / "rl" / "res_test_n8").mkdir()
     evaluation.write_episodes(tmp_path / "rl" / "res_test_n8" / "episodes.csv", residual)
+    text = swarm_method_section(tmp_path / "rl", "res", [], tmp_path / "apfs")
+    assert "against its base controller" not in text  # no train_config.yaml: the base is unknown
+    (tmp_path / "res_seed0").mkdir()
+    (tmp_path / "res_seed0" / "train_config.yaml").write_text("residual: negotiated_apf\n")
     text = swarm_method_section(tmp_path / "rl", "res", [], tmp_path / "apfs")
     assert "each residual seed against its base controller" in text and "Δ heading change" in text
 

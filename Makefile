@@ -139,6 +139,24 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/residual_swarm_mc5km_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --episodes 100 --split test --workers 2 \
 		--out $(RL)/residual_swarm_mc5km_test_n8 --resume --no-plots
+	@# PPO from scratch with the bounds and surface blocks (2 M agent-steps a seed), on the 300 test fields
+	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_rays_seed$$s/model.zip || \
+		$(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km_rays.yaml --seed $$s \
+			--out $(RL)/ppo_mc5km_rays_seed$$s $$(test -d $(RL)/ppo_mc5km_rays_seed$$s/checkpoints && echo --resume) \
+			|| exit 1; done
+	$(BIN)/apf-marl eval \
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_mc5km_rays_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/ppo_mc5km_rays_test \
+		--resume --no-plots
+	@# the swarm policy with the surface block, scored as the one above
+	for s in $(RL_SEEDS); do test -f $(RL)/ppo_swarm_mc5km_rays_seed$$s/model.zip || \
+		$(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_swarm_mc5km_rays.yaml --seed $$s \
+			--out $(RL)/ppo_swarm_mc5km_rays_seed$$s \
+			$$(test -d $(RL)/ppo_swarm_mc5km_rays_seed$$s/checkpoints && echo --resume) || exit 1; done
+	for n in 8 4 16; do $(BIN)/apf-marl eval \
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_swarm_mc5km_rays_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
+		--out $(RL)/ppo_swarm_mc5km_rays_test_n$$n --resume --no-plots || exit 1; done
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -27,15 +27,19 @@ from apf_marl.statistics import mcnemar
 
 __all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
 
-METHODS = ("ppo_mc5km", "ppo_mc5km_2m")
+METHODS = ("ppo_mc5km_rays", "ppo_mc5km", "ppo_mc5km_2m")
 """The learned methods of the page: ``<base>/<method>_seed*/`` (training runs) and
-``<base>/<method>_test/`` (their test rows); the first one's learning curves are drawn (the
-2 M-step runs are the first part of the 5 M-step ones)."""
+``<base>/<method>_test/`` (their test rows).  ``ppo_mc5km_rays`` reads the bounds and surface
+blocks; ``ppo_mc5km``, on the raw slots, is its ablation."""
+
+CURVES_OF = ("ppo_mc5km_rays", "ppo_mc5km")
+"""The methods whose learning curves are drawn (the 2 M-step runs are the first part of the
+5 M-step ones)."""
 
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
-SWARM_METHODS = ("ppo_swarm_mc5km", "residual_swarm_mc5km", "ppo_swarm_2km")
+SWARM_METHODS = ("ppo_swarm_mc5km_rays", "ppo_swarm_mc5km", "residual_swarm_mc5km", "ppo_swarm_2km")
 """The learned swarm methods: ``<base>/<method>_seed*/`` and ``<base>/<method>_test_n<N>/`` (the
 ``monte_carlo_5km_swarm`` test split at N UAVs), scored beside ``baselines/swarm_<N>``."""
 
@@ -248,7 +252,7 @@ def main(argv: list[str] | None = None) -> int:
     methods = {m: seeds(m) for m in METHODS if (base / f"{m}_test" / "episodes.csv").exists()}
     swarm = {m: seeds(m) for m in SWARM_METHODS if any((base / f"{m}_test_n{n}").is_dir() for n in SWARM_SIZES)}
     intro = Path(args.intro).read_text() if args.intro else (base / "INTRO.md").read_text()
-    print(write_readme(base, methods=methods, intro=intro, curves_of=METHODS[:1], swarm_methods=swarm))
+    print(write_readme(base, methods=methods, intro=intro, curves_of=CURVES_OF, swarm_methods=swarm))
     return 0
 
 

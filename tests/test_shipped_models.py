@@ -1,0 +1,31 @@
+"""The checkpoints shipped in ``baselines/rl`` reproduce their committed test rows."""
+
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import pytest
+
+pytest.importorskip("stable_baselines3")
+
+from apf_marl import evaluation  # noqa: E402
+
+RL = Path(__file__).resolve().parent.parent / "baselines" / "rl"
+
+
+@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays", 1), ("ppo_mc5km", 1)])
+def test_a_shipped_single_uav_policy_flies_its_first_test_fields_as_committed(run, seed):
+    """``ppo:baselines/rl/<run>/model.zip`` (the best seed) on the first two test fields: the same
+    outcome, step count and path length as that seed's rows in ``<run>_test/episodes.csv``."""
+    model = RL / run / "model.zip"
+    assert model.resolve().parent.name == f"{run}_seed{seed}"
+    with (RL / f"{run}_test" / "episodes.csv").open(newline="") as f:
+        committed = {int(r["episode"]): r for r in csv.DictReader(f)
+                     if r["controller"] == f"ppo:baselines/rl/{run}_seed{seed}/model.zip"}
+    rows = evaluation.evaluate([f"ppo:{model}"], "monte_carlo_5km", 2, seed=evaluation.SPLITS["test"])
+    for row in rows:
+        want = committed[row["episode"]]
+        assert str(row["success"]) == want["success"] and str(row["safe_success"]) == want["safe_success"]
+        assert row["steps"] == int(want["steps"])
+        assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)

@@ -194,7 +194,10 @@ def test_monte_carlo_generator_is_frozen(seed):
     assert (len(env.field_obstacles), hashlib.sha256(blob.encode()).hexdigest()[:16]) == FROZEN[seed]
 
 
-FROZEN_V2 = {0: (14, "bb9c65307a15d0ad"), 1: (45, "d3e6dcce3bfec129"), 2: (13, "475d7fb68b4677ab")}
+FROZEN_V2 = {0: (14, "bb9c65307a15d0ad"), 1: (45, "d3e6dcce3bfec129"), 2: (13, "3279982e37f1a4ff")}
+"""Seed 2's facing U takes its yaw from the C library's atan2.  Its first fingerprint, taken with
+numpy's arctan2 on another machine, did not reproduce on an AVX2 one; numpy's arctan2 has a
+CPU-dependent last bit (``apf_marl._libm``), the likely cause (not confirmed on the first machine)."""
 FROZEN_SWARM = {0: (27, "8cd1edbdac949a2b"), 1: (34, "7a0f5cfd6604fa40"), 2: (25, "f0bc1dd780f1e605")}
 
 

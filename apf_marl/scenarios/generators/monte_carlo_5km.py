@@ -4,6 +4,7 @@ new type name."""
 
 from __future__ import annotations
 
+import math
 from typing import Literal
 
 import numpy as np
@@ -90,12 +91,12 @@ def _monte_carlo_5km_v2(scenario: Scenario, g: MonteCarlo5kmV2, rng: np.random.G
     if u_axis == "present":
         u = _random_u(g, rng, ends)
     elif u_axis == "facing":
-        frac = float(rng.uniform(0.4, 0.6))
+        frac = float(rng.uniform(0.4, 0.6))  # the yaw below from the C library: numpy's arctan2 depends on the CPU
         centre = start[:2] + frac * (goal[:2] - start[:2])
         back = start[:2] - centre
         u = UShapeSpec(
             type="u_shape", center=centre.tolist(), width=_uniform(rng, g.u_width), depth=_uniform(rng, g.u_depth),
-            thickness=g.u_thickness, height=[0.0, g.u_top], yaw=float(np.arctan2(back[1], back[0])),
+            thickness=g.u_thickness, height=[0.0, g.u_top], yaw=math.atan2(float(back[1]), float(back[0])),
         )
     if u is not None:
         obstacles.append(u)

@@ -110,8 +110,7 @@ comma := ,
 space := $(subst ,, )
 RL_THREADS := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
 RL_TRAIN := $(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
-SWARM_RUN := ppo_swarm_mc5km
-RL_TRAIN_SWARM := $(RL_THREADS) $(BIN)/apf-marl train --config configs/$(SWARM_RUN).yaml
+SWARM_RUNS := ppo_swarm_mc5km ppo_swarm_mc5km_rays
 rl-baselines: $(STAMP)
 	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
 		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
@@ -122,14 +121,15 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$${run}_test --resume \
 		--no-plots || exit 1; done
-	@# the swarm policy: trained on 8 UAVs, scored on 100 test fields at N = 8, 4 and 16
-	for s in $(RL_SEEDS); do test -f $(RL)/$(SWARM_RUN)_seed$$s/model.zip || \
-		$(RL_TRAIN_SWARM) --seed $$s --out $(RL)/$(SWARM_RUN)_seed$$s \
-			$$(test -d $(RL)/$(SWARM_RUN)_seed$$s/checkpoints && echo --resume) || exit 1; done
+	@# the swarm policies (raw slots, then with the surface block): trained on 8 UAVs, scored on 100
+	@# test fields at N = 8, 4 and 16
+	for run in $(SWARM_RUNS); do for s in $(RL_SEEDS); do test -f $(RL)/$${run}_seed$$s/model.zip || \
+		$(RL_THREADS) $(BIN)/apf-marl train --config configs/$$run.yaml --seed $$s --out $(RL)/$${run}_seed$$s \
+			$$(test -d $(RL)/$${run}_seed$$s/checkpoints && echo --resume) || exit 1; done; \
 	for n in 8 4 16; do $(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$(SWARM_RUN)_seed$(s)/model.zip)) \
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
-		--out $(RL)/$(SWARM_RUN)_test_n$$n --resume --no-plots || exit 1; done
+		--out $(RL)/$${run}_test_n$$n --resume --no-plots || exit 1; done; done
 	@# residual PPO on the negotiated APF for swarms (N = 8)
 	for s in $(RL_SEEDS); do test -f $(RL)/residual_swarm_mc5km_seed$$s/model.zip || \
 		$(RL_THREADS) $(BIN)/apf-marl train --config configs/residual_swarm_mc5km.yaml --seed $$s \
@@ -148,15 +148,6 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_mc5km_rays_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/ppo_mc5km_rays_test \
 		--resume --no-plots
-	@# the swarm policy with the surface block, scored as the one above
-	for s in $(RL_SEEDS); do test -f $(RL)/ppo_swarm_mc5km_rays_seed$$s/model.zip || \
-		$(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_swarm_mc5km_rays.yaml --seed $$s \
-			--out $(RL)/ppo_swarm_mc5km_rays_seed$$s \
-			$$(test -d $(RL)/ppo_swarm_mc5km_rays_seed$$s/checkpoints && echo --resume) || exit 1; done
-	for n in 8 4 16; do $(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_swarm_mc5km_rays_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
-		--out $(RL)/ppo_swarm_mc5km_rays_test_n$$n --resume --no-plots || exit 1; done
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

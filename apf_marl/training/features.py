@@ -18,6 +18,7 @@ from apf_marl import _libm
 from apf_marl import slots as S
 from apf_marl.environment.observation import ObservationLayout
 from apf_marl.scenarios.spec import Scenario
+from apf_marl.training.frames import to_heading_frame, to_heading_frame_3d
 from apf_marl.training.surface import SurfaceView
 
 __all__ = ["PolicyFeatures"]
@@ -26,17 +27,6 @@ CLIP = 5.0
 
 BOUNDS_SIZE = 10
 """The bounds block: 4 walls × 2 (heading frame) + floor + ceiling."""
-
-
-def _to_heading_frame(xy: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
-    """Rotate ``(..., 2)`` world vectors by −φ; ``cos``/``sin`` broadcast over the leading axes."""
-    x, y = xy[..., 0], xy[..., 1]
-    return np.stack([cos * x + sin * y, -sin * x + cos * y], axis=-1)
-
-
-def _heading_frame_3d(v: np.ndarray, cos: np.ndarray, sin: np.ndarray, scale: float) -> np.ndarray:
-    """``(..., 3)`` world vectors: horizontal part rotated by −φ, z kept, all divided by ``scale``."""
-    return np.concatenate([_to_heading_frame(v[..., 0:2], cos, sin), v[..., 2:3]], axis=-1) / scale
 
 
 class PolicyFeatures:
@@ -97,7 +87,7 @@ class PolicyFeatures:
                         position[:, 1] - self.low[1], self.high[1] - position[:, 1]], axis=1)
         toward = np.array([[-1.0, 0.0], [1.0, 0.0], [0.0, -1.0], [0.0, 1.0]])  # world direction to each wall
         near = 1.0 - np.minimum(np.maximum(gap, 0.0), self.reach) / self.reach
-        walls = _to_heading_frame(toward[None, :, :] * near[..., None], cos[:, None], sin[:, None])
+        walls = to_heading_frame(toward[None, :, :] * near[..., None], cos[:, None], sin[:, None])
         floor = np.minimum(np.maximum(position[:, 2] - self.low[2], 0.0), self.reach) / self.reach
         ceiling = np.minimum(np.maximum(self.high[2] - position[:, 2], 0.0), self.reach) / self.reach
         return np.concatenate([walls.reshape(len(position), -1), floor[:, None], ceiling[:, None]], axis=1)
@@ -120,7 +110,7 @@ class PolicyFeatures:
         goal = obs[:, S.GOAL_VECTOR:S.GOAL_VECTOR + 3]
         dist = obs[:, S.GOAL_DISTANCE]
         unit = goal / np.maximum(dist, 1e-9)[:, None]
-        unit_xy = _to_heading_frame(unit[:, :2], cos, sin)
+        unit_xy = to_heading_frame(unit[:, :2], cos, sin)
         span = max(self.v_max - self.v_min, 1e-9)
         parts = [
             unit_xy,
@@ -136,8 +126,8 @@ class PolicyFeatures:
             m = L.message_size
             nb = obs[:, L.neighbor_slice].reshape(n, K, L.neighbor_size)
             c, s = cos[:, None], sin[:, None]
-            rel = _heading_frame_3d(nb[..., S.NB_POSITION:S.NB_POSITION + 3], c, s, self.reach)
-            vel = _heading_frame_3d(nb[..., S.NB_VELOCITY:S.NB_VELOCITY + 3], c, s, self.v_max)
+            rel = to_heading_frame_3d(nb[..., S.NB_POSITION:S.NB_POSITION + 3], c, s, self.reach)
+            vel = to_heading_frame_3d(nb[..., S.NB_VELOCITY:S.NB_VELOCITY + 3], c, s, self.v_max)
             age, valid = S.nb_age(m), S.nb_valid(m)
             message = nb[..., S.NB_MESSAGE:S.NB_MESSAGE + m]
             block = np.concatenate([rel, vel, message, nb[..., age:age + 1], nb[..., valid:valid + 1]], axis=-1)
@@ -148,9 +138,9 @@ class PolicyFeatures:
         if M:
             ob = obs[:, L.obstacle_slice].reshape(n, M, S.OBSTACLE_SLOT_SIZE)
             c, s = cos[:, None], sin[:, None]
-            centre = _heading_frame_3d(ob[..., S.OB_CENTER:S.OB_CENTER + 3], c, s, self.reach)
+            centre = to_heading_frame_3d(ob[..., S.OB_CENTER:S.OB_CENTER + 3], c, s, self.reach)
             rel_yaw = ob[..., S.OB_YAW] - heading[:, None]
-            vel = _heading_frame_3d(ob[..., S.OB_VELOCITY:S.OB_VELOCITY + 3], c, s, self.v_max)
+            vel = to_heading_frame_3d(ob[..., S.OB_VELOCITY:S.OB_VELOCITY + 3], c, s, self.v_max)
             valid = ob[..., S.OB_VALID:S.OB_VALID + 1]
             block = np.concatenate(
                 [

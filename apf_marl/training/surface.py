@@ -25,6 +25,7 @@ import numpy as np
 
 from apf_marl.controllers.perception import SlotGeometry
 from apf_marl.environment.observation import ObservationLayout, decode
+from apf_marl.training.frames import to_heading_frame_3d
 
 __all__ = ["RAY_DIRECTIONS", "RAY_LENGTH", "SurfaceView"]
 
@@ -96,10 +97,7 @@ class SurfaceView:
     def closest_points(self, slots: SlotGeometry, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
         """Each slot's nearest surface point, heading frame, over ρ0: ``(N, 3·M)`` (0 if empty)."""
         _, q = slots.closest()
-        x, y = q[..., 0], q[..., 1]
-        c, s = cos[:, None], sin[:, None]
-        local = np.stack([c * x + s * y, -s * x + c * y, q[..., 2]], axis=-1) / self.reach
-        return local.reshape(len(cos), -1)
+        return to_heading_frame_3d(q, cos[:, None], sin[:, None], self.reach).reshape(len(cos), -1)
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         obs = np.asarray(obs, dtype=np.float64)[:, :self.layout.size]

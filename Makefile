@@ -111,6 +111,7 @@ space := $(subst ,, )
 RL_THREADS := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
 RL_TRAIN := $(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
 SWARM_RUNS := ppo_swarm_mc5km ppo_swarm_mc5km_rays
+SURFACE_RUNS := ppo_mc5km_rays ppo_mc5km_rays_gamma999
 rl-baselines: $(STAMP)
 	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
 		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
@@ -139,15 +140,15 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/residual_swarm_mc5km_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --episodes 100 --split test --workers 2 \
 		--out $(RL)/residual_swarm_mc5km_test_n8 --resume --no-plots
-	@# PPO from scratch with the bounds and surface blocks (2 M agent-steps a seed), on the 300 test fields
-	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_rays_seed$$s/model.zip || \
-		$(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km_rays.yaml --seed $$s \
-			--out $(RL)/ppo_mc5km_rays_seed$$s $$(test -d $(RL)/ppo_mc5km_rays_seed$$s/checkpoints && echo --resume) \
-			|| exit 1; done
+	@# PPO from scratch with the bounds and surface blocks (2 M agent-steps a seed; at discount 0.99, then
+	@# 0.999), on the 300 test fields
+	for run in $(SURFACE_RUNS); do for s in $(RL_SEEDS); do test -f $(RL)/$${run}_seed$$s/model.zip || \
+		$(RL_THREADS) $(BIN)/apf-marl train --config configs/$$run.yaml --seed $$s --out $(RL)/$${run}_seed$$s \
+			$$(test -d $(RL)/$${run}_seed$$s/checkpoints && echo --resume) || exit 1; done; \
 	$(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_mc5km_rays_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/ppo_mc5km_rays_test \
-		--resume --no-plots
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$${run}_test \
+		--resume --no-plots || exit 1; done
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -111,7 +111,7 @@ space := $(subst ,, )
 RL_THREADS := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
 RL_TRAIN := $(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
 SWARM_RUNS := ppo_swarm_mc5km ppo_swarm_mc5km_rays
-SURFACE_RUNS := ppo_mc5km_rays ppo_mc5km_rays_gamma999
+SURFACE_RUNS := ppo_mc5km_rays
 rl-baselines: $(STAMP)
 	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
 		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
@@ -140,8 +140,7 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/residual_swarm_mc5km_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --episodes 100 --split test --workers 2 \
 		--out $(RL)/residual_swarm_mc5km_test_n8 --resume --no-plots
-	@# PPO from scratch with the bounds and surface blocks (2 M agent-steps a seed; at discount 0.99, then
-	@# 0.999), on the 300 test fields
+	@# PPO from scratch with the bounds and surface blocks (2 M agent-steps a seed), on the 300 test fields
 	for run in $(SURFACE_RUNS); do for s in $(RL_SEEDS); do test -f $(RL)/$${run}_seed$$s/model.zip || \
 		$(RL_THREADS) $(BIN)/apf-marl train --config configs/$$run.yaml --seed $$s --out $(RL)/$${run}_seed$$s \
 			$$(test -d $(RL)/$${run}_seed$$s/checkpoints && echo --resume) || exit 1; done; \

@@ -1,9 +1,11 @@
-# PPO from scratch with the surface features and a longer horizon: ppo_mc5km_rays's recipe with
-# the discount raised from 0.99 to 0.999, nothing else changed. At dt 0.1 s and 20 m/s a discount
-# gamma looks about 1/(1 - gamma) steps ahead: 100 steps (200 m) at 0.99, less than a U-shape's
-# 300-600 m depth, so backing out of a U costs progress now for a goal the learner barely sees;
-# 1,000 steps (2 km) at 0.999. Declared before training; ppo_mc5km_rays is its ablation row
-# (docs/training.md). baselines/rl trains seeds 0, 1 and 2 of it (make rl-baselines).
+# PPO from scratch with the surface features and a longer horizon, declared before training:
+# ppo_mc5km_rays's recipe with the discount raised from 0.99 to 0.999, nothing else changed. At
+# dt 0.1 s and 20 m/s a discount gamma looks about 1/(1 - gamma) steps ahead: 100 steps (200 m)
+# at 0.99, less than a U-shape's 300-600 m depth, so backing out of a U costs progress now for a
+# goal the learner barely sees; 1,000 steps (2 km) at 0.999. Not a baseline: on 40 development
+# fields its three seeds reached 10.0, 22.5 and 7.5 % safe success against ppo_mc5km_rays's 50.0,
+# 70.0 and 52.5 %, most failures now stalls within 400 m of the goal (baselines/rl/INTRO.md), so
+# it was never flown on a test field.
 algo: ppo
 scenario: train_fields_2km
 timesteps: 2000000

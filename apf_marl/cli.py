@@ -89,6 +89,12 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument("--out", required=True, help="run folder (model.zip, train_config.yaml, checkpoints/, logs/)")
     tr.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
     tr.add_argument("--no-progress", action="store_true")
+    se = sub.add_parser("select", help="keep a training run's checkpoint with the most safe successes on "
+                                       "development fields (docs/training.md)")
+    se.add_argument("--run", required=True, help="a run folder of `apf-marl train` (model.zip, checkpoints/)")
+    se.add_argument("--development", required=True, nargs="+", metavar="EVAL_DIR",
+                    help="folder(s) of `apf-marl eval --split development` holding every candidate")
+    se.add_argument("--out", required=True, help="folder for the chosen model.zip, train_config.yaml, selection.json")
     sub.add_parser("scenarios", help="list the bundled scenarios")
     rd = sub.add_parser("render", help="record a replay: a GIF, or an interactive 3D HTML page")
     rd.add_argument("--scenario", required=True)
@@ -295,6 +301,24 @@ def _write_summary(out: Path, summary: list[dict[str, Any]]) -> None:
             w.writerow(s)
 
 
+def _select(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
+    from apf_marl import selection
+
+    try:
+        chosen = selection.select_checkpoint(Path(args.run), [Path(d) for d in args.development])
+    except (FileNotFoundError, ValueError) as e:
+        parser.error(str(e))
+    out = _check_out(parser, args.out)
+    import shlex
+
+    selection.write_selection(chosen, out, command="apf-marl " + " ".join(shlex.quote(a) for a in args.argv))
+    for steps, count in chosen.safe_successes.items():
+        mark = "  <- chosen" if steps == chosen.chosen_steps else ""
+        print(f"{steps:>10} agent-steps: {count}/{chosen.fields} safe successes{mark}")
+    print(f"model in {out / 'model.zip'} ({chosen.chosen})")
+    return 0
+
+
 def _render(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     import apf_marl
     from apf_marl import controllers, policies
@@ -392,6 +416,8 @@ def main(argv: list[str] | None = None) -> int:
         return _eval(args, parser)
     if args.command == "train":
         return _train(args, parser)
+    if args.command == "select":
+        return _select(args, parser)
     return _render(args, parser)
 
 

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import csv
+import json
 from pathlib import Path
 from typing import Any
 
@@ -66,6 +67,11 @@ def _wall_time(run: Path) -> float:
     with (run / "logs" / "progress.csv").open(newline="") as f:
         rows = [r for r in csv.DictReader(f) if r.get("time/time_elapsed")]
     return float(rows[-1]["time/time_elapsed"]) if rows else float("nan")
+
+
+def _seed_label(run: Path) -> str:
+    """``seed 1`` of a ``<method>_seed1`` run folder."""
+    return "seed " + run.name.rsplit("_seed", 1)[-1]
 
 
 def _steps(run: Path) -> int:
@@ -124,6 +130,14 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     out.append(f"- Budget: {', '.join(f'{_steps(r):,}' for r in runs)} agent-steps, "
                f"{', '.join(f'{w / 60:.0f}' for w in walls)} min of wall-clock per seed on 2 cores "
                "(the seeds trained side by side).")
+    kept = [(r, json.loads((r / "selection.json").read_text())) for r in runs if (r / "selection.json").is_file()]
+    if kept:
+        out.append("- Checkpoint kept per seed (`apf-marl select`: most safe successes on "
+                   f"{kept[0][1]['development_fields']} development fields; candidates at k agent-steps: "
+                   "safe successes): "
+                   + "; ".join(f"{_seed_label(r)} {k['chosen_steps']:,} ("
+                               + ", ".join(f"{int(s) // 1000:,} k: {v}" for s, v in k['safe_successes'].items()) + ")"
+                               for r, k in kept) + ".")
     out += ["", "Paired on the same fields (exact McNemar on safe success: fields only the learned policy "
             "passes / only the APF passes):", ""]
     lines = _mcnemar_rows(rows + apfs, learned, tuple(a for a in ("t_apf", "negotiated_apf") if a in summary))

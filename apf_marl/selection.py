@@ -3,10 +3,11 @@
 PPO's training success can peak well before its last update (``baselines/rl``: the surface-block
 policies near 0.6 M agent-steps of 2 M), so the last checkpoint need not be the best policy. The
 rule here: fly every saved checkpoint of a run (``checkpoints/model_<steps>_steps.zip`` and the
-final ``model.zip``) on the same development fields with ``apf-marl eval --split development``,
-then keep the one with the most safe successes, the later one on a tie. The test fields never
-enter: :func:`select_checkpoint` refuses an ``episodes.csv`` with a row from any other master
-seed than the development one, so a selected policy is scored on fields nobody chose it on.
+final ``model.zip`` if the folder still has it) on the same development fields with
+``apf-marl eval --split development``, then keep the one with the most safe successes, the later
+one on a tie. The test fields never enter: :func:`select_checkpoint` refuses an ``episodes.csv``
+with a row from any other master seed than the development one, so a selected policy is scored
+on fields nobody chose it on.
 """
 
 from __future__ import annotations
@@ -43,15 +44,18 @@ class Selection:
 
 def candidates(run: Path) -> dict[int, Path]:
     """Agent-steps → model file: every ``checkpoints/model_<steps>_steps.zip`` and the final
-    ``model.zip`` (at the ``timesteps`` of the run's ``train_config.yaml``)."""
+    ``model.zip`` where the run still has it (at the ``timesteps`` of its ``train_config.yaml``)."""
     run = Path(run)
     config = run / "train_config.yaml"
-    if not (run / "model.zip").is_file() or not config.is_file():
-        raise FileNotFoundError(f"{run}: a training run folder has model.zip and train_config.yaml "
-                                "(written by `apf-marl train`)")
+    if not config.is_file():
+        raise FileNotFoundError(f"{run}: a training run folder has train_config.yaml and model.zip or "
+                                "checkpoints/ (written by `apf-marl train`)")
     found = {int(m.group(1)): p for p in sorted((run / "checkpoints").glob("model_*_steps.zip"))
              if (m := _STEPS.search(p.name))}
-    found[int(yaml.safe_load(config.read_text())["timesteps"])] = run / "model.zip"
+    if (run / "model.zip").is_file():
+        found[int(yaml.safe_load(config.read_text())["timesteps"])] = run / "model.zip"
+    if not found:
+        raise FileNotFoundError(f"{run}: no model.zip and no checkpoints/model_<steps>_steps.zip to choose from")
     return dict(sorted(found.items()))
 
 
@@ -115,11 +119,14 @@ def select_checkpoint(run: Path, development: Path | Sequence[Path]) -> Selectio
 
 def write_selection(selection: Selection, out: Path, command: str = "") -> Path:
     """A run folder ``out`` holding the chosen policy: ``model.zip``, the run's
-    ``train_config.yaml`` and ``selection.json`` (every candidate's count and the rule)."""
+    ``train_config.yaml`` and ``logs/`` (the whole training curve and budget) and
+    ``selection.json`` (every candidate's count and the rule)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     shutil.copyfile(selection.chosen, out / "model.zip")
     shutil.copyfile(selection.run / "train_config.yaml", out / "train_config.yaml")
+    if (selection.run / "logs").is_dir():
+        shutil.copytree(selection.run / "logs", out / "logs", dirs_exist_ok=True)
     record = {
         "run": str(selection.run),
         "chosen": str(selection.chosen),

@@ -17,6 +17,8 @@ def _run(tmp_path: Path) -> Path:
     (run / "checkpoints").mkdir(parents=True)
     (run / "train_config.yaml").write_text("algo: ppo\ntimesteps: 3000\n")
     (run / "model.zip").write_bytes(b"final")
+    (run / "logs").mkdir()
+    (run / "logs" / "progress.csv").write_text("time/total_timesteps\n3000\n")
     for steps in (1000, 2000):
         (run / "checkpoints" / f"model_{steps}_steps.zip").write_bytes(f"at {steps}".encode())
     return run
@@ -42,6 +44,15 @@ def test_candidates_are_the_checkpoints_and_the_final_model(tmp_path):
     run = _run(tmp_path)
     assert {s: p.name for s, p in candidates(run).items()} == {
         1000: "model_1000_steps.zip", 2000: "model_2000_steps.zip", 3000: "model.zip"}
+
+
+def test_a_run_without_its_final_model_chooses_among_its_checkpoints(tmp_path):
+    run = _run(tmp_path)
+    (run / "model.zip").unlink()
+    assert sorted(candidates(run)) == [1000, 2000]
+    dev = _results(tmp_path / "dev", run, {"checkpoints/model_1000_steps.zip": [False],
+                                          "checkpoints/model_2000_steps.zip": [True]})
+    assert select_checkpoint(run, dev).chosen_steps == 2000
 
 
 def test_the_most_safe_successes_win_and_a_tie_goes_to_the_later_checkpoint(tmp_path):
@@ -93,6 +104,7 @@ def test_the_cli_writes_the_chosen_model_and_its_record(tmp_path, capsys):
     assert main(["select", "--run", str(run), "--development", str(dev), "--out", str(out)]) == 0
     assert (out / "model.zip").read_bytes() == b"at 2000"
     assert (out / "train_config.yaml").read_text() == (run / "train_config.yaml").read_text()
+    assert (out / "logs" / "progress.csv").read_text() == (run / "logs" / "progress.csv").read_text()
     record = json.loads((out / "selection.json").read_text())
     assert record["chosen_steps"] == 2000 and record["safe_successes"] == {"1000": 0, "2000": 1, "3000": 0}
     assert record["command"].startswith("apf-marl select --run")
@@ -102,4 +114,4 @@ def test_the_cli_writes_the_chosen_model_and_its_record(tmp_path, capsys):
 def test_the_cli_names_a_folder_that_is_not_a_run(tmp_path, capsys):
     with pytest.raises(SystemExit):
         main(["select", "--run", str(tmp_path), "--development", str(tmp_path), "--out", str(tmp_path / "o")])
-    assert "model.zip and train_config.yaml" in capsys.readouterr().err
+    assert "has train_config.yaml and model.zip or checkpoints/" in capsys.readouterr().err

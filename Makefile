@@ -112,6 +112,8 @@ RL_THREADS := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
 RL_TRAIN := $(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
 SWARM_RUNS := ppo_swarm_mc5km ppo_swarm_mc5km_rays
 SURFACE_RUNS := ppo_mc5km_rays
+RAYS_STEPS := 500000 1000000 1500000 2000000
+RAYS_CHECKPOINTS := $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(RAYS_STEPS),ppo:$(RL)/ppo_mc5km_rays_seed$(s)/checkpoints/model_$(k)_steps.zip)))
 rl-baselines: $(STAMP)
 	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
 		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
@@ -148,6 +150,16 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$${run}_test \
 		--resume --no-plots || exit 1; done
+	@# the same seeds, each at its checkpoint with the most safe successes on 40 development fields
+	@# (apf-marl select, docs/training.md), then on the 300 test fields
+	$(BIN)/apf-marl eval --controllers $(RAYS_CHECKPOINTS) --scenario monte_carlo_5km --episodes 40 \
+		--split development --workers 2 --out $(RL)/ppo_mc5km_rays_dev --resume --no-plots
+	for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/ppo_mc5km_rays_seed$$s --checkpoints-only \
+		--development $(RL)/ppo_mc5km_rays_dev --out $(RL)/ppo_mc5km_rays_devsel_seed$$s || exit 1; done
+	$(BIN)/apf-marl eval \
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_mc5km_rays_devsel_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/ppo_mc5km_rays_devsel_test \
+		--resume --no-plots
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -95,6 +95,8 @@ def _parser() -> argparse.ArgumentParser:
     se.add_argument("--development", required=True, nargs="+", metavar="EVAL_DIR",
                     help="folder(s) of `apf-marl eval --split development` holding every candidate")
     se.add_argument("--out", required=True, help="folder for the chosen model.zip, train_config.yaml, selection.json")
+    se.add_argument("--checkpoints-only", action="store_true",
+                    help="choose among checkpoints/ only, leaving the final model.zip out")
     sub.add_parser("scenarios", help="list the bundled scenarios")
     rd = sub.add_parser("render", help="record a replay: a GIF, or an interactive 3D HTML page")
     rd.add_argument("--scenario", required=True)
@@ -305,7 +307,8 @@ def _select(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     from apf_marl import selection
 
     try:
-        chosen = selection.select_checkpoint(Path(args.run), [Path(d) for d in args.development])
+        chosen = selection.select_checkpoint(Path(args.run), [Path(d) for d in args.development],
+                                             checkpoints_only=args.checkpoints_only)
     except (FileNotFoundError, ValueError) as e:
         parser.error(str(e))
     out = _check_out(parser, args.out)

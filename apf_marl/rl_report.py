@@ -28,10 +28,12 @@ from apf_marl.statistics import mcnemar
 
 __all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
 
-METHODS = ("ppo_mc5km_rays", "ppo_mc5km", "ppo_mc5km_2m")
+METHODS = ("ppo_mc5km_rays_devsel", "ppo_mc5km_rays", "ppo_mc5km", "ppo_mc5km_2m")
 """The learned methods of the page: ``<base>/<method>_seed*/`` (training runs) and
 ``<base>/<method>_test/`` (their test rows).  ``ppo_mc5km_rays`` reads the bounds and surface
-blocks; ``ppo_mc5km``, on the raw slots, is its ablation."""
+blocks; ``ppo_mc5km``, on the raw slots, is its ablation; ``ppo_mc5km_rays_devsel`` is
+``ppo_mc5km_rays`` at the checkpoint ``apf-marl select`` kept on development fields, and
+``ppo_mc5km_rays`` (the last checkpoint) its ablation."""
 
 CURVES_OF = ("ppo_mc5km_rays", "ppo_mc5km")
 """The methods whose learning curves are drawn (the 2 M-step runs are the first part of the
@@ -176,10 +178,15 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
             if apf_path.exists() else []
         summary = {s["controller"]: {**s, "n_uavs": n} for s in summarize(rows + apfs)}
         table += [summary[c] for c in learned + [a for a in SWARM_APFS if a in summary]]
-        parts = [f"{what} {_iqm_cell(summary, learned, key)}"
-                 for key, what in (("safe_success", "safe success"), ("agent_success", "agents at their goal"))]
+        rates = (("safe_success", "safe success"), ("agent_success", "agents at their goal"))
+        if len(learned) > 1:
+            parts = [f"{what} {_iqm_cell(summary, learned, key)}" for key, what in rates]
+            which = "across the seeds"
+        else:  # one seed scored: its rates, no IQM
+            parts = [f"{what} {100 * summary[learned[0]][f'{key}_rate']:.1f} %" for key, what in rates]
+            which = f"{display_name(learned[0])} only"
         uav = [summary[c]["collisions_uav"] for c in learned]
-        notes.append(f"- N = {n}, {len(fields)} fields: " + "; ".join(parts) + " (across the seeds); UAV–UAV "
+        notes.append(f"- N = {n}, {len(fields)} fields: " + "; ".join(parts) + f" ({which}); UAV–UAV "
                      f"collisions per seed {', '.join(map(str, uav))}.")
         if "negotiated_apf" in summary:
             paired = _mcnemar_rows(rows + apfs, learned, ("negotiated_apf",), (str(n),))

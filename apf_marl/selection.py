@@ -42,9 +42,10 @@ class Selection:
     scenario: str
 
 
-def candidates(run: Path) -> dict[int, Path]:
-    """Agent-steps → model file: every ``checkpoints/model_<steps>_steps.zip`` and the final
-    ``model.zip`` where the run still has it (at the ``timesteps`` of its ``train_config.yaml``)."""
+def candidates(run: Path, checkpoints_only: bool = False) -> dict[int, Path]:
+    """Agent-steps → model file: every ``checkpoints/model_<steps>_steps.zip`` and, unless
+    ``checkpoints_only``, the final ``model.zip`` where the run still has it (at the ``timesteps``
+    of its ``train_config.yaml``)."""
     run = Path(run)
     config = run / "train_config.yaml"
     if not config.is_file():
@@ -52,7 +53,7 @@ def candidates(run: Path) -> dict[int, Path]:
                                 "checkpoints/ (written by `apf-marl train`)")
     found = {int(m.group(1)): p for p in sorted((run / "checkpoints").glob("model_*_steps.zip"))
              if (m := _STEPS.search(p.name))}
-    if (run / "model.zip").is_file():
+    if not checkpoints_only and (run / "model.zip").is_file():
         found[int(yaml.safe_load(config.read_text())["timesteps"])] = run / "model.zip"
     if not found:
         raise FileNotFoundError(f"{run}: no model.zip and no checkpoints/model_<steps>_steps.zip to choose from")
@@ -73,15 +74,15 @@ def _spec_path(controller: str) -> Path | None:
     return Path(path).resolve() if sep and kind in ("ppo", "residual") else None
 
 
-def select_checkpoint(run: Path, development: Path | Sequence[Path]) -> Selection:
+def select_checkpoint(run: Path, development: Path | Sequence[Path], checkpoints_only: bool = False) -> Selection:
     """The candidate of ``run`` with the most safe successes in ``development/episodes.csv``
     (an ``apf-marl eval --split development`` of every candidate; several folders are read as
-    one), the later one on a tie.
+    one), the later one on a tie; ``checkpoints_only`` leaves the final ``model.zip`` out.
 
     Raises ValueError if a row is not on the development fields, if a candidate is missing from
     the file, or if the candidates were not flown on the same fields.
     """
-    found = candidates(run)
+    found = candidates(run, checkpoints_only)
     by_path = {p.resolve(): steps for steps, p in found.items()}
     folders = [Path(development)] if isinstance(development, (str, Path)) else [Path(d) for d in development]
     tables = [folder / "episodes.csv" for folder in folders]

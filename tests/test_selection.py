@@ -50,6 +50,7 @@ def test_a_run_without_its_final_model_chooses_among_its_checkpoints(tmp_path):
     run = _run(tmp_path)
     (run / "model.zip").unlink()
     assert sorted(candidates(run)) == [1000, 2000]
+    assert sorted(candidates(_run(tmp_path / "other"), checkpoints_only=True)) == [1000, 2000]
     dev = _results(tmp_path / "dev", run, {"checkpoints/model_1000_steps.zip": [False],
                                           "checkpoints/model_2000_steps.zip": [True]})
     assert select_checkpoint(run, dev).chosen_steps == 2000

@@ -147,11 +147,14 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     best = max(learned, key=lambda c: (summary[c]["safe_success_rate"], c))
     t, neg = summary.get("t_apf"), summary.get("negotiated_apf")
     if t is not None and neg is not None:
-        iqm = across_seeds([summary[c]["safe_success_rate"] for c in learned])[0]
+        iqm, lo, _ = across_seeds([summary[c]["safe_success_rate"] for c in learned])
         beats = iqm > t["safe_success_rate"]
         close = iqm >= neg["safe_success_rate"] - 0.05
+        sure = (f"its 95 % CI, [{100 * lo:.1f}, …], lies above it" if lo > t["safe_success_rate"] else
+                f"its 95 % CI reaches down to {100 * lo:.1f} %") if beats else ""
         out.append(f"Targets (safe success, IQM across seeds): beat T-APF's {100 * t['safe_success_rate']:.1f} % — "
-                   f"**{'met' if beats else 'not met'}** ({100 * iqm:.1f} %); within 5 points of the negotiated "
+                   f"**{'met' if beats else 'not met'}** ({100 * iqm:.1f} %{'; ' + sure if sure else ''}); "
+                   "within 5 points of the negotiated "
                    f"APF's {100 * neg['safe_success_rate']:.1f} % — **{'met' if close else 'not met'}**. Best seed: "
                    f"{display_name(best)} ({rate_cell(summary[best], 'safe_success')}).")
     return "\n".join(out)

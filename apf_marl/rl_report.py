@@ -35,6 +35,11 @@ blocks; ``ppo_mc5km``, on the raw slots, is its ablation; ``ppo_mc5km_rays_devse
 ``ppo_mc5km_rays`` at the checkpoint ``apf-marl select`` kept on development fields, and
 ``ppo_mc5km_rays`` (the last checkpoint) its ablation."""
 
+ABLATION_OF = {"ppo_mc5km_rays_devsel": "ppo_mc5km_rays", "ppo_mc5km_rays": "ppo_mc5km_2m"}
+"""Each method's ablation row (same training seeds, one change undone), paired seed by seed on
+the test fields: the last checkpoint for the dev-chosen one, the raw slots at the same 2 M
+agent-steps for the surface block."""
+
 CURVES_OF = ("ppo_mc5km_rays", "ppo_mc5km")
 """The methods whose learning curves are drawn (the 2 M-step runs are the first part of the
 5 M-step ones)."""
@@ -69,6 +74,11 @@ def _wall_time(run: Path) -> float:
     with (run / "logs" / "progress.csv").open(newline="") as f:
         rows = [r for r in csv.DictReader(f) if r.get("time/time_elapsed")]
     return float(rows[-1]["time/time_elapsed"]) if rows else float("nan")
+
+
+def _seed_of(controller: str) -> str:
+    """``1`` of ``ppo:…/<method>_seed1/model.zip``."""
+    return Path(controller.split(":", 1)[-1]).parent.name.rsplit("_seed", 1)[-1]
 
 
 def _seed_label(run: Path) -> str:
@@ -144,6 +154,21 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
             "passes / only the APF passes):", ""]
     lines = _mcnemar_rows(rows + apfs, learned, tuple(a for a in ("t_apf", "negotiated_apf") if a in summary))
     out += [markdown_table(["learned", "APF", "fields", "only learned", "only APF", "p"], lines), ""]
+    ablation = ABLATION_OF.get(method)
+    if ablation is not None and (base / f"{ablation}_test" / "episodes.csv").exists():
+        other = read_episodes(base / f"{ablation}_test" / "episodes.csv")
+        undone = {_seed_of(r["controller"]): r["controller"] for r in other}
+        pairs = [(undone[_seed_of(c)], c) for c in learned if _seed_of(c) in undone]
+        if pairs:
+            out += [f"Against its ablation `{ablation}`, seed by seed on the same fields (exact McNemar on "
+                    "safe success):", ""]
+            lines = []
+            for a, c in pairs:
+                m = mcnemar(rows + other, a, c, key="safe_success")
+                lines.append([display_name(c), display_name(a), str(m.fields), str(m.only_b), str(m.only_a),
+                              f"{m.p_value:.2g}"])
+            out += [markdown_table(["method", "ablation", "fields", f"only {method}", "only the ablation", "p"],
+                                   lines), ""]
     best = max(learned, key=lambda c: (summary[c]["safe_success_rate"], c))
     t, neg = summary.get("t_apf"), summary.get("negotiated_apf")
     if t is not None and neg is not None:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import csv
 import hashlib
 from pathlib import Path
@@ -431,6 +433,45 @@ def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(
     (tmp_path / "res_seed0" / "train_config.yaml").write_text("residual: negotiated_apf\n")
     text = swarm_method_section(tmp_path / "rl", "res", [], tmp_path / "apfs")
     assert "each residual seed against its base controller" in text and "Δ heading change" in text
+
+
+def test_the_rl_report_pairs_a_method_with_its_ablation_and_names_its_kept_checkpoints(tmp_path, monkeypatch):
+    """``ABLATION_OF`` pairs seed k of a method with seed k of its ablation (McNemar on safe
+    success); a seed folder with ``selection.json`` lists the checkpoint ``apf-marl select`` kept;
+    a swarm size scored with one seed gives that seed's rates, not an IQM."""
+    pytest.importorskip("rliable")
+    from apf_marl import rl_report
+
+    apf = evaluation.evaluate(["t_apf", "negotiated_apf"], "monte_carlo_5km", 3, seed=1, max_steps=40)
+    rl = tmp_path / "rl"
+    runs = []
+    for method in ("new", "old"):
+        rows = [{**r, "controller": f"ppo:{rl}/{method}_seed{k}/model.zip"} for k in range(3)
+                for r in apf if r["controller"] == "t_apf"]
+        if method == "new":
+            rows[0]["safe_success"] = not rows[0]["safe_success"]
+        (rl / f"{method}_test").mkdir(parents=True)
+        evaluation.write_episodes(rl / f"{method}_test" / "episodes.csv", rows)
+    for k in range(3):
+        run = rl / f"new_seed{k}"
+        (run / "logs").mkdir(parents=True)
+        (run / "logs" / "progress.csv").write_text("time/time_elapsed,time/total_timesteps\n60,2000\n")
+        runs.append(run)
+    (runs[0] / "selection.json").write_text(json.dumps(
+        {"chosen_steps": 1000, "development_fields": 40, "safe_successes": {"1000": 30, "2000": 20}}))
+    monkeypatch.setattr(rl_report, "ABLATION_OF", {"new": "old"})
+    text = rl_report.method_section(rl, "new", runs, apf)
+    assert "Against its ablation `old`" in text
+    assert text.count("| ppo:new_seed") == 3 + 3 + 6  # the results table, the ablation pairs, the APF pairs
+    assert "| ppo:new_seed1 | ppo:old_seed1 | 3 | 0 | 0 | 1 |" in text
+    assert "seed 0 1,000 (1 k: 30, 2 k: 20)" in text and "40 development fields" in text
+    assert "Against its ablation" not in rl_report.method_section(rl, "old", runs, apf)
+
+    one = [{**r, "controller": f"ppo:{rl}/one_seed2/model.zip"} for r in apf if r["controller"] == "t_apf"]
+    (rl / "one_test_n16").mkdir()
+    evaluation.write_episodes(rl / "one_test_n16" / "episodes.csv", one)
+    text = rl_report.swarm_method_section(rl, "one", [], tmp_path / "no_apfs")
+    assert "(ppo:one_seed2 only)" in text and "IQM" not in text.split("N = 16")[1]
 
 
 def test_the_bounds_features_see_the_walls_floor_and_ceiling_in_the_heading_frame():

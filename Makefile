@@ -23,8 +23,9 @@ install: $(STAMP)
 demo: $(STAMP)
 	$(BIN)/python -m apf_marl.demo
 
+# every core (pytest-xdist): the tests are independent and seeded, so the split changes no result
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest -n auto
 
 # RLlib pins an older Gymnasium, so its tests run in their own venv (CI runs them after `make test`).
 RLLIB_VENV := .venv-rllib

@@ -274,13 +274,19 @@ def _folder_rows(out: Path, seed: int, episodes: int, rows: list[dict[str, Any]]
     return earlier + rows
 
 
+def _command_line(args: argparse.Namespace) -> str:
+    """The invocation as a shell line (``apf-marl eval --controllers ...``), for the records it writes."""
+    import shlex
+
+    return "apf-marl " + " ".join(shlex.quote(a) for a in (args.argv or []))
+
+
 def _write_run(out: Path, args: argparse.Namespace, wall: float) -> None:
     """``run.json``: the command that wrote this folder and its wall time (for baselines/README.md);
     with ``--resume`` the wall time adds to the earlier invocations' (the folder's total)."""
     import json
-    import shlex
 
-    command = "apf-marl " + " ".join(shlex.quote(a) for a in (args.argv or []))
+    command = _command_line(args)
     path = out / "run.json"
     if args.resume and path.exists():
         try:
@@ -312,9 +318,7 @@ def _select(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     except (FileNotFoundError, ValueError) as e:
         parser.error(str(e))
     out = _check_out(parser, args.out)
-    import shlex
-
-    selection.write_selection(chosen, out, command="apf-marl " + " ".join(shlex.quote(a) for a in args.argv))
+    selection.write_selection(chosen, out, command=_command_line(args))
     for steps, count in chosen.safe_successes.items():
         mark = "  <- chosen" if steps == chosen.chosen_steps else ""
         print(f"{steps:>10} agent-steps: {count}/{chosen.fields} safe successes{mark}")

@@ -76,14 +76,14 @@ def _wall_time(run: Path) -> float:
     return float(rows[-1]["time/time_elapsed"]) if rows else float("nan")
 
 
+def _seed_of_run(run: Path) -> str:
+    """``1`` of a ``<method>_seed1`` run folder."""
+    return run.name.rsplit("_seed", 1)[-1]
+
+
 def _seed_of(controller: str) -> str:
     """``1`` of ``ppo:…/<method>_seed1/model.zip``."""
-    return Path(controller.split(":", 1)[-1]).parent.name.rsplit("_seed", 1)[-1]
-
-
-def _seed_label(run: Path) -> str:
-    """``seed 1`` of a ``<method>_seed1`` run folder."""
-    return "seed " + run.name.rsplit("_seed", 1)[-1]
+    return _seed_of_run(Path(controller.split(":", 1)[-1]).parent)
 
 
 def _steps(run: Path) -> int:
@@ -98,16 +98,15 @@ def _iqm_cell(summary: dict[str, dict[str, Any]], learned: list[str], key: str) 
     return f"IQM **{100 * iqm:.1f} %** [{100 * lo:.1f}, {100 * hi:.1f}]"
 
 
-def _mcnemar_rows(rows: list[dict[str, Any]], learned: list[str], apfs: tuple[str, ...],
+def _mcnemar_rows(rows: list[dict[str, Any]], pairs: list[tuple[str, str]],
                   lead: tuple[str, ...] = ()) -> list[list[str]]:
-    """One table row per (seed, APF) pair: ``lead`` cells, the two names, the fields, the fields only
-    the learned policy / only the APF passes safely, and the exact McNemar p-value."""
+    """One table row per (learned, other) pair: ``lead`` cells, the two names, the fields, the fields
+    only the learned policy / only the other passes safely, and the exact McNemar p-value."""
     out = []
-    for c in learned:
-        for a in apfs:
-            m = mcnemar(rows, a, c, key="safe_success")
-            out.append([*lead, display_name(c), display_name(a), str(m.fields), str(m.only_b), str(m.only_a),
-                        f"{m.p_value:.2g}"])
+    for c, a in pairs:
+        m = mcnemar(rows, a, c, key="safe_success")
+        out.append([*lead, display_name(c), display_name(a), str(m.fields), str(m.only_b), str(m.only_a),
+                    f"{m.p_value:.2g}"])
     return out
 
 
@@ -147,28 +146,23 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
         out.append("- Checkpoint kept per seed (`apf-marl select`: most safe successes on "
                    f"{kept[0][1]['development_fields']} development fields; candidates at k agent-steps: "
                    "safe successes): "
-                   + "; ".join(f"{_seed_label(r)} {k['chosen_steps']:,} ("
+                   + "; ".join(f"seed {_seed_of_run(r)} {k['chosen_steps']:,} ("
                                + ", ".join(f"{int(s) // 1000:,} k: {v}" for s, v in k['safe_successes'].items()) + ")"
                                for r, k in kept) + ".")
     out += ["", "Paired on the same fields (exact McNemar on safe success: fields only the learned policy "
             "passes / only the APF passes):", ""]
-    lines = _mcnemar_rows(rows + apfs, learned, tuple(a for a in ("t_apf", "negotiated_apf") if a in summary))
+    lines = _mcnemar_rows(rows + apfs, [(c, a) for c in learned for a in ("t_apf", "negotiated_apf") if a in summary])
     out += [markdown_table(["learned", "APF", "fields", "only learned", "only APF", "p"], lines), ""]
     ablation = ABLATION_OF.get(method)
     if ablation is not None and (base / f"{ablation}_test" / "episodes.csv").exists():
         other = read_episodes(base / f"{ablation}_test" / "episodes.csv")
         undone = {_seed_of(r["controller"]): r["controller"] for r in other}
-        pairs = [(undone[_seed_of(c)], c) for c in learned if _seed_of(c) in undone]
+        pairs = [(c, undone[_seed_of(c)]) for c in learned if _seed_of(c) in undone]
         if pairs:
             out += [f"Against its ablation `{ablation}`, seed by seed on the same fields (exact McNemar on "
                     "safe success):", ""]
-            lines = []
-            for a, c in pairs:
-                m = mcnemar(rows + other, a, c, key="safe_success")
-                lines.append([display_name(c), display_name(a), str(m.fields), str(m.only_b), str(m.only_a),
-                              f"{m.p_value:.2g}"])
             out += [markdown_table(["method", "ablation", "fields", f"only {method}", "only the ablation", "p"],
-                                   lines), ""]
+                                   _mcnemar_rows(rows + other, pairs)), ""]
     best = max(learned, key=lambda c: (summary[c]["safe_success_rate"], c))
     t, neg = summary.get("t_apf"), summary.get("negotiated_apf")
     if t is not None and neg is not None:
@@ -217,7 +211,7 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
         notes.append(f"- N = {n}, {len(fields)} fields: " + "; ".join(parts) + f" ({which}); UAV–UAV "
                      f"collisions per seed {', '.join(map(str, uav))}.")
         if "negotiated_apf" in summary:
-            paired = _mcnemar_rows(rows + apfs, learned, ("negotiated_apf",), (str(n),))
+            paired = _mcnemar_rows(rows + apfs, [(c, "negotiated_apf") for c in learned], (str(n),))
             pairs += [[row[0], row[1], *row[3:]] for row in paired]  # one APF: its name column dropped
         by_base: dict[str, list[str]] = {}
         for c in learned:  # what each correction changes on its own base controller

@@ -54,6 +54,8 @@ def _controller_names() -> list[str]:
 
 
 def _parser() -> argparse.ArgumentParser:
+    from apf_marl.training.config import ALGORITHMS
+
     p = argparse.ArgumentParser(prog="apf-marl", description="3D UAV collision-avoidance benchmark")
     sub = p.add_subparsers(dest="command", required=True)
     ev = sub.add_parser("eval", help="score controllers on a scenario's fields")
@@ -78,7 +80,8 @@ def _parser() -> argparse.ArgumentParser:
     ev.add_argument("--trajectories", type=_non_negative_int, default=3, help="episodes to plot")
     tr = sub.add_parser("train", help="train a PPO or residual-PPO policy with Stable-Baselines3")
     tr.add_argument("--config", default=None, help="a training config file (configs/*.yaml); flags override it")
-    tr.add_argument("--algo", default=None, choices=["ppo"])
+    tr.add_argument("--algo", default=None, choices=list(ALGORITHMS),
+                    help="ppo, or recurrent_ppo (sb3-contrib: an LSTM policy)")
     tr.add_argument("--scenario", default=None, help="a bundled scenario name or a scenario file")
     tr.add_argument("--residual", default=None, help="base controller of residual RL, e.g. negotiated_apf")
     tr.add_argument("--alpha", type=float, default=None, help="residual scale of clip(base + alpha * r)")
@@ -401,7 +404,7 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
         parser.error(str(e))
     wall = time.perf_counter() - t0
     print(f"trained {config.timesteps} steps in {wall:.1f} s; model in {path}")
-    kind = "residual" if config.residual else config.algo
+    kind = "residual" if config.residual else "ppo"  # the prefix of LearnedPolicy, whichever algorithm
     print(f"evaluate: apf-marl eval --controllers {config.residual or 'negotiated_apf'},{kind}:{path} "
           f"--scenario {config.scenario} --episodes 20 --out {out}/eval")
     return 0

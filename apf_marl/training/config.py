@@ -6,23 +6,38 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator
 
-__all__ = ["TrainConfig", "TrainConfigError", "algorithm_class"]
+__all__ = ["ALGORITHMS", "TrainConfig", "TrainConfigError", "algorithm_class", "is_recurrent"]
 
 
 class TrainConfigError(ValueError):
     """A bad training setting; the message names the field and what it allows."""
 
 
-def algorithm_class(name: str) -> Any:
-    """The Stable-Baselines3 class of ``algo`` (SB3 is the ``rl`` extra, imported here)."""
-    from stable_baselines3 import PPO
+ALGORITHMS = ("ppo", "recurrent_ppo")
+"""``algo`` values: SB3's PPO, and sb3-contrib's RecurrentPPO (an LSTM between the features
+and the MLP, its state carried through an episode)."""
 
-    classes = {"ppo": PPO}
-    if name not in classes:
-        raise TrainConfigError(f"algo: unknown algorithm {name!r}; allowed: {', '.join(classes)}")
-    return classes[name]
+
+def algorithm_class(name: str) -> Any:
+    """The Stable-Baselines3 class of ``algo`` (SB3 and sb3-contrib are the ``rl`` extra, imported here)."""
+    if name not in ALGORITHMS:
+        raise TrainConfigError(f"algo: unknown algorithm {name!r}; allowed: {', '.join(ALGORITHMS)}")
+    if name == "ppo":
+        from stable_baselines3 import PPO
+
+        return PPO
+    try:
+        from sb3_contrib import RecurrentPPO
+    except ImportError as e:  # pragma: no cover
+        raise TrainConfigError("algo: recurrent_ppo needs sb3-contrib (pip install 'apf-marl[rl]')") from e
+    return RecurrentPPO
+
+
+def is_recurrent(name: str) -> bool:
+    """Whether ``algo`` keeps a state across steps (the policy is fed its last state)."""
+    return name == "recurrent_ppo"
 
 
 Positive = Annotated[float, Field(gt=0)]
@@ -33,7 +48,7 @@ class TrainConfig(BaseModel):
 
     model_config = ConfigDict(extra="forbid", strict=True)
 
-    algo: Literal["ppo"] = "ppo"
+    algo: Literal["ppo", "recurrent_ppo"] = "ppo"
     scenario: str = "monte_carlo_5km"
     """A bundled scenario name or a scenario file."""
     max_steps: Annotated[int, Field(gt=0)] | None = None
@@ -61,6 +76,9 @@ class TrainConfig(BaseModel):
     log_std_init: float = 0.0
     """Initial log σ of the Gaussian policy (a residual starts quieter with a negative value)."""
     net_arch: list[Annotated[int, Field(gt=0)]] = [64, 64]
+    lstm_hidden_size: Annotated[int, Field(gt=0)] | None = None
+    """Width of the LSTM of ``algo: recurrent_ppo`` (one layer each for the actor and the critic,
+    sb3-contrib's default); null: 128.  Only with ``recurrent_ppo``."""
     bounds_features: bool = False
     """Feed the policy the bounds block of :class:`~apf_marl.training.features.PolicyFeatures`
     (distances to the walls, floor and ceiling).  Off by default so that runs saved before it
@@ -86,6 +104,19 @@ class TrainConfig(BaseModel):
             if first["type"] == "extra_forbidden":
                 allowed = f"; allowed fields: {', '.join(cls.model_fields)}"
             raise TrainConfigError(f"{source}: {field}: {first['msg']}{allowed}") from None
+
+    @field_validator("lstm_hidden_size")
+    @classmethod
+    def _lstm_only_when_recurrent(cls, size: int | None, info: ValidationInfo) -> int | None:
+        algo = info.data.get("algo", "ppo")
+        if size is not None and not is_recurrent(algo):
+            raise ValueError(f"applies to algo recurrent_ppo only, not {algo!r}")
+        return size
+
+    @property
+    def lstm_size(self) -> int:
+        """The LSTM width a recurrent run uses."""
+        return 128 if self.lstm_hidden_size is None else self.lstm_hidden_size
 
     @field_validator("residual")
     @classmethod

@@ -17,7 +17,7 @@ import numpy as np
 from apf_marl import controllers
 from apf_marl.controllers.base import Controller
 from apf_marl.controllers.params import ControllerError
-from apf_marl.training.config import TrainConfig, algorithm_class
+from apf_marl.training.config import TrainConfig, algorithm_class, is_recurrent
 from apf_marl.training.features import PolicyFeatures
 from apf_marl.training.residual import residual_command
 
@@ -93,13 +93,30 @@ class LearnedPolicy(Controller):
         if self.base is not None:
             self.base.reset(seed)
 
+    def _predict_recurrent(self, x: np.ndarray, agents: list[str]) -> np.ndarray:
+        """RecurrentPPO's action for each agent, fed its own LSTM state: zero at its first step
+        after :meth:`reset` (``episode_start``), then the state its last step returned."""
+        shape = self.model.policy.lstm_hidden_state_shape  # (layers, 1, hidden)
+        zero = np.zeros(shape, dtype=np.float32)
+        starts = np.array([a not in self.memory for a in agents])
+        states = [self.memory.get(a, {}).get("lstm", (zero, zero)) for a in agents]
+        h = np.concatenate([s[0] for s in states], axis=1)
+        c = np.concatenate([s[1] for s in states], axis=1)
+        action, (h, c) = self.model.predict(x, state=(h, c), episode_start=starts, deterministic=True)
+        for i, a in enumerate(agents):
+            self.memory[a] = {"lstm": (h[:, i:i + 1], c[:, i:i + 1])}
+        return action
+
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
         if self.base is not None:
             base = self.base.act_batch(observations, agents)
             x = np.concatenate([observations, base[:, :3]], axis=1)
         else:
             x = observations
-        action, _ = self.model.predict(self.features(x), deterministic=True)
+        if is_recurrent(self.config.algo):
+            action = self._predict_recurrent(self.features(x), agents)
+        else:
+            action, _ = self.model.predict(self.features(x), deterministic=True)
         action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
         if self.base is not None:
             return residual_command(base, action, self.config.alpha)

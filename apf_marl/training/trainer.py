@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from apf_marl.training.config import TrainConfig, TrainConfigError, algorithm_class
+from apf_marl.training.config import TrainConfig, TrainConfigError, algorithm_class, is_recurrent
 from apf_marl.training.residual import ResidualEnv
 from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
 
@@ -162,8 +162,17 @@ def train(
     if checkpoint is not None:
         model = algo.load(str(checkpoint), env=venv, device="cpu")
     else:
+        policy_kwargs: dict[str, Any] = {"net_arch": list(config.net_arch), "log_std_init": config.log_std_init}
+        if is_recurrent(config.algo):
+            policy_kwargs["lstm_hidden_size"] = config.lstm_size
+        if is_recurrent(config.algo):
+            from apf_marl.training.recurrent import SequenceLstmPolicy
+
+            policy: Any = SequenceLstmPolicy
+        else:
+            policy = "MlpPolicy"
         model = algo(
-            "MlpPolicy",
+            policy,
             venv,
             learning_rate=config.learning_rate,
             n_steps=config.n_steps,
@@ -173,7 +182,7 @@ def train(
             gae_lambda=config.gae_lambda,
             clip_range=config.clip_range,
             ent_coef=config.ent_coef,
-            policy_kwargs={"net_arch": list(config.net_arch), "log_std_init": config.log_std_init},
+            policy_kwargs=policy_kwargs,
             seed=config.seed,
             device="cpu",
             verbose=0,

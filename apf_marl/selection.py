@@ -12,17 +12,17 @@ on fields nobody chose it on.
 
 from __future__ import annotations
 
-import csv
 import json
 import re
 import shutil
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import yaml
 
-from apf_marl.evaluation import SPLITS
+from apf_marl.evaluation import SPLITS, read_episodes
 
 __all__ = ["Selection", "candidates", "select_checkpoint", "write_selection"]
 
@@ -60,13 +60,13 @@ def candidates(run: Path, checkpoints_only: bool = False) -> dict[int, Path]:
     return dict(sorted(found.items()))
 
 
-def _rows(tables: list[Path]) -> Iterator[dict[str, str]]:
+def _rows(tables: list[Path]) -> Iterator[dict[str, Any]]:
+    """The typed rows of every table (``evaluation.read_episodes``: a row a kill cut short is dropped)."""
     for table in tables:
         if not table.is_file():
             raise FileNotFoundError(f"{table}: no such file; run `apf-marl eval --split development --out "
                                     f"{table.parent}` on the run's checkpoints first")
-        with table.open(newline="") as f:
-            yield from csv.DictReader(f)
+        yield from read_episodes(table)
 
 
 def _spec_path(controller: str) -> Path | None:
@@ -91,7 +91,7 @@ def select_checkpoint(run: Path, development: Path | Sequence[Path], checkpoints
     safe: dict[int, int] = dict.fromkeys(found, 0)
     scenarios: set[str] = set()
     for row in _rows(tables):
-        if int(row["seed"]) != SPLITS["development"]:
+        if row["seed"] != SPLITS["development"]:
             raise ValueError(f"{table}: episode {row['episode']} of {row['controller']} has master seed "
                              f"{row['seed']}; a checkpoint is chosen on the development fields only "
                              f"(seed {SPLITS['development']}, `apf-marl eval --split development`)")
@@ -99,9 +99,9 @@ def select_checkpoint(run: Path, development: Path | Sequence[Path], checkpoints
         steps = by_path.get(path) if path is not None else None
         if steps is None:
             continue
-        fields[steps].add(int(row["episode"]))
+        fields[steps].add(row["episode"])
         scenarios.add(row["scenario"])
-        safe[steps] += row["safe_success"] == "True"
+        safe[steps] += bool(row["safe_success"])
     missing = [str(found[s]) for s, eps in fields.items() if not eps]
     if missing:
         raise ValueError(f"{table}: no episodes of {', '.join(missing)}; fly every candidate of {run} "

@@ -2,12 +2,12 @@
 
 from __future__ import annotations
 
-import csv
 import json
 from pathlib import Path
 
 import pytest
 
+from apf_marl import evaluation
 from apf_marl.cli import main
 from apf_marl.selection import candidates, select_checkpoint
 
@@ -28,15 +28,12 @@ def _results(folder: Path, run: Path, safe: dict[str, list[bool]], seed: int = 0
     """An episodes.csv like `apf-marl eval`'s: ``safe`` maps a model path (relative to ``run``) to
     its safe successes on episodes 0, 1, …; a scripted controller's rows come first."""
     folder.mkdir(parents=True, exist_ok=True)
-    with (folder / "episodes.csv").open("w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=["controller", "scenario", "episode", "seed", "safe_success"])
-        w.writeheader()
-        w.writerow({"controller": "t_apf", "scenario": "monte_carlo_5km", "episode": 0, "seed": seed,
-                    "safe_success": True})
-        for model, outcomes in safe.items():
-            for k, ok in enumerate(outcomes):
-                w.writerow({"controller": f"ppo:{run / model}", "scenario": "monte_carlo_5km", "episode": k,
-                            "seed": seed, "safe_success": ok})
+    blank = {k: {"str": "-", "int": 0, "float": 0.0, "bool": False}[t] for k, t in evaluation._column_types().items()}
+    rows = [{**blank, "controller": "t_apf", "scenario": "monte_carlo_5km", "episode": 0, "seed": seed,
+             "safe_success": True}]
+    rows += [{**blank, "controller": f"ppo:{run / model}", "scenario": "monte_carlo_5km", "episode": k, "seed": seed,
+              "safe_success": ok} for model, outcomes in safe.items() for k, ok in enumerate(outcomes)]
+    evaluation.write_episodes(folder / "episodes.csv", rows)
     return folder
 
 
@@ -95,6 +92,17 @@ def test_a_missing_candidate_or_unequal_fields_are_errors(tmp_path):
                                             "checkpoints/model_2000_steps.zip": [True], "model.zip": [True]})
     with pytest.raises(ValueError, match="different fields"):
         select_checkpoint(run, unequal)
+
+
+def test_a_row_cut_short_by_a_killed_eval_is_not_counted_as_a_failure(tmp_path):
+    run = _run(tmp_path)
+    folder = _results(tmp_path / "k", run, {"checkpoints/model_1000_steps.zip": [True, True],
+                                           "checkpoints/model_2000_steps.zip": [True, True], "model.zip": [True, True]})
+    table = folder / "episodes.csv"
+    lines = table.read_text().splitlines()
+    table.write_text("\n".join(lines[:-1] + [lines[-1][: len(lines[-1]) // 3]]) + "\n")  # the last row, cut
+    with pytest.raises(ValueError, match="different fields"):  # model.zip has one field left: fly it again
+        select_checkpoint(run, folder)
 
 
 def test_the_cli_writes_the_chosen_model_and_its_record(tmp_path, capsys):

@@ -445,7 +445,7 @@ def episode_metrics(ep: Episode, angle_threshold: float = np.deg2rad(1.0)) -> Ep
         lsafe_violation_time=float(sum(m.lsafe_violation_time for m in per)),
         failure_mode=min((m.failure_mode for m in per if m.failure_mode != "none"), key=FAILURE_MODES.index,
                          default="none"),
-        collisions=sum(e in ("obstacle", "uav", "out_of_bounds") for e in events),
+        collisions=ep.collisions,
         collisions_obstacle=events.count("obstacle"),
         collisions_uav=events.count("uav"),
         out_of_bounds=events.count("out_of_bounds"),

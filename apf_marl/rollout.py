@@ -8,7 +8,10 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["Episode", "run_episode"]
+__all__ = ["CRASH_EVENTS", "Episode", "run_episode"]
+
+CRASH_EVENTS = ("obstacle", "uav", "out_of_bounds")
+"""The end events counted as collisions (``Episode.collisions``, the ``collisions`` metric)."""
 
 
 @dataclass
@@ -65,7 +68,8 @@ class Episode:
 
     @property
     def collisions(self) -> int:
-        return sum(e in ("obstacle", "uav", "out_of_bounds") for e in self.events.values())
+        """Agents whose mission ended in an obstacle, another UAV or outside the field."""
+        return sum(e in CRASH_EVENTS for e in self.events.values())
 
     @property
     def min_separation(self) -> float:

@@ -3,7 +3,8 @@
 ``policies.make("ppo:runs/NAME/model.zip", env)`` flies a plain PPO policy;
 ``policies.make("residual:runs/NAME/model.zip", env)`` flies its base controller plus the
 learned residual (apf_marl.training.residual). The run's ``train_config.yaml``, written beside
-the model by ``apf-marl train``, says which algorithm, base controller and α produced it.
+the model by ``apf-marl train``, says which algorithm, base controller and α produced it; a
+RecurrentPPO policy (``algo: recurrent_ppo``) is flown with one LSTM state per UAV.
 """
 
 from __future__ import annotations

@@ -5,6 +5,9 @@
 # sees the same inputs on the way in and on the way out. ppo_mc5km_rays is its ablation row.
 # Rule, fixed before any field was flown with it: its seeds are flown on the 300 test fields
 # only if their mean safe success on 40 development fields beats ppo_mc5km_rays's (57.5 %).
+# Their checkpoints (0.5, 1, 1.5, 2 M) are chosen on the same 40 fields with apf-marl select, and
+# the kept ones flown on the test fields only if their mean beats ppo_mc5km_rays_devsel's kept
+# checkpoints on those fields (87 of 120 = 72.5 %). Both rules added before any field was flown.
 algo: recurrent_ppo
 scenario: train_fields_2km
 timesteps: 2000000

@@ -126,6 +126,22 @@ def base_controller(controller: str) -> str | None:
     return (yaml.safe_load(config.read_text()) or {}).get("residual")
 
 
+def _against_base(rows: list[dict[str, Any]], learned: list[str], summary: dict[str, Any],
+                  lead: str = "Each") -> list[str]:
+    """For residual rows: each seed against its own base controller on the same fields (McNemar,
+    and bootstrap CIs of the path, energy and heading-change differences), a table per base,
+    each headed by ``lead`` + " residual seed against its base controller ..."."""
+    by_base: dict[str, list[str]] = {}
+    for c in learned:
+        if (b := base_controller(c)) is not None and b in summary:
+            by_base.setdefault(b, []).append(c)
+    out = []
+    for b, residuals in by_base.items():
+        out += [f"{lead} residual seed against its base controller ({display_name(b)}) on the same fields "
+                "(bootstrap CIs over the fields both solve):", "", paired_table(rows, b, residuals), ""]
+    return out
+
+
 def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dict[str, Any]]) -> str:
     """One learned method: its seeds on the test fields beside the APFs, across-seed IQM, pairs."""
     rows = read_episodes(base / f"{method}_test" / "episodes.csv")
@@ -156,6 +172,7 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
             "passes / only the APF passes):", ""]
     lines = _mcnemar_rows(rows + apfs, [(c, a) for c in learned for a in ("t_apf", "negotiated_apf") if a in summary])
     out += [markdown_table(["learned", "APF", "fields", "only learned", "only APF", "p"], lines), ""]
+    out += _against_base(rows + apfs, learned, summary)
     ablation = ABLATION_OF.get(method)
     if ablation is not None and (base / f"{ablation}_test" / "episodes.csv").exists():
         other = read_episodes(base / f"{ablation}_test" / "episodes.csv")
@@ -216,14 +233,7 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
         if "negotiated_apf" in summary:
             paired = _mcnemar_rows(rows + apfs, [(c, "negotiated_apf") for c in learned], (str(n),))
             pairs += [[row[0], row[1], *row[3:]] for row in paired]  # one APF: its name column dropped
-        by_base: dict[str, list[str]] = {}
-        for c in learned:  # what each correction changes on its own base controller
-            if (b := base_controller(c)) is not None and b in summary:
-                by_base.setdefault(b, []).append(c)
-        for b, residuals in by_base.items():
-            differences.append(f"N = {n}, each residual seed against its base controller ({display_name(b)}) on "
-                               "the same fields (bootstrap CIs over the fields both solve):")
-            differences += ["", paired_table(rows + apfs, b, residuals), ""]
+        differences += _against_base(rows + apfs, learned, summary, lead=f"N = {n}, each")
     out += [swarm_table(table), ""] if table else []
     out += notes + [""]
     if pairs:

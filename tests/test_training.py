@@ -474,6 +474,27 @@ def test_the_rl_report_pairs_a_method_with_its_ablation_and_names_its_kept_check
     assert "(ppo:one_seed2 only)" in text and "IQM" not in text.split("N = 16")[1]
 
 
+def test_the_rl_report_pairs_a_single_uav_residual_with_its_base_controller(tmp_path):
+    """A residual seed's rows are compared with the base its ``train_config.yaml`` names, on the
+    same fields: McNemar and the paired differences in path, energy and heading change."""
+    pytest.importorskip("rliable")
+    from apf_marl import rl_report
+
+    apf = evaluation.evaluate(["t_apf", "negotiated_apf", "im_apf"], "monte_carlo_5km", 2, seed=1, max_steps=40)
+    rl = tmp_path / "rl"
+    rows = [{**r, "controller": f"residual:{rl}/res_seed{k}/model.zip"} for k in range(3)
+            for r in apf if r["controller"] == "im_apf"]
+    (rl / "res_test").mkdir(parents=True)
+    evaluation.write_episodes(rl / "res_test" / "episodes.csv", rows)
+    assert "against its base controller" not in rl_report.method_section(rl, "res", [], apf)  # base unknown
+    for k in range(3):
+        (rl / f"res_seed{k}").mkdir()
+        (rl / f"res_seed{k}" / "train_config.yaml").write_text("residual: im_apf\n")
+    text = rl_report.method_section(rl, "res", [], apf)
+    assert "Each residual seed against its base controller (im_apf)" in text and "Δ heading change" in text
+    assert text.count("| residual:res_seed") == 3 + 6 + 3  # results, the T-APF/negotiated pairs, the base pairs
+
+
 def test_the_bounds_features_see_the_walls_floor_and_ceiling_in_the_heading_frame():
     """Far from every face the wall vectors are 0; at 100 m from the east wall, heading north,
     the east wall lies to the right (−y) at proximity 1 − 100/ρ0; floor and ceiling read

@@ -163,14 +163,12 @@ def train(
         model = algo.load(str(checkpoint), env=venv, device="cpu")
     else:
         policy_kwargs: dict[str, Any] = {"net_arch": list(config.net_arch), "log_std_init": config.log_std_init}
-        if is_recurrent(config.algo):
-            policy_kwargs["lstm_hidden_size"] = config.lstm_size
+        policy: Any = "MlpPolicy"
         if is_recurrent(config.algo):
             from apf_marl.training.recurrent import SequenceLstmPolicy
 
-            policy: Any = SequenceLstmPolicy
-        else:
-            policy = "MlpPolicy"
+            policy = SequenceLstmPolicy
+            policy_kwargs["lstm_hidden_size"] = config.lstm_size
         model = algo(
             policy,
             venv,

@@ -535,3 +535,29 @@ def test_learning_curves_across_seeds_draw_the_mean_and_range(tmp_path):
         runs.append(tmp_path / f"seed{k}")
     out = plots.learning_curves_across_seeds({"ppo": runs}, tmp_path / "spread.png")
     assert out.stat().st_size > 1000
+
+
+def test_a_linear_learning_rate_falls_toward_zero_over_the_run_and_across_a_resume(tmp_path):
+    config = TrainConfig(scenario="single_uav_open", n_envs=1, n_steps=256, batch_size=128, n_epochs=1,
+                         checkpoint_every=1024, timesteps=2048, learning_rate=1e-3, learning_rate_schedule="linear")
+
+    def rates(run: Path) -> list[tuple[int, float]]:
+        with (run / "logs" / "progress.csv").open() as f:
+            return [(int(float(r["time/total_timesteps"])), float(r["train/learning_rate"]))
+                    for r in csv.DictReader(f) if r["train/learning_rate"]]
+
+    train(config, tmp_path / "whole", progress=False)
+    whole = rates(tmp_path / "whole")
+    # SB3 logs each update's rate in the next rollout's row: 1e-3 · (1 − steps before the update / 2048)
+    assert [rate for _, rate in whole] == pytest.approx([1e-3 * (1 - (steps - 256) / 2048) for steps, _ in whole])
+    assert whole[-1] == (2048, pytest.approx(1e-3 * 256 / 2048))
+    # a run stopped after its checkpoint at 1024 steps resumes on the same line
+    train(config, tmp_path / "cut", progress=False)
+    for path in ("model.zip", "checkpoints/model_2048_steps.zip"):
+        (tmp_path / "cut" / path).unlink()
+    train(config, tmp_path / "cut", resume=True, progress=False)
+    cut, line = rates(tmp_path / "cut"), dict(whole)
+    assert [steps for steps, _ in cut] == [512, 768, 1024, 1536, 1792, 2048]  # a resumed log starts with a rollout
+    assert [rate for _, rate in cut] == pytest.approx([line[steps] for steps, _ in cut])
+    with pytest.raises(TrainConfigError, match="learning_rate_schedule: Input should be 'constant' or 'linear'"):
+        TrainConfig.parse({"learning_rate_schedule": "cosine"})

@@ -65,6 +65,10 @@ class TrainConfig(BaseModel):
     checkpoint_every: Annotated[int, Field(gt=0)] = 50_000
     """Agent-steps between checkpoints."""
     learning_rate: Positive = 3e-4
+    learning_rate_schedule: Literal["constant", "linear"] = "constant"
+    """``constant``: ``learning_rate`` throughout; ``linear``: from ``learning_rate`` at the first
+    update down to 0 at ``timesteps`` (the PPO paper's Atari runs; CleanRL's PPO default), which
+    makes the last updates small so that the final policy and its neighbouring checkpoints agree."""
     n_steps: Annotated[int, Field(gt=1)] = 512
     """Rollout length per slot (PPO)."""
     batch_size: Annotated[int, Field(gt=1)] = 256
@@ -87,6 +91,16 @@ class TrainConfig(BaseModel):
     """Feed the policy the surface block of :class:`~apf_marl.training.features.PolicyFeatures`
     (13 range rays and each obstacle slot's closest surface point).  Off by default, like
     ``bounds_features``; ``configs/ppo_mc5km_rays.yaml`` turns it on."""
+
+    def learning_rate_value(self) -> Any:
+        """The ``learning_rate`` argument of the SB3 algorithm: a number, or a schedule of SB3's
+        ``progress_remaining`` (1 at the start of the run, 0 at ``timesteps``; a resumed run
+        continues the same line because SB3 counts its progress over the whole run)."""
+        if self.learning_rate_schedule == "constant":
+            return self.learning_rate
+        from stable_baselines3.common.utils import LinearSchedule
+
+        return LinearSchedule(self.learning_rate, 0.0, 1.0)
 
     def feature_switches(self) -> dict[str, bool]:
         """The optional blocks of :class:`~apf_marl.training.features.PolicyFeatures` this run's

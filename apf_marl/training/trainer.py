@@ -172,7 +172,7 @@ def train(
         model = algo(
             policy,
             venv,
-            learning_rate=config.learning_rate,
+            learning_rate=config.learning_rate_value(),
             n_steps=config.n_steps,
             batch_size=config.batch_size,
             n_epochs=config.n_epochs,

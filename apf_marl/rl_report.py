@@ -72,6 +72,17 @@ def across_seeds(rates: list[float], reps: int = 5000, seed: int = 0) -> tuple[f
     return float(point["runs"][0]), float(ci["runs"][0, 0]), float(ci["runs"][1, 0])
 
 
+def beats_verdict(iqm: float, low: float, high: float, bar: float) -> str:
+    """Whether an IQM across seeds beats ``bar``: met only when its whole 95 % interval lies above
+    it; an IQM above ``bar`` whose interval reaches down past it is not met, and says so."""
+    ci = f"95 % CI [{100 * low:.1f}, {100 * high:.1f}]"
+    if low > bar:
+        return f"**met** ({100 * iqm:.1f} %, {ci})"
+    if iqm > bar:
+        return f"**not met**: the IQM, {100 * iqm:.1f} %, is above it but its {ci} reaches below"
+    return f"**not met** ({100 * iqm:.1f} %, {ci})"
+
+
 def _wall_time(run: Path) -> float:
     """Seconds the training run took (SB3's time/time_elapsed at its last log line)."""
     with (run / "logs" / "progress.csv").open(newline="") as f:
@@ -186,15 +197,12 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     best = max(learned, key=lambda c: (summary[c]["safe_success_rate"], c))
     t, neg = summary.get("t_apf"), summary.get("negotiated_apf")
     if t is not None and neg is not None:
-        iqm, lo, _ = across_seeds([summary[c]["safe_success_rate"] for c in learned])
-        beats = iqm > t["safe_success_rate"]
+        iqm, lo, hi = across_seeds([summary[c]["safe_success_rate"] for c in learned])
         close = iqm >= neg["safe_success_rate"] - 0.05
-        sure = (f"its 95 % CI, [{100 * lo:.1f}, …], lies above it" if lo > t["safe_success_rate"] else
-                f"its 95 % CI reaches down to {100 * lo:.1f} %") if beats else ""
         out.append(f"Targets (safe success, IQM across seeds): beat T-APF's {100 * t['safe_success_rate']:.1f} % — "
-                   f"**{'met' if beats else 'not met'}** ({100 * iqm:.1f} %{'; ' + sure if sure else ''}); "
-                   "within 5 points of the negotiated "
-                   f"APF's {100 * neg['safe_success_rate']:.1f} % — **{'met' if close else 'not met'}**. Best seed: "
+                   f"{beats_verdict(iqm, lo, hi, t['safe_success_rate'])}; within 5 points of the negotiated "
+                   f"APF's {100 * neg['safe_success_rate']:.1f} % — **{'met' if close else 'not met'}** "
+                   f"({100 * iqm:.1f} %). Best seed: "
                    f"{display_name(best)} ({rate_cell(summary[best], 'safe_success')}).")
     return "\n".join(out)
 

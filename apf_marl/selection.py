@@ -23,6 +23,7 @@ from typing import Any
 import yaml
 
 from apf_marl.evaluation import SPLITS, read_episodes
+from apf_marl.training.policy import LEARNED_KINDS
 
 __all__ = ["Selection", "candidates", "select_checkpoint", "write_selection"]
 
@@ -71,7 +72,7 @@ def _rows(tables: list[Path]) -> Iterator[dict[str, Any]]:
 
 def _spec_path(controller: str) -> Path | None:
     kind, sep, path = controller.partition(":")
-    return Path(path).resolve() if sep and kind in ("ppo", "residual") else None
+    return Path(path).resolve() if sep and kind in LEARNED_KINDS else None
 
 
 def select_checkpoint(run: Path, development: Path | Sequence[Path], checkpoints_only: bool = False) -> Selection:

@@ -400,6 +400,15 @@ def test_the_rl_report_takes_the_interquartile_mean_across_seeds():
     assert 0.2 <= lo <= iqm <= hi <= 0.9
 
 
+def test_the_rl_report_meets_a_bar_only_when_the_interval_clears_it():
+    from apf_marl.rl_report import beats_verdict
+
+    assert beats_verdict(0.6, 0.52, 0.7, 0.5).startswith("**met** (60.0 %, 95 % CI [52.0, 70.0])")
+    assert beats_verdict(0.57, 0.35, 0.76, 0.49) == (
+        "**not met**: the IQM, 57.0 %, is above it but its 95 % CI [35.0, 76.0] reaches below")
+    assert beats_verdict(0.4, 0.3, 0.5, 0.49).startswith("**not met** (40.0 %")
+
+
 def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(tmp_path):
     """The swarm section reads ``<run>_test_n<N>`` and ``swarm_<N>`` and keeps only the APF rows
     of the fields the learned seeds flew; it counts UAV–UAV collisions per seed for the target,

@@ -18,6 +18,7 @@ from stable_baselines3.common.vec_env import VecCheckNan  # noqa: E402
 
 import apf_marl  # noqa: E402
 from apf_marl import controllers, evaluation, policies  # noqa: E402
+from apf_marl import slots as S  # noqa: E402
 from apf_marl.cli import main  # noqa: E402
 from apf_marl.rollout import run_episode  # noqa: E402
 from apf_marl.training import (  # noqa: E402
@@ -209,6 +210,40 @@ def test_residual_command_bounds_and_message_slots():
         ResidualEnv(apf_marl.parallel_env("crossing_3uav"), "negotiated_apf", alpha=0.0)
 
 
+def test_the_residual_gate_hands_the_uav_to_its_base_near_what_it_could_hit():
+    """ResidualGate: no authority within ``inner`` of an obstacle surface, a wall or a neighbour,
+    full authority beyond ``outer``; a ResidualEnv flies exactly the base command where g = 0."""
+    env = ResidualEnv(apf_marl.parallel_env("u_trap", max_steps=900), "negotiated_apf", alpha=0.5, gate=(30.0, 90.0))
+    gate = env.gate
+    obs, _ = env.reset(seed=0)
+    raw = obs["uav_0"][:-3].copy()
+    far = raw.copy()
+    far[env.layout.obstacle_slice] = 0.0  # nothing sensed
+    low, high = gate.low, gate.high
+    far[S.POSITION:S.POSITION + 3] = (low + high) / 2
+    assert gate.clearance(far) == pytest.approx(min((high - low) / 2))
+    near_wall = far.copy()
+    near_wall[S.POSITION] = low[0] + 10.0
+    assert gate.clearance(near_wall) == pytest.approx(10.0) and gate(near_wall) == 0.0
+    near_wall[S.POSITION] = low[0] + 60.0
+    assert gate(near_wall) == pytest.approx(0.5)
+    shares = []
+    turn = np.array([0.0, 0.3, 0.0], dtype=np.float32)
+    while env.agents:
+        g = float(gate(obs["uav_0"][:-3]))
+        base = obs["uav_0"][-3:]
+        obs, _, _, _, infos = env.step({"uav_0": turn})
+        applied = infos["uav_0"]["applied_action"][:3]
+        np.testing.assert_allclose(applied, np.clip(base + 0.5 * g * turn, -1, 1), atol=1e-6)
+        shares.append(g)
+    shares = np.array(shares)
+    assert (shares == 0).any() and (shares == 1).any() and ((shares > 0) & (shares < 1)).any()
+    with pytest.raises(TrainConfigError, match="residual_gate: Value error, applies to residual RL only"):
+        TrainConfig.parse({"residual_gate": [10, 50]})
+    with pytest.raises(TrainConfigError, match="inner < outer"):
+        TrainConfig.parse({"residual": "negotiated_apf", "residual_gate": [50, 10]})
+
+
 @pytest.mark.parametrize("name,link", [("crossing_3uav", {"delay": 0.25, "drop": 0.1}), ("u_trap", {})])
 def test_zero_residual_reproduces_the_base_controller_bit_for_bit(name, link):
     steps = 400
@@ -275,7 +310,8 @@ def test_smoke_ppo_and_residual_train_save_reload_evaluate(tmp_path):
                 {"start": [0.0, -100.0, 100.0], "goal": [0.0, 100.0, 100.0]}],
         link={"delay": 0.1, "drop": 0.1}))
     res = train(TrainConfig(scenario=crossing, residual="negotiated_apf", timesteps=1024, n_envs=1, n_steps=256,
-                            batch_size=128, n_epochs=2, log_std_init=-1.0), tmp_path / "res", progress=False)
+                            batch_size=128, n_epochs=2, log_std_init=-1.0, residual_gate=[20.0, 80.0]),
+                tmp_path / "res", progress=False)
     for run in ("ppo", "res"):
         assert (tmp_path / run / "train_config.yaml").is_file()
         assert list((tmp_path / run / "logs").glob("events.out.tfevents.*"))
@@ -290,6 +326,23 @@ def test_smoke_ppo_and_residual_train_save_reload_evaluate(tmp_path):
         policies.make(f"ppo:{res}", apf_marl.parallel_env(crossing))
     with pytest.raises(controllers.ControllerError, match="expects observations of shape"):
         policies.make(f"ppo:{ppo}", apf_marl.parallel_env("u_trap"))
+    # flown as residual:PATH it flies what the training env flies with the model's actions, gate included
+    from stable_baselines3 import PPO
+
+    model, wrapped = PPO.load(str(res)), ResidualEnv(apf_marl.parallel_env(crossing), "negotiated_apf", alpha=0.5,
+                                                     gate=(20.0, 80.0))
+    features = PolicyFeatures(wrapped.layout, wrapped.scenario, extra=3)
+    obs, _ = wrapped.reset(seed=3)
+    trail = [wrapped.world.position.copy()]
+    while wrapped.agents:
+        live = list(wrapped.agents)
+        act, _ = model.predict(features(np.stack([obs[a] for a in live])), deterministic=True)
+        obs, *_ = wrapped.step(dict(zip(live, act)))
+        trail.append(wrapped.world.position.copy())
+    env = apf_marl.parallel_env(crossing)
+    flown = run_episode(env, policies.make(f"residual:{res}", env), seed=3)
+    live = ~np.isnan(flown.positions)
+    np.testing.assert_array_equal(np.array(trail)[live], flown.positions[live])
     # trained with a neighbor slot, it flies a single UAV (no slot) as one that hears nobody
     rows = evaluation.evaluate([f"residual:{res}"], "u_trap", episodes=1, seed=0, max_steps=100)
     assert np.isfinite(rows[0]["path_length"])

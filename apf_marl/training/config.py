@@ -58,6 +58,11 @@ class TrainConfig(BaseModel):
     controller only: a config file never names a model to load (a checkpoint is code)."""
     alpha: Annotated[float, Field(gt=0, le=2)] = 0.5
     """Residual scale α of clip(base + α·r)."""
+    residual_gate: list[Annotated[float, Field(ge=0)]] | None = None
+    """[inner, outer] metres: the residual's α fades linearly from full authority at ``outer``
+    from the nearest obstacle surface, wall, floor, ceiling or neighbour to none at ``inner``
+    (:class:`~apf_marl.training.residual.ResidualGate`, a project addition); null: full
+    authority everywhere.  Only with ``residual``."""
     timesteps: Annotated[int, Field(gt=0)] = 100_000
     """Agent-steps to train for (SB3's total_timesteps)."""
     seed: Annotated[int, Field(ge=0)] = 0
@@ -126,6 +131,22 @@ class TrainConfig(BaseModel):
         if size is not None and not is_recurrent(algo):
             raise ValueError(f"applies to algo recurrent_ppo only, not {algo!r}")
         return size
+
+    @field_validator("residual_gate")
+    @classmethod
+    def _gate_of_a_residual(cls, gate: list[float] | None, info: ValidationInfo) -> list[float] | None:
+        if gate is None:
+            return gate
+        if info.data.get("residual") is None:
+            raise ValueError("applies to residual RL only (set residual to a base controller)")
+        if len(gate) != 2 or not gate[0] < gate[1]:
+            raise ValueError(f"must be [inner, outer] metres with inner < outer, got {gate}")
+        return gate
+
+    @property
+    def gate(self) -> tuple[float, float] | None:
+        """``residual_gate`` as (inner, outer), or None."""
+        return None if self.residual_gate is None else (self.residual_gate[0], self.residual_gate[1])
 
     @property
     def lstm_size(self) -> int:

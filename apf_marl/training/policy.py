@@ -20,7 +20,7 @@ from apf_marl.controllers.base import Controller
 from apf_marl.controllers.params import ControllerError
 from apf_marl.training.config import TrainConfig, algorithm_class, is_recurrent
 from apf_marl.training.features import PolicyFeatures
-from apf_marl.training.residual import residual_command
+from apf_marl.training.residual import ResidualGate, residual_command
 
 __all__ = ["LearnedPolicy", "LEARNED_KINDS", "run_config_path"]
 
@@ -74,8 +74,12 @@ class LearnedPolicy(Controller):
             raise ControllerError(f"{kind}:{path}: the model was trained as {trained}; use "
                                   f"{'residual' if self.config.residual else 'ppo'}:{path}")
         self.name = f"{kind}:{path}"
+        self.gate: ResidualGate | None = None
         if self.config.residual is not None:
             self.base = controllers.make(self.config.residual, scenario=self.scenario, layout=self.layout)
+            if self.config.gate is not None:
+                bounds = self.scenario.bounds
+                self.gate = ResidualGate(self.layout, bounds.min, bounds.max, *self.config.gate)
         extra = 3 if self.base is not None else 0
         switches = self.config.feature_switches()
         self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, **switches)
@@ -120,7 +124,8 @@ class LearnedPolicy(Controller):
             action, _ = self.model.predict(self.features(x), deterministic=True)
         action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
         if self.base is not None:
-            return residual_command(base, action, self.config.alpha)
+            gate = self.gate(observations) if self.gate is not None else None
+            return residual_command(base, action, self.config.alpha, gate)
         out = np.zeros((len(agents), self.action_size), dtype=np.float32)
         out[:, :3] = np.clip(action, -1.0, 1.0)
         return out

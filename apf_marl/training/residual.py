@@ -5,6 +5,9 @@ wrapped env receives ``residual_command(base, r, α)``: ``clip(base + α·r, −
 command slots [v, ω, μ] and the base controller's own message slots untouched, so a negotiating
 base keeps negotiating. The observation is the env's, with the base command (3 slots) appended.
 With r = 0 the wrapped env flies exactly the base controller's trajectory (tests/test_training.py).
+
+:class:`ResidualGate` (``residual_gate`` of a training config; off by default) scales α down near
+obstacles, the field's bounds and other UAVs, so that close in the base controller flies alone.
 """
 
 from __future__ import annotations
@@ -15,21 +18,68 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-__all__ = ["ResidualEnv", "residual_command"]
+from apf_marl import slots as S
+from apf_marl.environment.observation import ObservationLayout
+
+__all__ = ["ResidualEnv", "ResidualGate", "residual_command"]
 
 
-def residual_command(base: np.ndarray, residual: np.ndarray, alpha: float) -> np.ndarray:
-    """``(…, 3 + m)`` base actions and ``(…, 3)`` residuals → actions: clip(base + α·r) on [v, ω, μ]."""
+def residual_command(base: np.ndarray, residual: np.ndarray, alpha: float,
+                     gate: np.ndarray | None = None) -> np.ndarray:
+    """``(…, 3 + m)`` base actions and ``(…, 3)`` residuals → actions: clip(base + α·g·r) on
+    [v, ω, μ], with ``gate`` g ``(…)`` in [0, 1] (:class:`ResidualGate`; None: 1)."""
     out = np.array(base, dtype=np.float32, copy=True)
     r = np.clip(np.asarray(residual, dtype=np.float32), -1.0, 1.0)
-    out[..., :3] = np.clip(out[..., :3] + np.float32(alpha) * r, -1.0, 1.0)
+    scale = np.float32(alpha) if gate is None else (np.float32(alpha) * np.asarray(gate, dtype=np.float32))[..., None]
+    out[..., :3] = np.clip(out[..., :3] + scale * r, -1.0, 1.0)
     return out
+
+
+class ResidualGate:
+    """The share g ∈ [0, 1] of the residual's authority a UAV keeps, from its raw observation.
+
+    c is the smallest of: each sensed obstacle's surface clearance, the distance to each wall, the
+    floor and the ceiling of the field, and each heard neighbour's distance. g = 0 for c ≤
+    ``inner``, 1 for c ≥ ``outer``, linear between. A project addition to residual RL (the
+    residual policies of ``baselines/rl`` traded the L_safe margin for progress on every base):
+    near anything it could hit, the correction fades out and the base controller flies alone.
+    """
+
+    def __init__(self, layout: ObservationLayout, low: np.ndarray, high: np.ndarray, inner: float,
+                 outer: float) -> None:
+        if not 0.0 <= inner < outer:
+            raise ValueError(f"residual gate needs 0 <= inner < outer, got inner={inner}, outer={outer}")
+        self.layout, self.inner, self.outer = layout, float(inner), float(outer)
+        self.low, self.high = np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
+
+    def clearance(self, obs: np.ndarray) -> np.ndarray:
+        """``(…, D)`` raw observations → ``(…)`` metres to the nearest thing the UAV could hit."""
+        obs = np.asarray(obs, dtype=np.float64)
+        L, lead = self.layout, obs.shape[:-1]
+        position = obs[..., S.POSITION:S.POSITION + 3]
+        near = np.minimum((position - self.low).min(axis=-1), (self.high - position).min(axis=-1))
+        if L.n_obstacles:
+            ob = obs[..., L.obstacle_slice].reshape(*lead, L.n_obstacles, S.OBSTACLE_SLOT_SIZE)
+            gaps = np.where(ob[..., S.OB_VALID] > 0.5, ob[..., S.OB_CLEARANCE], np.inf)
+            near = np.minimum(near, gaps.min(axis=-1))
+        if L.n_neighbors:
+            nb = obs[..., L.neighbor_slice].reshape(*lead, L.n_neighbors, L.neighbor_size)
+            distance = np.linalg.norm(nb[..., S.NB_POSITION:S.NB_POSITION + 3], axis=-1)
+            valid = nb[..., S.nb_valid(L.message_size)] > 0.5
+            near = np.minimum(near, np.where(valid, distance, np.inf).min(axis=-1))
+        return near
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        """``(…, D)`` raw observations → ``(…)`` float32 gate values in [0, 1]."""
+        share = (self.clearance(obs) - self.inner) / (self.outer - self.inner)
+        return np.clip(share, 0.0, 1.0).astype(np.float32)
 
 
 class ResidualEnv(ParallelEnv):
     """``env`` driven by ``base`` (a controller name or instance) plus an ``alpha``-scaled residual."""
 
-    def __init__(self, env: Any, base: Any = "negotiated_apf", alpha: float = 0.5, **base_params: Any) -> None:
+    def __init__(self, env: Any, base: Any = "negotiated_apf", alpha: float = 0.5,
+                 gate: tuple[float, float] | None = None, **base_params: Any) -> None:
         from apf_marl import controllers
 
         if not (isinstance(alpha, (int, float)) and 0.0 < float(alpha) <= 2.0):
@@ -46,6 +96,10 @@ class ResidualEnv(ParallelEnv):
         self._obs_space = spaces.Box(low, high, dtype=np.float32)
         self._act_space = spaces.Box(-1.0, 1.0, (3,), dtype=np.float32)
         self._base_actions: dict[str, np.ndarray] = {}
+        self.gate = (None if gate is None else
+                     ResidualGate(env.layout, env.scenario.bounds.min, env.scenario.bounds.max, *gate))
+        """:class:`ResidualGate` of ``gate`` = (inner, outer) metres, or None (full authority)."""
+        self._gates: dict[str, float] = {}
 
     def __getattr__(self, name: str) -> Any:  # scenario, layout, world, field_agents, ...
         if name == "env":
@@ -65,6 +119,8 @@ class ResidualEnv(ParallelEnv):
     def _augment(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         live = [a for a in self.env.agents if a in obs]
         self._base_actions = self.base.act({a: obs[a] for a in live}) if live else {}
+        if self.gate is not None:
+            self._gates = {a: float(self.gate(obs[a])) for a in live}
         zero = np.zeros(3, dtype=np.float32)
         return {
             a: np.concatenate([o, self._base_actions[a][:3] if a in self._base_actions else zero]).astype(np.float32)
@@ -85,7 +141,7 @@ class ResidualEnv(ParallelEnv):
             r = np.asarray(r, dtype=np.float32)
             if r.shape != (3,) or not np.isfinite(r).all():
                 raise ValueError(f"residual for {a!r} must be 3 finite numbers in [-1, 1], got {r!r}")
-            commands[a] = residual_command(self._base_actions[a], r, self.alpha)
+            commands[a] = residual_command(self._base_actions[a], r, self.alpha, self._gates.get(a))
         obs, rew, term, trunc, infos = self.env.step(commands)
         for a, c in commands.items():
             if a in infos:

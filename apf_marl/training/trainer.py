@@ -35,7 +35,7 @@ def make_env(config: TrainConfig) -> Any:
     overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
     env = apf_marl.parallel_env(config.scenario, **overrides)
     if config.residual is not None:
-        env = ResidualEnv(env, config.residual, alpha=config.alpha)
+        env = ResidualEnv(env, config.residual, alpha=config.alpha, gate=config.gate)
     return env
 
 
@@ -45,7 +45,7 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
     PPO what :class:`SwarmVecEnv` over ``n_envs`` :func:`make_env` envs does, only faster."""
     overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
     return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
-                             residual=config.residual, alpha=config.alpha,
+                             residual=config.residual, alpha=config.alpha, gate=config.gate,
                              feature_switches=config.feature_switches(), **overrides)
 
 

@@ -24,7 +24,7 @@ from gymnasium import spaces
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepReturn
 
 from apf_marl.training.features import PolicyFeatures
-from apf_marl.training.residual import residual_command
+from apf_marl.training.residual import ResidualGate, residual_command
 from apf_marl.training.splits import train_seed
 
 __all__ = ["VectorSwarmVecEnv"]
@@ -41,7 +41,7 @@ class VectorSwarmVecEnv(VecEnv):
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
-                 residual: str | None = None, alpha: float = 0.5,
+                 residual: str | None = None, alpha: float = 0.5, gate: tuple[float, float] | None = None,
                  feature_switches: Mapping[str, bool] | None = None,
                  **overrides: Any) -> None:
         import apf_marl
@@ -54,6 +54,11 @@ class VectorSwarmVecEnv(VecEnv):
             raise ValueError(f"alpha must be a number in (0, 2], got {alpha!r}")
         self.base = controllers.make_vector(residual, self.vec) if residual is not None else None
         self.alpha = float(alpha)
+        bounds = self.vec.scenario.bounds
+        self.gate = None if gate is None or self.base is None else ResidualGate(
+            self.vec.layout, bounds.min, bounds.max, *gate)
+        """:class:`ResidualGate` of residual RL's ``gate`` = (inner, outer) metres, or None."""
+        self._gates: np.ndarray | None = None
         self.n_agents = self.vec.n_agents
         self.agent_names = self.vec.possible_agents
         extra = 3 if self.base is not None else 0
@@ -92,6 +97,8 @@ class VectorSwarmVecEnv(VecEnv):
         if self.base is not None:
             self._base_actions = self.base.act(obs, alive)
             base = self._base_actions[..., :3]
+            if self.gate is not None:
+                self._gates = self.gate(obs)
         out = self._inputs(obs, base)
         out[~alive.reshape(-1)] = 0.0
         return out
@@ -125,7 +132,7 @@ class VectorSwarmVecEnv(VecEnv):
             bad = np.flatnonzero(~np.isfinite(residual.reshape(b * n, 3)).all(axis=1)).tolist()
             raise ValueError(f"non-finite actions in slots {bad}")
         if self.base is not None:
-            applied = residual_command(self._base_actions, residual, self.alpha)
+            applied = residual_command(self._base_actions, residual, self.alpha, self._gates)
         else:
             applied = np.zeros((b, n, self.action_width), dtype=np.float32)
             applied[..., :3] = residual

@@ -12,12 +12,13 @@ disjoint from evaluation seeds) and :func:`train`.
 
 from apf_marl.training.config import TrainConfig, TrainConfigError
 from apf_marl.training.features import PolicyFeatures
-from apf_marl.training.residual import ResidualEnv, residual_command
+from apf_marl.training.residual import ResidualEnv, ResidualGate, residual_command
 from apf_marl.training.splits import TRAIN_SEED_BASE, is_train_seed, train_seed
 
 __all__ = [
     "PolicyFeatures",
     "ResidualEnv",
+    "ResidualGate",
     "SwarmVecEnv",
     "TRAIN_SEED_BASE",
     "TrainConfig",

@@ -77,3 +77,32 @@ def test_the_surface_block_is_off_by_default_and_reaches_the_training_env():
         obs, *_ = venv.step(np.zeros((venv.num_envs, 3), dtype=np.float32))
         rays = obs[:, plain.observation_space.shape[0]:][:, :n_rays]
         assert ((rays >= 0.0) & (rays <= 1.0)).all()
+
+
+@pytest.mark.skipif(not __import__("apf_marl")._jit.AVAILABLE, reason="numba (the fast extra) is not installed")
+def test_the_compiled_rays_are_the_numpy_rays_bit_for_bit(monkeypatch):
+    """The sphere-tracing kernel against the numpy reference on fields with cylinders, U-shapes
+    and nothing sensed, along a flown path (the surface block of 8 UAVs over 300 steps)."""
+    from apf_marl import _jit, controllers
+    from apf_marl.training.surface import SurfaceView
+
+    env = apf_marl.vector_env("train_fields_2km", num_envs=8)
+    obs, _ = env.reset(seed=list(range(8)))
+    ctrl = controllers.make_vector("negotiated_apf", env)
+    ctrl.reset(seeds=env.reset_seeds)
+    view = SurfaceView(env.layout, env.scenario.bounds.min, env.scenario.bounds.max, 400.0)
+    batches = []
+    for _ in range(300):
+        batches.append(obs.reshape(-1, obs.shape[-1]).astype(np.float64))
+        obs, *_ = env.step(ctrl.act(obs, np.ones(obs.shape[:2], dtype=bool)))
+    raw = np.concatenate(batches)
+    empty = raw[:5].copy()
+    empty[:, env.layout.obstacle_slice] = 0.0
+    for batch in (raw, empty, raw[:1]):
+        monkeypatch.setattr(_jit, "ENABLED", True)
+        fast = view(batch)
+        monkeypatch.setattr(_jit, "ENABLED", False)
+        reference = view(batch)
+        assert fast.tobytes() == reference.tobytes()
+    rays = view(raw)[:, :len(RAY_DIRECTIONS)]
+    assert (rays < 1.0).mean() > 0.05  # obstacles were in reach of the rays

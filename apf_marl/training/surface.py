@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from apf_marl import _jit
 from apf_marl.controllers.perception import SlotGeometry
 from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.training.frames import to_heading_frame_3d
@@ -75,6 +76,12 @@ class SurfaceView:
         world = np.stack([cos[:, None] * d[None, :, 0] - sin[:, None] * d[None, :, 1],
                           sin[:, None] * d[None, :, 0] + cos[:, None] * d[None, :, 1],
                           np.broadcast_to(d[None, :, 2], (len(cos), len(d)))], axis=-1)  # (N, R, 3)
+        if _jit.ENABLED:
+            from apf_marl.training.compiled_rays import RayQuery, trace_rays
+
+            query = RayQuery(world, np.ascontiguousarray(position, dtype=np.float64), self.low, self.high, RAY_LENGTH,
+                             _ITERATIONS, _HIT, _MIN_STEP, bool(slots.any))
+            return trace_rays(tuple(query), tuple(slots.kernel_tables()))
         t = np.zeros(world.shape[:2])
         done = np.zeros(t.shape, dtype=bool)
         for _ in range(_ITERATIONS):

@@ -32,7 +32,6 @@ class RayQuery(NamedTuple):
     iterations: int
     hit: float
     min_step: float
-    any_slot: bool  # False: nothing sensed, the bounds alone
 
 
 @njit
@@ -53,12 +52,11 @@ def trace_rays(q, t):
                 ax, ay, az = px + q.position[i, 0], py + q.position[i, 1], pz + q.position[i, 2]
                 near = minimum(minimum(minimum(ax - q.low[0], q.high[0] - ax), minimum(ay - q.low[1], q.high[1] - ay)),
                                minimum(az - q.low[2], q.high[2] - az))
-                if q.any_slot:
-                    for k in range(t.valid.shape[1]):
-                        if t.valid[i, k]:
-                            d = _slot_distance_at(px - t.center[i, k, 0], py - t.center[i, k, 1],
-                                                  pz - t.center[i, k, 2], i, k, t)
-                            near = minimum(near, d)
+                for k in range(t.valid.shape[1]):  # nothing sensed: every slot invalid
+                    if t.valid[i, k]:
+                        d = _slot_distance_at(px - t.center[i, k, 0], py - t.center[i, k, 1],
+                                              pz - t.center[i, k, 2], i, k, t)
+                        near = minimum(near, d)
                 if near < q.hit:
                     break
                 s = min(s + max(near, q.min_step), q.length)

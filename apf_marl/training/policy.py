@@ -77,9 +77,7 @@ class LearnedPolicy(Controller):
         self.gate: ResidualGate | None = None
         if self.config.residual is not None:
             self.base = controllers.make(self.config.residual, scenario=self.scenario, layout=self.layout)
-            if self.config.gate is not None:
-                bounds = self.scenario.bounds
-                self.gate = ResidualGate(self.layout, bounds.min, bounds.max, *self.config.gate)
+            self.gate = ResidualGate.of(self.layout, self.scenario, self.config.gate)
         extra = 3 if self.base is not None else 0
         switches = self.config.feature_switches()
         self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, **switches)

@@ -18,8 +18,9 @@ import numpy as np
 from gymnasium import spaces
 from pettingzoo import ParallelEnv
 
-from apf_marl import slots as S
-from apf_marl.environment.observation import ObservationLayout
+from apf_marl.environment.observation import ObservationLayout, decode
+from apf_marl.scenarios.spec import Scenario
+from apf_marl.training.surface import bounds_clearance
 
 __all__ = ["ResidualEnv", "ResidualGate", "residual_command"]
 
@@ -52,21 +53,23 @@ class ResidualGate:
         self.layout, self.inner, self.outer = layout, float(inner), float(outer)
         self.low, self.high = np.asarray(low, dtype=np.float64), np.asarray(high, dtype=np.float64)
 
+    @classmethod
+    def of(cls, layout: ObservationLayout, scenario: Scenario,
+           gate: tuple[float, float] | None) -> "ResidualGate | None":
+        """The gate of a run's ``gate`` = (inner, outer) on ``scenario``'s field, or None."""
+        return None if gate is None else cls(layout, scenario.bounds.min, scenario.bounds.max, *gate)
+
     def clearance(self, obs: np.ndarray) -> np.ndarray:
         """``(…, D)`` raw observations → ``(…)`` metres to the nearest thing the UAV could hit."""
-        obs = np.asarray(obs, dtype=np.float64)
-        L, lead = self.layout, obs.shape[:-1]
-        position = obs[..., S.POSITION:S.POSITION + 3]
-        near = np.minimum((position - self.low).min(axis=-1), (self.high - position).min(axis=-1))
-        if L.n_obstacles:
-            ob = obs[..., L.obstacle_slice].reshape(*lead, L.n_obstacles, S.OBSTACLE_SLOT_SIZE)
-            gaps = np.where(ob[..., S.OB_VALID] > 0.5, ob[..., S.OB_CLEARANCE], np.inf)
-            near = np.minimum(near, gaps.min(axis=-1))
-        if L.n_neighbors:
-            nb = obs[..., L.neighbor_slice].reshape(*lead, L.n_neighbors, L.neighbor_size)
-            distance = np.linalg.norm(nb[..., S.NB_POSITION:S.NB_POSITION + 3], axis=-1)
-            valid = nb[..., S.nb_valid(L.message_size)] > 0.5
-            near = np.minimum(near, np.where(valid, distance, np.inf).min(axis=-1))
+        f = decode(np.asarray(obs, dtype=np.float64)[..., :self.layout.size], self.layout)
+        near = bounds_clearance(f["position"], self.low, self.high)
+        if self.layout.n_obstacles:
+            ob = f["obstacles"]
+            near = np.minimum(near, np.where(ob["valid"], ob["clearance"], np.inf).min(axis=-1))
+        if self.layout.n_neighbors:
+            nb = f["neighbors"]
+            distance = np.linalg.norm(nb["rel_position"], axis=-1)
+            near = np.minimum(near, np.where(nb["valid"], distance, np.inf).min(axis=-1))
         return near
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:
@@ -96,8 +99,7 @@ class ResidualEnv(ParallelEnv):
         self._obs_space = spaces.Box(low, high, dtype=np.float32)
         self._act_space = spaces.Box(-1.0, 1.0, (3,), dtype=np.float32)
         self._base_actions: dict[str, np.ndarray] = {}
-        self.gate = (None if gate is None else
-                     ResidualGate(env.layout, env.scenario.bounds.min, env.scenario.bounds.max, *gate))
+        self.gate = ResidualGate.of(env.layout, env.scenario, gate)
         """:class:`ResidualGate` of ``gate`` = (inner, outer) metres, or None (full authority)."""
         self._gates: dict[str, float] = {}
 

@@ -26,9 +26,10 @@ import numpy as np
 from apf_marl import _jit
 from apf_marl.controllers.perception import SlotGeometry
 from apf_marl.environment.observation import ObservationLayout, decode
+from apf_marl.training.compiled_rays import RayQuery, trace_rays
 from apf_marl.training.frames import to_heading_frame_3d
 
-__all__ = ["RAY_DIRECTIONS", "RAY_LENGTH", "SurfaceView"]
+__all__ = ["RAY_DIRECTIONS", "RAY_LENGTH", "SurfaceView", "bounds_clearance"]
 
 RAY_LENGTH = 200.0
 """Length of every ray, m: 10 s of flight at 20 m/s, half the seed-000 sensing range."""
@@ -55,6 +56,12 @@ _HIT = 1.0  # a ray ends within this distance of a surface, m
 _MIN_STEP = 2.0  # m: grazing rays advance at least this far an iteration
 
 
+def bounds_clearance(points: np.ndarray, low: np.ndarray, high: np.ndarray) -> np.ndarray:
+    """Distance from absolute points ``(..., 3)`` to the nearest face of the field ``[low, high]``
+    (walls, floor, ceiling; negative outside)."""
+    return np.minimum(points - low, high - points).min(axis=-1)
+
+
 class SurfaceView:
     """``(N, raw)`` observations → ``(N, n_rays + 3·M)`` ray ranges and closest-point vectors.
 
@@ -77,16 +84,14 @@ class SurfaceView:
                           sin[:, None] * d[None, :, 0] + cos[:, None] * d[None, :, 1],
                           np.broadcast_to(d[None, :, 2], (len(cos), len(d)))], axis=-1)  # (N, R, 3)
         if _jit.ENABLED:
-            from apf_marl.training.compiled_rays import RayQuery, trace_rays
-
             query = RayQuery(world, np.ascontiguousarray(position, dtype=np.float64), self.low, self.high, RAY_LENGTH,
-                             _ITERATIONS, _HIT, _MIN_STEP, bool(slots.any))
+                             _ITERATIONS, _HIT, _MIN_STEP)
             return trace_rays(tuple(query), tuple(slots.kernel_tables()))
         t = np.zeros(world.shape[:2])
         done = np.zeros(t.shape, dtype=bool)
         for _ in range(_ITERATIONS):
             points = t[..., None] * world
-            clearance = self._bounds_clearance(points + position[:, None, :])
+            clearance = bounds_clearance(points + position[:, None, :], self.low, self.high)
             if slots.any:
                 clearance = np.minimum(clearance, slots.distance(points).min(axis=-1))
             done |= clearance < _HIT
@@ -95,11 +100,6 @@ class SurfaceView:
             if done.all():
                 break
         return t / RAY_LENGTH
-
-    def _bounds_clearance(self, points: np.ndarray) -> np.ndarray:
-        """Distance from absolute points ``(..., 3)`` to the nearest face of the field (negative
-        outside)."""
-        return np.minimum(points - self.low, self.high - points).min(axis=-1)
 
     def closest_points(self, slots: SlotGeometry, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
         """Each slot's nearest surface point, heading frame, over ρ0: ``(N, 3·M)`` (0 if empty)."""

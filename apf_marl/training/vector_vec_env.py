@@ -54,9 +54,7 @@ class VectorSwarmVecEnv(VecEnv):
             raise ValueError(f"alpha must be a number in (0, 2], got {alpha!r}")
         self.base = controllers.make_vector(residual, self.vec) if residual is not None else None
         self.alpha = float(alpha)
-        bounds = self.vec.scenario.bounds
-        self.gate = None if gate is None or self.base is None else ResidualGate(
-            self.vec.layout, bounds.min, bounds.max, *gate)
+        self.gate = ResidualGate.of(self.vec.layout, self.vec.scenario, gate) if self.base is not None else None
         """:class:`ResidualGate` of residual RL's ``gate`` = (inner, outer) metres, or None."""
         self._gates: np.ndarray | None = None
         self.n_agents = self.vec.n_agents

@@ -46,7 +46,8 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
     overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
     return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
                              residual=config.residual, alpha=config.alpha, gate=config.gate,
-                             feature_switches=config.feature_switches(), **overrides)
+                             feature_switches=config.feature_switches(), progress=config.progress_reward,
+                             **overrides)
 
 
 def latest_checkpoint(out: Path) -> Path | None:

@@ -24,6 +24,7 @@ from gymnasium import spaces
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepReturn
 
 from apf_marl.training.features import PolicyFeatures
+from apf_marl.training.geodesic import PROGRESS_REWARDS, GeodesicProgress
 from apf_marl.training.residual import ResidualGate, residual_command
 from apf_marl.training.splits import train_seed
 
@@ -36,13 +37,14 @@ class VectorSwarmVecEnv(VecEnv):
     ``features``: feed :class:`PolicyFeatures` rather than the raw observation; the policy outputs
     the 3 command slots [v, ω, μ] (message slots are sent as 0, or as the base controller's for
     residual RL); ``feature_switches``: the features' optional blocks
-    (:meth:`TrainConfig.feature_switches`, e.g. ``{"bounds": True}``); ``overrides`` patch the
-    scenario.
+    (:meth:`TrainConfig.feature_switches`, e.g. ``{"bounds": True}``); ``progress``: the
+    progress reward, ``euclidean`` (the env's own) or ``geodesic`` (around the obstacles,
+    :mod:`apf_marl.training.geodesic`); ``overrides`` patch the scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
                  residual: str | None = None, alpha: float = 0.5, gate: tuple[float, float] | None = None,
-                 feature_switches: Mapping[str, bool] | None = None,
+                 feature_switches: Mapping[str, bool] | None = None, progress: str = "euclidean",
                  **overrides: Any) -> None:
         import apf_marl
         from apf_marl import controllers
@@ -57,6 +59,10 @@ class VectorSwarmVecEnv(VecEnv):
         self.gate = ResidualGate.of(self.vec.layout, self.vec.scenario, gate) if self.base is not None else None
         """:class:`ResidualGate` of residual RL's ``gate`` = (inner, outer) metres, or None."""
         self._gates: np.ndarray | None = None
+        if progress not in PROGRESS_REWARDS:
+            raise ValueError(f"progress: {progress!r}; allowed: {', '.join(PROGRESS_REWARDS)}")
+        self.progress = GeodesicProgress(self.vec) if progress == "geodesic" else None
+        """The reward correction of ``progress="geodesic"`` (:mod:`apf_marl.training.geodesic`), or None."""
         self.n_agents = self.vec.n_agents
         self.agent_names = self.vec.possible_agents
         extra = 3 if self.base is not None else 0
@@ -113,6 +119,8 @@ class VectorSwarmVecEnv(VecEnv):
         if self.base is not None:
             self.base.reset(seeds=self.vec.reset_seeds)
         self._alive = info["alive"]
+        if self.progress is not None:
+            self.progress.start(np.arange(self.vec.num_envs))
         self._return[:] = 0.0
         self._length[:] = 0
         self.reset_infos = [{} for _ in range(self.num_envs)]
@@ -143,6 +151,8 @@ class VectorSwarmVecEnv(VecEnv):
         self._alive = info["alive"]
         ended = (term | trunc).reshape(-1)
         flat_was = was_alive.reshape(-1)
+        if self.progress is not None:
+            rew = rew + self.progress.correction(was_alive & self._alive & ~reset_envs[:, None], reset_envs)
         rewards = np.where(flat_was, rew.reshape(-1), 0.0).astype(np.float32)
         self._return += rewards
         self._length += flat_was

@@ -112,9 +112,9 @@ space := $(subst ,, )
 RL_THREADS := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
 RL_TRAIN := $(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
 SWARM_RUNS := ppo_swarm_mc5km ppo_swarm_mc5km_rays
-SURFACE_RUNS := ppo_mc5km_rays
+SURFACE_RUNS := ppo_mc5km_rays ppo_mc5km_rays_geodesic
 RAYS_STEPS := 500000 1000000 1500000 2000000
-RAYS_CHECKPOINTS := $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(RAYS_STEPS),ppo:$(RL)/ppo_mc5km_rays_seed$(s)/checkpoints/model_$(k)_steps.zip)))
+checkpoints_of = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(RAYS_STEPS),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
 rl-baselines: $(STAMP)
 	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
 		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
@@ -143,7 +143,8 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/residual_swarm_mc5km_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --episodes 100 --split test --workers 2 \
 		--out $(RL)/residual_swarm_mc5km_test_n8 --resume --no-plots
-	@# PPO from scratch with the bounds and surface blocks (2 M agent-steps a seed), on the 300 test fields
+	@# PPO from scratch with the bounds and surface blocks (2 M agent-steps a seed), then the same paid
+	@# geodesic progress, on the 300 test fields
 	for run in $(SURFACE_RUNS); do for s in $(RL_SEEDS); do test -f $(RL)/$${run}_seed$$s/model.zip || \
 		$(RL_THREADS) $(BIN)/apf-marl train --config configs/$$run.yaml --seed $$s --out $(RL)/$${run}_seed$$s \
 			$$(test -d $(RL)/$${run}_seed$$s/checkpoints && echo --resume) || exit 1; done; \
@@ -153,14 +154,16 @@ rl-baselines: $(STAMP)
 		--resume --no-plots || exit 1; done
 	@# the same seeds, each at its checkpoint with the most safe successes on 40 development fields
 	@# (apf-marl select, docs/training.md), then on the 300 test fields
-	$(BIN)/apf-marl eval --controllers $(RAYS_CHECKPOINTS) --scenario monte_carlo_5km --episodes 40 \
-		--split development --workers 2 --out $(RL)/ppo_mc5km_rays_dev --resume --no-plots
-	for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/ppo_mc5km_rays_seed$$s --checkpoints-only \
-		--development $(RL)/ppo_mc5km_rays_dev --out $(RL)/ppo_mc5km_rays_devsel_seed$$s || exit 1; done
+	$(foreach run,$(SURFACE_RUNS),$(BIN)/apf-marl eval --controllers $(call checkpoints_of,$(run)) \
+		--scenario monte_carlo_5km --episodes 40 --split development --workers 2 \
+		--out $(RL)/$(run)_dev$(if $(filter ppo_mc5km_rays,$(run)),,/checkpoints) --resume --no-plots && \
+		for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/$(run)_seed$$s --checkpoints-only \
+		--development $(RL)/$(run)_dev$(if $(filter ppo_mc5km_rays,$(run)),,/checkpoints) --out $(RL)/$(run)_devsel_seed$$s \
+		|| exit 1; done && \
 	$(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/ppo_mc5km_rays_devsel_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/ppo_mc5km_rays_devsel_test \
-		--resume --no-plots
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$(run)_devsel_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$(run)_devsel_test \
+		--resume --no-plots || exit 1;)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -1,4 +1,5 @@
-"""The geodesic progress reward (``progress_reward: geodesic``, apf_marl/training/geodesic.py)."""
+"""The geodesic progress rewards (``progress_reward: geodesic`` and ``geodesic_climb``,
+apf_marl/training/geodesic.py)."""
 
 from __future__ import annotations
 
@@ -92,9 +93,48 @@ def test_turning_back_out_of_the_u_is_progress_under_the_geodesic():
     assert straight[out].mean() < -0.5 and geodesic[out].mean() > 0.5
 
 
+GAMMA_MAX = 0.5
+"""rad: the default ``uav.flight_path_angle`` bound of every single-UAV scenario here."""
+
+
+def spiral_up(goal: np.ndarray, below: float, metres: float, radius: float = 40.0) -> np.ndarray:
+    """Points every metre along a circle of ``radius`` round the goal's vertical, flown at
+    γ_max from ``below`` metres under it: the way a UAV under its goal climbs to it (it cannot
+    climb in place)."""
+    s = np.arange(int(metres) + 1, dtype=float)
+    angle = s * np.cos(GAMMA_MAX) / radius
+    return np.column_stack([goal[0] - radius * np.cos(angle), goal[1] + radius * np.sin(angle),
+                            goal[2] - below + s * np.sin(GAMMA_MAX)])
+
+
+def test_with_the_climb_bound_a_uav_below_its_goal_is_paid_for_climbing_to_it():
+    """60 m below the goal, 40 m beside it: the shortest way up is a spiral at γ_max, at least
+    60 / sin 0.5 ≈ 125 m long. With the bound, Φ is that length and each metre of the spiral is a
+    metre of progress until the climb left is shallow enough for a straight line (about 22 m
+    below); with the altitude difference in quadrature alone, Φ starts at 72 m and the same 75 m
+    of spiral are paid a third as much."""
+    goal = np.array([1000.0, 1000.0, 160.0])
+    field = GeodesicField(ObstacleField.empty(), np.zeros(3), np.array([2000.0, 2000.0, 600.0]), goal, margin=10.0)
+    climb = (-GAMMA_MAX, GAMMA_MAX)
+    path = spiral_up(goal, 60.0, 75.0)
+    bounded, quadrature = field(path, climb), field(path)
+    assert quadrature[0] == pytest.approx(np.hypot(40.0, 60.0), abs=0.5)
+    assert bounded[0] == pytest.approx(60.0 / np.sin(GAMMA_MAX), abs=0.5)
+    assert np.allclose(-np.diff(bounded), 1.0, atol=0.02)
+    assert quadrature[0] - quadrature[-1] < 0.4 * (bounded[0] - bounded[-1])
+    # far from the goal a shallow climb is a straight line either way
+    far = np.array([[100.0, 200.0, 100.0]])
+    assert field(far, climb)[0] == field(far)[0]
+    # a goal below is bounded by the descent angle (here the same)
+    above = goal + np.array([0.0, 5.0, 60.0])
+    assert field(above[None], climb)[0] == pytest.approx(60.0 / np.sin(GAMMA_MAX), abs=0.5)
+
+
 def test_the_setting_is_validated_and_reaches_the_vector_env():
     assert TrainConfig.parse({"progress_reward": "geodesic"}).progress_reward == "geodesic"
-    with pytest.raises(TrainConfigError, match="progress_reward.*'euclidean' or 'geodesic'"):
+    assert VectorSwarmVecEnv("u_trap", 1, progress="geodesic_climb").progress.climb == (-GAMMA_MAX, GAMMA_MAX)
+    assert VectorSwarmVecEnv("u_trap", 1, progress="geodesic").progress.climb is None
+    with pytest.raises(TrainConfigError, match="progress_reward.*'euclidean', 'geodesic' or 'geodesic_climb'"):
         TrainConfig.parse({"progress_reward": "around"})
-    with pytest.raises(ValueError, match="progress.*allowed: euclidean, geodesic"):
+    with pytest.raises(ValueError, match="progress.*allowed: euclidean, geodesic, geodesic_climb"):
         VectorSwarmVecEnv("u_trap", 1, progress="around")

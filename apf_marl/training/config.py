@@ -97,11 +97,13 @@ class TrainConfig(BaseModel):
     (13 range rays and each obstacle slot's closest surface point).  Off by default, like
     ``bounds_features``; ``configs/ppo_mc5km_rays.yaml`` turns it on."""
 
-    progress_reward: Literal["euclidean", "geodesic"] = "euclidean"
+    progress_reward: Literal["euclidean", "geodesic", "geodesic_climb"] = "euclidean"
     """The progress term of the training reward: ``euclidean``, the scenario's own (the
     reduction of the straight-line goal distance); ``geodesic``, the reduction of the shortest
     path to the goal that keeps L_safe from the obstacles (:mod:`apf_marl.training.geodesic`, a
-    project addition: it has none of the straight line's local minima behind a U-shape).
+    project addition: it has none of the straight line's local minima behind a U-shape);
+    ``geodesic_climb``, the same with the altitude difference costed at the steepest
+    flight-path angle (a UAV cannot climb faster than v·sin γ_max; a second addition).
     Training only: the policy's inputs and every evaluation are unchanged."""
 
     def learning_rate_value(self) -> Any:

@@ -22,6 +22,14 @@ from a source joined to the cells around the goal by their exact distances.  Bet
 centres Φ is interpolated bilinearly (and within two cells of the goal it becomes the straight
 line); a blocked or unreachable cell takes its nearest reachable
 cell's value plus the distance to it; the altitude difference adds in quadrature.
+
+``progress_reward: geodesic_climb`` also respects the flight-path-angle bound γ_max of the UAV
+(``uav.flight_path_angle``): a UAV whose horizontal way to the goal is h and whose altitude
+difference is Δz cannot fly less than |Δz| / sin γ_max, so Φ = max(√(h² + Δz²), |Δz| / sin γ_max)
+(the shortest path of a point that climbs at most at γ_max and turns freely: the straight line
+when it is shallow enough, else a climbing spiral of that length).  Under the quadrature alone a
+UAV above or below its goal that spirals towards its altitude is paid little, and first loses as
+it moves away horizontally; under the bound it is paid its full speed for climbing at γ_max.
 """
 
 from __future__ import annotations
@@ -33,8 +41,9 @@ import numpy as np
 
 __all__ = ["PROGRESS_REWARDS", "GeodesicField", "GeodesicProgress", "geodesic_distance"]
 
-PROGRESS_REWARDS = ("euclidean", "geodesic")
-"""``progress_reward`` values: the env's straight-line progress, or the geodesic one."""
+PROGRESS_REWARDS = ("euclidean", "geodesic", "geodesic_climb")
+"""``progress_reward`` values: the env's straight-line progress, the geodesic one, or the
+geodesic one that respects the flight-path-angle bound (module doc)."""
 
 CELL = 10.0
 """m: the grid's cell side."""
@@ -104,17 +113,18 @@ class GeodesicField:
         self.table = grid[jx, jy] + gap * self.cell
         """``(nx, ny)``: Φ at the cell centres at the goal's altitude (blocked cells filled)."""
 
-    def __call__(self, points: np.ndarray) -> np.ndarray:
-        """Φ of ``points (K, 3)``, metres."""
-        return geodesic_distance(self.table[None], self.low, self.cell, self.goal[None], points[None])[0]
+    def __call__(self, points: np.ndarray, climb: tuple[float, float] | None = None) -> np.ndarray:
+        """Φ of ``points (K, 3)``, metres (``climb``: as in :func:`geodesic_distance`)."""
+        return geodesic_distance(self.table[None], self.low, self.cell, self.goal[None], points[None], climb)[0]
 
 
 def geodesic_distance(tables: np.ndarray, low: np.ndarray, cell: float, goals: np.ndarray,
-                      points: np.ndarray) -> np.ndarray:
+                      points: np.ndarray, climb: tuple[float, float] | None = None) -> np.ndarray:
     """Φ of ``points (S, K, 3)`` on the tables ``(S, nx, ny)`` of the goals ``(S, 3)`` (one
     table per row s): bilinear between cell centres, clamped at the edges, blended into the
     straight line from two cells to one cell from the goal, with the altitude difference in
-    quadrature."""
+    quadrature; ``climb`` = (γ_min, γ_max), the flight-path-angle bounds in rad, makes it at
+    least |Δz| / sin γ_max for a goal above and |Δz| / sin |γ_min| for one below (module doc)."""
     s, nx, ny = tables.shape
     u = np.clip((points[..., 0] - low[0]) / cell - 0.5, 0.0, nx - 1.0)
     v = np.clip((points[..., 1] - low[1]) / cell - 0.5, 0.0, ny - 1.0)
@@ -128,18 +138,29 @@ def geodesic_distance(tables: np.ndarray, low: np.ndarray, cell: float, goals: n
     # straight line (the source's cells are free, so it is the way there)
     straight = np.hypot(points[..., 0] - goals[:, None, 0], points[..., 1] - goals[:, None, 1])
     w = np.clip(straight / cell - 1.0, 0.0, 1.0)
-    return np.hypot(w * horizontal + (1 - w) * straight, points[..., 2] - goals[:, None, 2])
+    rise = goals[:, None, 2] - points[..., 2]
+    distance = np.hypot(w * horizontal + (1 - w) * straight, rise)
+    if climb is None:
+        return distance
+    steepest = np.where(rise > 0, np.sin(climb[1]), np.sin(-climb[0]))
+    return np.maximum(distance, np.abs(rise) / steepest)
 
 
 class GeodesicProgress:
     """The reward correction of ``progress_reward: geodesic`` for a vector env of ``B`` worlds
     of ``N`` UAVs: w_p · [(Φ_prev − Φ_now) − (d_prev − d_now)] / (v_max·dt) per live slot, which
-    turns the env's straight-line progress term into the geodesic one (module doc).
+    turns the env's straight-line progress term into the geodesic one (module doc);
+    ``climb_limited``: the Φ of ``geodesic_climb``.
 
     A slot's last step keeps the straight-line term (its world may have been reset by then)."""
 
-    def __init__(self, vector_env: Any) -> None:
+    def __init__(self, vector_env: Any, climb_limited: bool = False) -> None:
         s = vector_env.scenario
+        lo, hi = s.uav.flight_path_angle
+        if climb_limited and not (lo < 0.0 < hi):
+            raise ValueError("progress_reward: geodesic_climb needs uav.flight_path_angle to allow both climbing "
+                             f"and descending, got {[lo, hi]}")
+        self.climb = (float(lo), float(hi)) if climb_limited else None
         self.vec = vector_env
         self.scale = s.rewards.progress / (s.uav.speed[1] * s.dt)
         self.margin = s.uav.safe_distance
@@ -156,7 +177,8 @@ class GeodesicProgress:
     def _distances(self, positions: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         b, n, _ = positions.shape
         flat = positions.reshape(b * n, 1, 3)
-        geodesic = geodesic_distance(self.tables, self.low, CELL, self.goals.reshape(b * n, 3), flat).reshape(b, n)
+        geodesic = geodesic_distance(self.tables, self.low, CELL, self.goals.reshape(b * n, 3), flat,
+                                     self.climb).reshape(b, n)
         straight = np.linalg.norm(self.goals - positions, axis=-1)
         return geodesic, straight
 

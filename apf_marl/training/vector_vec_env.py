@@ -38,8 +38,9 @@ class VectorSwarmVecEnv(VecEnv):
     the 3 command slots [v, ω, μ] (message slots are sent as 0, or as the base controller's for
     residual RL); ``feature_switches``: the features' optional blocks
     (:meth:`TrainConfig.feature_switches`, e.g. ``{"bounds": True}``); ``progress``: the
-    progress reward, ``euclidean`` (the env's own) or ``geodesic`` (around the obstacles,
-    :mod:`apf_marl.training.geodesic`); ``overrides`` patch the scenario.
+    progress reward, ``euclidean`` (the env's own), ``geodesic`` (around the obstacles) or
+    ``geodesic_climb`` (around them at a bounded climb angle; :mod:`apf_marl.training.geodesic`);
+    ``overrides`` patch the scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
@@ -61,8 +62,9 @@ class VectorSwarmVecEnv(VecEnv):
         self._gates: np.ndarray | None = None
         if progress not in PROGRESS_REWARDS:
             raise ValueError(f"progress: {progress!r}; allowed: {', '.join(PROGRESS_REWARDS)}")
-        self.progress = GeodesicProgress(self.vec) if progress == "geodesic" else None
-        """The reward correction of ``progress="geodesic"`` (:mod:`apf_marl.training.geodesic`), or None."""
+        self.progress = (GeodesicProgress(self.vec, climb_limited=progress == "geodesic_climb")
+                         if progress != "euclidean" else None)
+        """The reward correction of a geodesic ``progress`` (:mod:`apf_marl.training.geodesic`), or None."""
         self.n_agents = self.vec.n_agents
         self.agent_names = self.vec.possible_agents
         extra = 3 if self.base is not None else 0

@@ -130,6 +130,23 @@ def test_with_the_climb_bound_a_uav_below_its_goal_is_paid_for_climbing_to_it():
     assert field(above[None], climb)[0] == pytest.approx(60.0 / np.sin(GAMMA_MAX), abs=0.5)
 
 
+def test_a_wider_margin_pays_the_way_that_keeps_it():
+    """u_trap's mouth, going round an arm's end: Φ with a 30 m margin is longer than with L_safe
+    (10 m), by about the extra offset from each of the two corners it rounds (within a few cells),
+    and the vector env builds its fields with the margin it is given."""
+    env = apf_marl.parallel_env("u_trap")
+    env.reset(seed=0)
+    s, goal = env.scenario, env.world.goal[0]
+    mouth = np.array([[-200.0, 0.0, 100.0]])
+    near = GeodesicField(env.world.obstacles, s.bounds.min, s.bounds.max, goal, 10.0)(mouth)[0]
+    wide = GeodesicField(env.world.obstacles, s.bounds.min, s.bounds.max, goal, 30.0)(mouth)[0]
+    assert 10.0 < wide - near < 80.0
+    vec = VectorSwarmVecEnv("u_trap", 1, seed=0, progress="geodesic", progress_margin=30.0)
+    vec.reset()
+    assert vec.progress.margin == 30.0
+    assert VectorSwarmVecEnv("u_trap", 1, progress="geodesic").progress.margin == s.uav.safe_distance
+
+
 def test_the_setting_is_validated_and_reaches_the_vector_env():
     assert TrainConfig.parse({"progress_reward": "geodesic"}).progress_reward == "geodesic"
     assert VectorSwarmVecEnv("u_trap", 1, progress="geodesic_climb").progress.climb == (-GAMMA_MAX, GAMMA_MAX)
@@ -138,3 +155,10 @@ def test_the_setting_is_validated_and_reaches_the_vector_env():
         TrainConfig.parse({"progress_reward": "around"})
     with pytest.raises(ValueError, match="progress.*allowed: euclidean, geodesic, geodesic_climb"):
         VectorSwarmVecEnv("u_trap", 1, progress="around")
+    assert TrainConfig.parse({"progress_reward": "geodesic", "geodesic_margin": 20.0}).geodesic_margin == 20.0
+    with pytest.raises(TrainConfigError, match="geodesic_margin.*geodesic progress_reward only"):
+        TrainConfig.parse({"geodesic_margin": 20.0})
+    with pytest.raises(TrainConfigError, match="geodesic_margin.*greater than or equal to 0"):
+        TrainConfig.parse({"progress_reward": "geodesic", "geodesic_margin": -1.0})
+    with pytest.raises(ValueError, match="progress_margin applies to a geodesic progress only"):
+        VectorSwarmVecEnv("u_trap", 1, progress_margin=20.0)

@@ -105,6 +105,10 @@ class TrainConfig(BaseModel):
     ``geodesic_climb``, the same with the altitude difference costed at the steepest
     flight-path angle (a UAV cannot climb faster than v·sin γ_max; a second addition).
     Training only: the policy's inputs and every evaluation are unchanged."""
+    geodesic_margin: Annotated[float, Field(ge=0)] | None = None
+    """m: the clearance from every obstacle that Φ's paths keep (a geodesic ``progress_reward``
+    only); null: the scenario's L_safe.  A wider margin pays the way round that keeps a buffer
+    outside L_safe, so a policy that follows Φ's path loosely still keeps L_safe."""
 
     def learning_rate_value(self) -> Any:
         """The ``learning_rate`` argument of the SB3 algorithm: a number, or a schedule of SB3's
@@ -151,6 +155,15 @@ class TrainConfig(BaseModel):
         if len(gate) != 2 or not gate[0] < gate[1]:
             raise ValueError(f"must be [inner, outer] metres with inner < outer, got {gate}")
         return gate
+
+    @field_validator("geodesic_margin")
+    @classmethod
+    def _margin_of_a_geodesic(cls, margin: float | None, info: ValidationInfo) -> float | None:
+        progress = info.data.get("progress_reward", "euclidean")
+        if margin is not None and progress == "euclidean":
+            raise ValueError("applies to a geodesic progress_reward only (geodesic or geodesic_climb), "
+                             "not 'euclidean'")
+        return margin
 
     @property
     def gate(self) -> tuple[float, float] | None:

@@ -150,11 +150,12 @@ class GeodesicProgress:
     """The reward correction of ``progress_reward: geodesic`` for a vector env of ``B`` worlds
     of ``N`` UAVs: w_p · [(Φ_prev − Φ_now) − (d_prev − d_now)] / (v_max·dt) per live slot, which
     turns the env's straight-line progress term into the geodesic one (module doc);
-    ``climb_limited``: the Φ of ``geodesic_climb``.
+    ``climb_limited``: the Φ of ``geodesic_climb``; ``margin``: the clearance Φ's paths keep
+    (None: the scenario's L_safe).
 
     A slot's last step keeps the straight-line term (its world may have been reset by then)."""
 
-    def __init__(self, vector_env: Any, climb_limited: bool = False) -> None:
+    def __init__(self, vector_env: Any, climb_limited: bool = False, margin: float | None = None) -> None:
         s = vector_env.scenario
         lo, hi = s.uav.flight_path_angle
         if climb_limited and not (lo < 0.0 < hi):
@@ -163,7 +164,9 @@ class GeodesicProgress:
         self.climb = (float(lo), float(hi)) if climb_limited else None
         self.vec = vector_env
         self.scale = s.rewards.progress / (s.uav.speed[1] * s.dt)
-        self.margin = s.uav.safe_distance
+        if margin is not None and not margin >= 0.0:
+            raise ValueError(f"geodesic margin must be >= 0 m, got {margin!r}")
+        self.margin = s.uav.safe_distance if margin is None else float(margin)
         b, n = vector_env.num_envs, vector_env.n_agents
         self.low = np.asarray(s.bounds.min, dtype=float)[:2]
         self.tables: np.ndarray | None = None

@@ -47,7 +47,7 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
     return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
                              residual=config.residual, alpha=config.alpha, gate=config.gate,
                              feature_switches=config.feature_switches(), progress=config.progress_reward,
-                             **overrides)
+                             progress_margin=config.geodesic_margin, **overrides)
 
 
 def latest_checkpoint(out: Path) -> Path | None:

@@ -40,13 +40,14 @@ class VectorSwarmVecEnv(VecEnv):
     (:meth:`TrainConfig.feature_switches`, e.g. ``{"bounds": True}``); ``progress``: the
     progress reward, ``euclidean`` (the env's own), ``geodesic`` (around the obstacles) or
     ``geodesic_climb`` (around them at a bounded climb angle; :mod:`apf_marl.training.geodesic`);
-    ``overrides`` patch the scenario.
+    ``progress_margin``: the clearance the geodesic paths keep (None: L_safe); ``overrides``
+    patch the scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
                  residual: str | None = None, alpha: float = 0.5, gate: tuple[float, float] | None = None,
                  feature_switches: Mapping[str, bool] | None = None, progress: str = "euclidean",
-                 **overrides: Any) -> None:
+                 progress_margin: float | None = None, **overrides: Any) -> None:
         import apf_marl
         from apf_marl import controllers
 
@@ -62,7 +63,9 @@ class VectorSwarmVecEnv(VecEnv):
         self._gates: np.ndarray | None = None
         if progress not in PROGRESS_REWARDS:
             raise ValueError(f"progress: {progress!r}; allowed: {', '.join(PROGRESS_REWARDS)}")
-        self.progress = (GeodesicProgress(self.vec, climb_limited=progress == "geodesic_climb")
+        if progress_margin is not None and progress == "euclidean":
+            raise ValueError("progress_margin applies to a geodesic progress only")
+        self.progress = (GeodesicProgress(self.vec, climb_limited=progress == "geodesic_climb", margin=progress_margin)
                          if progress != "euclidean" else None)
         """The reward correction of a geodesic ``progress`` (:mod:`apf_marl.training.geodesic`), or None."""
         self.n_agents = self.vec.n_agents

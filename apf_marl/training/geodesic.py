@@ -28,8 +28,9 @@ cell's value plus the distance to it; the altitude difference adds in quadrature
 difference is Δz cannot fly less than |Δz| / sin γ_max, so Φ = max(√(h² + Δz²), |Δz| / sin γ_max)
 (the shortest path of a point that climbs at most at γ_max and turns freely: the straight line
 when it is shallow enough, else a climbing spiral of that length).  Under the quadrature alone a
-UAV above or below its goal that spirals towards its altitude is paid little, and first loses as
-it moves away horizontally; under the bound it is paid its full speed for climbing at γ_max.
+UAV close beside its goal and far above or below it is paid little for the spiral to its altitude
+(a third of its length in the case ``tests/test_geodesic.py`` checks); under the bound, each metre
+of the spiral at γ_max is a metre of progress.
 """
 
 from __future__ import annotations

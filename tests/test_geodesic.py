@@ -30,12 +30,14 @@ def test_in_the_open_the_geodesic_distance_is_the_straight_line():
     assert np.allclose(field(near), np.linalg.norm(near - goal, axis=1), atol=1.0)
 
 
-def u_trap_field() -> tuple[GeodesicField, np.ndarray]:
+def u_trap_field(margin: float | None = None) -> tuple[GeodesicField, np.ndarray]:
+    """u_trap's Φ keeping ``margin`` (None: its L_safe), and its goal."""
     env = apf_marl.parallel_env("u_trap")
     env.reset(seed=0)
     s = env.scenario
     goal = env.world.goal[0]
-    return GeodesicField(env.world.obstacles, s.bounds.min, s.bounds.max, goal, s.uav.safe_distance), goal
+    margin = s.uav.safe_distance if margin is None else margin
+    return GeodesicField(env.world.obstacles, s.bounds.min, s.bounds.max, goal, margin), goal
 
 
 def test_the_bottom_of_a_u_is_farther_from_the_goal_than_its_mouth():
@@ -134,17 +136,15 @@ def test_a_wider_margin_pays_the_way_that_keeps_it():
     """u_trap's mouth, going round an arm's end: Φ with a 30 m margin is longer than with L_safe
     (10 m), by about the extra offset from each of the two corners it rounds (within a few cells),
     and the vector env builds its fields with the margin it is given."""
-    env = apf_marl.parallel_env("u_trap")
-    env.reset(seed=0)
-    s, goal = env.scenario, env.world.goal[0]
     mouth = np.array([[-200.0, 0.0, 100.0]])
-    near = GeodesicField(env.world.obstacles, s.bounds.min, s.bounds.max, goal, 10.0)(mouth)[0]
-    wide = GeodesicField(env.world.obstacles, s.bounds.min, s.bounds.max, goal, 30.0)(mouth)[0]
+    near = u_trap_field(10.0)[0](mouth)[0]
+    wide = u_trap_field(30.0)[0](mouth)[0]
     assert 10.0 < wide - near < 80.0
     vec = VectorSwarmVecEnv("u_trap", 1, seed=0, progress="geodesic", progress_margin=30.0)
     vec.reset()
     assert vec.progress.margin == 30.0
-    assert VectorSwarmVecEnv("u_trap", 1, progress="geodesic").progress.margin == s.uav.safe_distance
+    default = VectorSwarmVecEnv("u_trap", 1, progress="geodesic")
+    assert default.progress.margin == default.vec.scenario.uav.safe_distance
 
 
 def test_the_setting_is_validated_and_reaches_the_vector_env():

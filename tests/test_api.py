@@ -364,6 +364,27 @@ def test_the_clearance_weight_charges_each_step_closer_than_l_safe_to_an_obstacl
     assert paid == [-3.0, 0.0, 0.0]
 
 
+@pytest.mark.parametrize("jit", [True, False])
+def test_the_time_weight_charges_every_step_of_a_uav_still_flying(monkeypatch, jit):
+    """``time`` is paid each step whatever the UAV does, hovering included, by the env and the
+    vector env alike; off by default."""
+    from apf_marl import _jit
+
+    monkeypatch.setattr(_jit, "ENABLED", jit and _jit.ENABLED)
+    quiet = {"progress": 0.0, "control": 0.0}
+    for weight, expected in ((-0.25, -0.25), (0.0, 0.0)):
+        env = apf_marl.parallel_env(scenario(rewards=dict(quiet, time=weight)))
+        env.reset(seed=0)
+        for v in (1.0, 0.0, -1.0):
+            _, rew, *_ = env.step({"uav_0": constant_action(env, "uav_0", v=v)})
+            assert rew["uav_0"] == pytest.approx(expected)
+    assert apf_marl.parallel_env(scenario()).scenario.rewards.time == 0.0
+    vec = apf_marl.vector_env(scenario(rewards=dict(quiet, time=-0.25)), num_envs=2)
+    vec.reset(seed=0)
+    for _ in range(3):
+        assert vec.step(np.zeros(vec.action_space.shape))[1].tolist() == [[-0.25]] * 2
+
+
 @pytest.mark.parametrize("name", ["crossing_3uav", "ring_swap_6uav", "complex_u_clutter", "monte_carlo_5km_swarm"])
 def test_observations_stay_inside_finite_bounds(name):
     """Every bound is finite (SuperSuit's normalize_obs and the checkers need it) and random

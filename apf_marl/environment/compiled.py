@@ -128,6 +128,7 @@ class RewardWeights(NamedTuple):
     separation: float
     clearance: float
     control: float
+    time: float
 
 
 def reward_weights(spec: Any) -> tuple:
@@ -162,5 +163,6 @@ def step_outcome(goal, position, separation, clearance, d_prev, action, reached,
         rewards[i] = (w.progress * progress + w.goal * (1.0 if reached[i] else 0.0)
                       + w.collision * (1.0 if failed[i] else 0.0)
                       + w.separation * (1.0 if sep < safe_distance else 0.0)
-                      + w.clearance * (1.0 if nearest < safe_distance else 0.0) + w.control * effort)
+                      + w.clearance * (1.0 if nearest < safe_distance else 0.0) + w.control * effort
+                      + w.time)
     return d_now, min_sep, rewards

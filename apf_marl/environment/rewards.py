@@ -19,7 +19,7 @@ def step_rewards(
     turn_climb_action: np.ndarray,
 ) -> np.ndarray:
     """r = w_p·progress + w_g·reached + w_c·failed + w_s·(UAV closer than L_safe)
-    + w_o·(obstacle closer than L_safe) + w_u·mean(a_ω², a_μ²).
+    + w_o·(obstacle closer than L_safe) + w_u·mean(a_ω², a_μ²) + w_t.
 
     ``progress`` is the reduction of the goal distance over the step in units of v_max·dt (1 at
     full speed straight at the goal); ``turn_climb_action (N, 2)`` the clipped normalised ω, μ.
@@ -32,4 +32,5 @@ def step_rewards(
         + weights.separation * separation_violation
         + weights.clearance * clearance_violation
         + weights.control * effort
+        + weights.time
     )

@@ -398,6 +398,9 @@ class RewardSpec(Spec):
     of learned policies turn it on)."""
     control: Weight = -0.01
     """Times the mean square of the normalised turn and climb commands."""
+    time: Weight = 0.0
+    """Per step of a UAV still flying, whatever it does (off by default): a cost of time, so that
+    hovering short of the goal costs more than the discount alone charges."""
 
 
 GeneratorSpec: Any  # declared only: bound by bind_generators, so Scenario waits for it

@@ -89,6 +89,9 @@ def _parser() -> argparse.ArgumentParser:
     tr.add_argument("--seed", type=_non_negative_int, default=None)
     tr.add_argument("--n-envs", type=_positive_int, default=None)
     tr.add_argument("--max-steps", type=_positive_int, default=None, help="override the scenario's max_steps")
+    tr.add_argument("--set", dest="overrides", action="append", default=[], metavar="KEY=VALUE",
+                    help="patch the training scenario, e.g. --set rewards.time=-0.05 (repeatable; added to "
+                         "the config's scenario_overrides)")
     tr.add_argument("--out", required=True, help="run folder (model.zip, train_config.yaml, checkpoints/, logs/)")
     tr.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
     tr.add_argument("--no-progress", action="store_true")
@@ -388,9 +391,14 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             config = TrainConfig.from_file(args.config, **overrides)
         else:
             config = TrainConfig.parse({k: v for k, v in overrides.items() if v is not None}, "train")
-    except TrainConfigError as e:
-        parser.error(str(e))
-    _load_scenario(parser, config.scenario)
+        if args.overrides:
+            from apf_marl import scenarios
+
+            patch = scenarios.merge(config.scenario_overrides, parse_overrides(args.overrides))
+            config = TrainConfig.parse({**config.model_dump(), "scenario_overrides": patch}, "--set")
+        config.training_scenario()
+    except (TrainConfigError, ValueError) as e:
+        parser.error(" ".join(str(e).split()))
     if config.residual is not None and config.residual not in controllers.names():
         allowed = ", ".join(controllers.names())
         parser.error(f"--residual: unknown base controller {config.residual!r}; allowed: {allowed}")

@@ -417,6 +417,44 @@ def test_train_cli_bad_config_file_names_the_field(tmp_path, capsys):
     assert "learning_rte: Extra inputs are not permitted; allowed fields: algo, scenario" in capsys.readouterr().err
 
 
+def test_scenario_overrides_patch_the_training_scenario_and_keep_the_rest():
+    """A run's ``scenario_overrides`` reach both env routes and change only the keys they name."""
+    from apf_marl.training.trainer import make_env, make_vec_env
+
+    config = TrainConfig(scenario="single_uav_open", n_envs=2, max_steps=50,
+                         scenario_overrides={"rewards": {"time": -0.5}, "link": {"drop": 0.25}})
+    plain = apf_marl.parallel_env("single_uav_open").scenario
+    for patched in (make_env(config).scenario, make_vec_env(config).vec.scenario):
+        assert patched.rewards.time == -0.5 and patched.link.drop == 0.25 and patched.max_steps == 50
+        assert patched.rewards.goal == plain.rewards.goal and patched.link.delay == plain.link.delay
+    assert TrainConfig().scenario_arguments() == {}
+
+
+def test_bad_scenario_overrides_name_the_field_and_write_nothing(tmp_path, capsys):
+    bad = TrainConfig(scenario="single_uav_open", scenario_overrides={"rewards": {"tme": -1.0}})
+    with pytest.raises(TrainConfigError, match="scenario_overrides: .*rewards.tme: unknown key; allowed keys: "
+                                               "progress, .*time"):
+        train(bad, tmp_path / "run", progress=False)
+    assert not (tmp_path / "run").exists()
+    with pytest.raises(TrainConfigError, match="scenario_overrides: .*max_steps has its own setting"):
+        TrainConfig.parse({"scenario_overrides": {"max_steps": 10}})
+    with pytest.raises(SystemExit) as e:
+        main(["train", "--scenario", "single_uav_open", "--set", "rewards.tme=1",
+              "--out", str(tmp_path / "cli"), "--no-progress"])
+    assert e.value.code == 2 and "rewards.tme: unknown key" in capsys.readouterr().err
+    assert not (tmp_path / "cli").exists()
+
+
+def test_train_cli_set_adds_to_the_configs_overrides_and_saves_them(tmp_path):
+    cfg = tmp_path / "run.yaml"
+    cfg.write_text("scenario: single_uav_open\nn_envs: 1\nn_steps: 64\nbatch_size: 64\nn_epochs: 1\n"
+                   "timesteps: 64\nscenario_overrides: {rewards: {time: -0.1, clearance: -2.0}}\n")
+    assert main(["train", "--config", str(cfg), "--set", "rewards.time=-0.05", "--set", "link.drop=0.1",
+                 "--out", str(tmp_path / "run"), "--no-progress"]) == 0
+    saved = yaml.safe_load((tmp_path / "run" / "train_config.yaml").read_text())
+    assert saved["scenario_overrides"] == {"rewards": {"time": -0.05, "clearance": -2.0}, "link": {"drop": 0.1}}
+
+
 def test_eval_cli_rejects_a_missing_model(tmp_path, capsys):
     with pytest.raises(SystemExit) as e:
         main(["eval", "--controllers", "negotiated_apf,ppo:nothing/model.zip", "--scenario", "u_trap",

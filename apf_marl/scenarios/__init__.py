@@ -35,6 +35,7 @@ __all__ = [
     "dump",
     "generate_field",
     "load",
+    "merge",
     "names",
     "validate",
 ]
@@ -63,11 +64,12 @@ def _read_yaml(text: str, source: str) -> dict[str, Any]:
     return data
 
 
-def _merge(base: dict[str, Any], patch: dict[str, Any]) -> dict[str, Any]:
+def merge(base: dict[str, Any], patch: dict[str, Any]) -> dict[str, Any]:
+    """``base`` with ``patch`` applied, nested dicts merged key by key (neither is changed)."""
     out = copy.deepcopy(base)
     for key, value in patch.items():
         if isinstance(value, dict) and isinstance(out.get(key), dict):
-            out[key] = _merge(out[key], value)
+            out[key] = merge(out[key], value)
         else:
             out[key] = copy.deepcopy(value)
     return out
@@ -115,7 +117,7 @@ def load(scenario: str | Path | dict[str, Any] | Scenario = "crossing_3uav", **o
     else:
         raise ScenarioError(f"scenario must be a name, path, dict or Scenario, got {type(scenario).__name__}")
     if overrides:
-        data = _merge(data, overrides)
+        data = merge(data, overrides)
     return validate(data, source)
 
 

@@ -53,6 +53,11 @@ class TrainConfig(BaseModel):
     """A bundled scenario name or a scenario file."""
     max_steps: Annotated[int, Field(gt=0)] | None = None
     """Override the scenario's episode limit (steps)."""
+    scenario_overrides: dict[str, Any] = {}
+    """Patches to ``scenario`` for training, nested as in a scenario file and merged key by key
+    (the ``--set`` of ``apf-marl eval``; ``apf-marl train --set`` adds to them):
+    ``{rewards: {time: -0.05}}`` changes one weight and keeps the others.  Checked against the
+    scenario when the run starts (:meth:`scenario_arguments`); the episode limit is ``max_steps``."""
     residual: str | None = None
     """Base controller of residual RL (e.g. negotiated_apf); null: plain PPO.  A scripted
     controller only: a config file never names a model to load (a checkpoint is code)."""
@@ -120,6 +125,23 @@ class TrainConfig(BaseModel):
 
         return LinearSchedule(self.learning_rate, 0.0, 1.0)
 
+    def scenario_arguments(self) -> dict[str, Any]:
+        """The keyword overrides of ``apf_marl.parallel_env(scenario, ...)`` for this run:
+        ``scenario_overrides`` and ``max_steps``."""
+        limit = {"max_steps": self.max_steps} if self.max_steps is not None else {}
+        return {**self.scenario_overrides, **limit}
+
+    def training_scenario(self) -> Any:
+        """The validated scenario this run trains on; raises :class:`TrainConfigError` naming
+        ``scenario_overrides`` when a patch does not fit it."""
+        from apf_marl import scenarios
+
+        try:
+            return scenarios.load(self.scenario, **self.scenario_arguments())
+        except scenarios.ScenarioError as e:
+            field = "scenario_overrides" if self.scenario_overrides else "scenario"
+            raise TrainConfigError(f"{field}: {' '.join(str(e).split())}") from None
+
     def feature_switches(self) -> dict[str, bool]:
         """The optional blocks of :class:`~apf_marl.training.features.PolicyFeatures` this run's
         policy reads, as its keyword arguments."""
@@ -144,6 +166,13 @@ class TrainConfig(BaseModel):
         if size is not None and not is_recurrent(algo):
             raise ValueError(f"applies to algo recurrent_ppo only, not {algo!r}")
         return size
+
+    @field_validator("scenario_overrides")
+    @classmethod
+    def _limit_has_its_own_field(cls, patch: dict[str, Any]) -> dict[str, Any]:
+        if "max_steps" in patch:
+            raise ValueError("max_steps has its own setting (max_steps), not a scenario override")
+        return patch
 
     @field_validator("residual_gate")
     @classmethod

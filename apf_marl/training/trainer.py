@@ -32,8 +32,7 @@ def make_env(config: TrainConfig) -> Any:
     """One ParallelEnv of the run: the scenario, wrapped in a ResidualEnv for residual RL."""
     import apf_marl
 
-    overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
-    env = apf_marl.parallel_env(config.scenario, **overrides)
+    env = apf_marl.parallel_env(config.scenario, **config.scenario_arguments())
     if config.residual is not None:
         env = ResidualEnv(env, config.residual, alpha=config.alpha, gate=config.gate)
     return env
@@ -43,11 +42,10 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
     """``config.n_envs`` worlds in one vector env as one SB3 VecEnv (one slot per (env, UAV)),
     reset seeds from ``seed``; residual RL's base controller acts on the whole batch.  It feeds
     PPO what :class:`SwarmVecEnv` over ``n_envs`` :func:`make_env` envs does, only faster."""
-    overrides = {"max_steps": config.max_steps} if config.max_steps is not None else {}
     return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
                              residual=config.residual, alpha=config.alpha, gate=config.gate,
                              feature_switches=config.feature_switches(), progress=config.progress_reward,
-                             progress_margin=config.geodesic_margin, **overrides)
+                             progress_margin=config.geodesic_margin, **config.scenario_arguments())
 
 
 def latest_checkpoint(out: Path) -> Path | None:
@@ -148,6 +146,7 @@ def train(
             raise TrainConfigError(f"--resume: settings differ from the saved run in {', '.join(changed)}")
     elif saved.exists() or (out / "model.zip").exists():
         raise TrainConfigError(f"--out {out}: already holds a run; pass --resume or choose another folder")
+    config.training_scenario()  # a bad scenario override fails here, before the folder is written
     out.mkdir(parents=True, exist_ok=True)
     config.dump(saved)
     torch.set_num_threads(1)

@@ -397,7 +397,7 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             patch = scenarios.merge(config.scenario_overrides, parse_overrides(args.overrides))
             config = TrainConfig.parse({**config.model_dump(), "scenario_overrides": patch}, "--set")
         config.training_scenario()
-    except (TrainConfigError, ValueError) as e:
+    except ValueError as e:  # TrainConfigError, and --set items that are not KEY=VALUE
         parser.error(" ".join(str(e).split()))
     if config.residual is not None and config.residual not in controllers.names():
         allowed = ", ".join(controllers.names())

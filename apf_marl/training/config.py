@@ -57,7 +57,7 @@ class TrainConfig(BaseModel):
     """Patches to ``scenario`` for training, nested as in a scenario file and merged key by key
     (the ``--set`` of ``apf-marl eval``; ``apf-marl train --set`` adds to them):
     ``{rewards: {time: -0.05}}`` changes one weight and keeps the others.  Checked against the
-    scenario when the run starts (:meth:`scenario_arguments`); the episode limit is ``max_steps``."""
+    scenario when the run starts (:meth:`training_scenario`); the episode limit is ``max_steps``."""
     residual: str | None = None
     """Base controller of residual RL (e.g. negotiated_apf); null: plain PPO.  A scripted
     controller only: a config file never names a model to load (a checkpoint is code)."""

@@ -114,7 +114,10 @@ RL_TRAIN := $(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
 SWARM_RUNS := ppo_swarm_mc5km ppo_swarm_mc5km_rays
 SURFACE_RUNS := ppo_mc5km_rays ppo_mc5km_rays_geodesic
 RAYS_STEPS := 500000 1000000 1500000 2000000
-checkpoints_of = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(RAYS_STEPS),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
+checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
+checkpoints_of = $(call checkpoints_at,$(1),$(RAYS_STEPS))
+G4M := ppo_mc5km_rays_geodesic_4m
+G4M_STEPS := 2000000 2500000 3000000 3500000 4000000
 rl-baselines: $(STAMP)
 	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
 		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
@@ -164,6 +167,22 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$(run)_devsel_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$(run)_devsel_test \
 		--resume --no-plots || exit 1;)
+	@# the geodesic runs resumed from their 2 M checkpoint to 4 M agent-steps (the run folders'
+	@# train_config.yaml and logs/ are committed), every checkpoint from 2 M on the development
+	@# fields, the kept ones on the test fields
+	for s in $(RL_SEEDS); do test -f $(RL)/$(G4M)_seed$$s/model.zip || { mkdir -p $(RL)/$(G4M)_seed$$s/checkpoints && \
+		{ test -f $(RL)/$(G4M)_seed$$s/checkpoints/model_2000000_steps.zip || \
+			cp $(RL)/ppo_mc5km_rays_geodesic_seed$$s/checkpoints/model_2000000_steps.zip $(RL)/$(G4M)_seed$$s/checkpoints/; } && \
+		$(RL_THREADS) $(BIN)/apf-marl train --config configs/$(G4M).yaml --seed $$s --out $(RL)/$(G4M)_seed$$s --resume; } \
+		|| exit 1; done
+	$(BIN)/apf-marl eval --controllers $(call checkpoints_at,$(G4M),$(G4M_STEPS)) --scenario monte_carlo_5km \
+		--episodes 40 --split development --workers 2 --out $(RL)/$(G4M)_dev/checkpoints --resume --no-plots
+	for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/$(G4M)_seed$$s --checkpoints-only \
+		--development $(RL)/$(G4M)_dev/checkpoints --out $(RL)/$(G4M)_devsel_seed$$s || exit 1; done
+	$(BIN)/apf-marl eval \
+		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$(G4M)_devsel_seed$(s)/model.zip)) \
+		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$(G4M)_devsel_test \
+		--resume --no-plots
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

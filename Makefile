@@ -100,89 +100,74 @@ baselines-papers: $(STAMP)
 baselines-report: $(STAMP)
 	$(BIN)/python -m apf_marl.baselines_report $(B)
 
-# The learned baselines of baselines/rl/README.md (docs/training.md).
+# The learned baselines of baselines/rl/README.md (docs/training.md "Rebuilding the learned
+# baselines"). git keeps each run's train_config.yaml and logs/, model.zip of the best seed of a
+# method only, and no checkpoints: `reproduce` trains a run again from its own train_config.yaml
+# (in baselines/rl/.reproduce/, one thread each, as the runs were trained: torch's sums depend on
+# its thread count) when a file an evaluation needs is missing, and compares the weights it gets
+# with a committed model.zip. Every evaluation resumes, so committed rows are not flown again.
+# The three seeds of a run train side by side. From nothing it is several hours on 2 cores (a
+# single-UAV seed of 2 M agent-steps 12-22 minutes, a swarm seed of 3 M up to an hour).
 RL := baselines/rl
-# PPO from scratch, three training seeds (one thread each, as they were trained: torch's sums
-# depend on its thread count; a seed whose model.zip is committed is not retrained): 2 M
-# agent-steps (kept as ppo_mc5km_2m_seedS), then resumed to 5 M; both scored on the 300 test
-# fields, then the README. About 8 + 12 minutes a seed on 2 cores.
 RL_SEEDS := 0 1 2
 comma := ,
 space := $(subst ,, )
 RL_THREADS := OMP_NUM_THREADS=1 MKL_NUM_THREADS=1 NUMBA_NUM_THREADS=1
-RL_TRAIN := $(RL_THREADS) $(BIN)/apf-marl train --config configs/ppo_mc5km.yaml
+REBUILD := $(RL_THREADS) $(BIN)/python -m apf_marl.training.reproduce
 SWARM_RUNS := ppo_swarm_mc5km ppo_swarm_mc5km_rays
 SURFACE_RUNS := ppo_mc5km_rays ppo_mc5km_rays_geodesic
 RAYS_STEPS := 500000 1000000 1500000 2000000
-checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
-checkpoints_of = $(call checkpoints_at,$(1),$(RAYS_STEPS))
 G4M := ppo_mc5km_rays_geodesic_4m
 G4M_STEPS := 2000000 2500000 3000000 3500000 4000000
+# $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
+side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
+	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
+# $(call models_of,run,kind): kind:baselines/rl/<run>_seedS/model.zip for every seed, comma-separated
+models_of = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(2):$(RL)/$(1)_seed$(s)/model.zip))
+# $(call checkpoints_at,run,steps): every seed's checkpoints at those agent-steps
+checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
+# $(call test_eval,controllers,out): the 300 test fields of monte_carlo_5km
+test_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km --episodes 300 --split test \
+	--workers 2 --out $(2) --resume --no-plots
+# $(call dev_select_test,run,steps,development folder): every seed's checkpoints at `steps` on the
+# 40 development fields, the one `apf-marl select` keeps per seed, the kept ones on the test fields
+define dev_select_test
+	$(BIN)/apf-marl eval --controllers $(call checkpoints_at,$(1),$(2)) --scenario monte_carlo_5km \
+		--episodes 40 --split development --workers 2 --out $(3) --resume --no-plots
+	for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/$(1)_seed$$s --checkpoints-only \
+		--development $(3) --out $(RL)/$(1)_devsel_seed$$s || exit 1; done
+	$(call test_eval,$(call models_of,$(1)_devsel,ppo),$(RL)/$(1)_devsel_test)
+endef
 rl-baselines: $(STAMP)
-	for s in $(RL_SEEDS); do test -f $(RL)/ppo_mc5km_seed$$s/model.zip || { \
-		$(RL_TRAIN) --seed $$s --timesteps 2000000 --out $(RL)/ppo_mc5km_seed$$s \
-			$$(test -d $(RL)/ppo_mc5km_seed$$s/checkpoints && echo --resume) && \
-		rm -rf $(RL)/ppo_mc5km_2m_seed$$s && cp -r $(RL)/ppo_mc5km_seed$$s $(RL)/ppo_mc5km_2m_seed$$s && \
-		$(RL_TRAIN) --seed $$s --timesteps 5000000 --out $(RL)/ppo_mc5km_seed$$s --resume; } || exit 1; done
-	for run in ppo_mc5km_2m ppo_mc5km; do $(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$${run}_test --resume \
-		--no-plots || exit 1; done
+	@# PPO from scratch on the raw slots: 2 M agent-steps (ppo_mc5km_2m), resumed to 5 M (ppo_mc5km)
+	$(call side_by_side,{ $(REBUILD) $(RL)/ppo_mc5km_2m_seed$$s --checkpoints && $(REBUILD) $(RL)/ppo_mc5km_seed$$s \
+		--start-from $(RL)/ppo_mc5km_2m_seed$$s/checkpoints/model_2000000_steps.zip; })
+	$(call test_eval,$(call models_of,ppo_mc5km_2m,ppo),$(RL)/ppo_mc5km_2m_test)
+	$(call test_eval,$(call models_of,ppo_mc5km,ppo),$(RL)/ppo_mc5km_test)
 	@# the swarm policies (raw slots, then with the surface block): trained on 8 UAVs, scored on 100
 	@# test fields at N = 8, 4 and 16
-	for run in $(SWARM_RUNS); do for s in $(RL_SEEDS); do test -f $(RL)/$${run}_seed$$s/model.zip || \
-		$(RL_THREADS) $(BIN)/apf-marl train --config configs/$$run.yaml --seed $$s --out $(RL)/$${run}_seed$$s \
-			$$(test -d $(RL)/$${run}_seed$$s/checkpoints && echo --resume) || exit 1; done; \
+	for run in $(SWARM_RUNS); do { $(call side_by_side,$(REBUILD) $(RL)/$${run}_seed$$s); } || exit 1; \
 	for n in 8 4 16; do $(BIN)/apf-marl eval \
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
 		--out $(RL)/$${run}_test_n$$n --resume --no-plots || exit 1; done; done
 	@# residual PPO on the negotiated APF for swarms (N = 8)
-	for s in $(RL_SEEDS); do test -f $(RL)/residual_swarm_mc5km_seed$$s/model.zip || \
-		$(RL_THREADS) $(BIN)/apf-marl train --config configs/residual_swarm_mc5km.yaml --seed $$s \
-			--out $(RL)/residual_swarm_mc5km_seed$$s $$(test -d $(RL)/residual_swarm_mc5km_seed$$s/checkpoints && echo --resume) \
-			|| exit 1; done
-	$(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/residual_swarm_mc5km_seed$(s)/model.zip)) \
+	$(call side_by_side,$(REBUILD) $(RL)/residual_swarm_mc5km_seed$$s)
+	$(BIN)/apf-marl eval --controllers $(call models_of,residual_swarm_mc5km,residual) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --episodes 100 --split test --workers 2 \
 		--out $(RL)/residual_swarm_mc5km_test_n8 --resume --no-plots
 	@# PPO from scratch with the bounds and surface blocks (2 M agent-steps a seed), then the same paid
-	@# geodesic progress, on the 300 test fields
-	for run in $(SURFACE_RUNS); do for s in $(RL_SEEDS); do test -f $(RL)/$${run}_seed$$s/model.zip || \
-		$(RL_THREADS) $(BIN)/apf-marl train --config configs/$$run.yaml --seed $$s --out $(RL)/$${run}_seed$$s \
-			$$(test -d $(RL)/$${run}_seed$$s/checkpoints && echo --resume) || exit 1; done; \
-	$(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$${run}_test \
-		--resume --no-plots || exit 1; done
-	@# the same seeds, each at its checkpoint with the most safe successes on 40 development fields
-	@# (apf-marl select, docs/training.md), then on the 300 test fields
-	$(foreach run,$(SURFACE_RUNS),$(BIN)/apf-marl eval --controllers $(call checkpoints_of,$(run)) \
-		--scenario monte_carlo_5km --episodes 40 --split development --workers 2 \
-		--out $(RL)/$(run)_dev$(if $(filter ppo_mc5km_rays,$(run)),,/checkpoints) --resume --no-plots && \
-		for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/$(run)_seed$$s --checkpoints-only \
-		--development $(RL)/$(run)_dev$(if $(filter ppo_mc5km_rays,$(run)),,/checkpoints) --out $(RL)/$(run)_devsel_seed$$s \
-		|| exit 1; done && \
-	$(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$(run)_devsel_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$(run)_devsel_test \
-		--resume --no-plots || exit 1;)
-	@# the geodesic runs resumed from their 2 M checkpoint to 4 M agent-steps (the run folders'
-	@# train_config.yaml and logs/ are committed), every checkpoint from 2 M on the development
-	@# fields, the kept ones on the test fields
-	for s in $(RL_SEEDS); do test -f $(RL)/$(G4M)_seed$$s/model.zip || { mkdir -p $(RL)/$(G4M)_seed$$s/checkpoints && \
-		{ test -f $(RL)/$(G4M)_seed$$s/checkpoints/model_2000000_steps.zip || \
-			cp $(RL)/ppo_mc5km_rays_geodesic_seed$$s/checkpoints/model_2000000_steps.zip $(RL)/$(G4M)_seed$$s/checkpoints/; } && \
-		$(RL_THREADS) $(BIN)/apf-marl train --config configs/$(G4M).yaml --seed $$s --out $(RL)/$(G4M)_seed$$s --resume; } \
-		|| exit 1; done
-	$(BIN)/apf-marl eval --controllers $(call checkpoints_at,$(G4M),$(G4M_STEPS)) --scenario monte_carlo_5km \
-		--episodes 40 --split development --workers 2 --out $(RL)/$(G4M)_dev/checkpoints --resume --no-plots
-	for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/$(G4M)_seed$$s --checkpoints-only \
-		--development $(RL)/$(G4M)_dev/checkpoints --out $(RL)/$(G4M)_devsel_seed$$s || exit 1; done
-	$(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$(G4M)_devsel_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km --episodes 300 --split test --workers 2 --out $(RL)/$(G4M)_devsel_test \
-		--resume --no-plots
+	@# geodesic progress, on the 300 test fields; then each seed at the checkpoint with the most safe
+	@# successes on 40 development fields (apf-marl select, docs/training.md)
+	for run in $(SURFACE_RUNS); do { $(call side_by_side,$(REBUILD) $(RL)/$${run}_seed$$s --checkpoints); } || exit 1; done
+	$(foreach run,$(SURFACE_RUNS),$(call test_eval,$(call models_of,$(run),ppo),$(RL)/$(run)_test) || exit 1;)
+	$(call dev_select_test,ppo_mc5km_rays,$(RAYS_STEPS),$(RL)/ppo_mc5km_rays_dev)
+	$(call dev_select_test,ppo_mc5km_rays_geodesic,$(RAYS_STEPS),$(RL)/ppo_mc5km_rays_geodesic_dev/checkpoints)
+	@# the geodesic runs resumed from their 2 M checkpoint to 4 M agent-steps; every checkpoint from
+	@# 2 M on the development fields, the kept ones on the test fields
+	$(call side_by_side,$(REBUILD) $(RL)/$(G4M)_seed$$s --checkpoints \
+		--start-from $(RL)/ppo_mc5km_rays_geodesic_seed$$s/checkpoints/model_2000000_steps.zip)
+	$(call dev_select_test,$(G4M),$(G4M_STEPS),$(RL)/$(G4M)_dev/checkpoints)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -94,6 +94,9 @@ def _parser() -> argparse.ArgumentParser:
                          "the config's scenario_overrides)")
     tr.add_argument("--out", required=True, help="run folder (model.zip, train_config.yaml, checkpoints/, logs/)")
     tr.add_argument("--resume", action="store_true", help="continue from the newest checkpoint in --out")
+    tr.add_argument("--init-from", default=None, metavar="MODEL",
+                    help="start from this model's policy weights (a curriculum's next stage; same inputs and "
+                         "network), recorded in --out/init_from.json")
     tr.add_argument("--no-progress", action="store_true")
     se = sub.add_parser("select", help="keep a training run's checkpoint with the most safe successes on "
                                        "development fields (docs/training.md)")
@@ -407,7 +410,7 @@ def _train(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
 
     t0 = time.perf_counter()
     try:
-        path = train(config, out, resume=args.resume, progress=not args.no_progress)
+        path = train(config, out, resume=args.resume, progress=not args.no_progress, init_from=args.init_from)
     except TrainConfigError as e:
         parser.error(str(e))
     wall = time.perf_counter() - t0

@@ -31,8 +31,8 @@ class FakeTrainer:
     def __init__(self, value: float = 1.0) -> None:
         self.value, self.calls = value, []
 
-    def __call__(self, config: TrainConfig, out: Path, resume: bool = False) -> Path:
-        self.calls.append((Path(out), resume))
+    def __call__(self, config: TrainConfig, out: Path, resume: bool = False, **start) -> Path:
+        self.calls.append((Path(out), resume, *start.values()))
         config.dump(Path(out) / "train_config.yaml") if Path(out).exists() else None
         for k in range(config.checkpoint_every, config.timesteps + 1, config.checkpoint_every):
             _model(Path(out) / "checkpoints" / f"model_{k}_steps.zip", self.value)
@@ -96,3 +96,22 @@ def test_a_config_that_disagrees_with_the_saved_run_is_refused(tmp_path, capsys)
     assert main([str(tmp_path / "empty")]) == 2
     assert "no train_config.yaml; give the run's config" in capsys.readouterr().err
     assert not (run / "model.zip").exists() and not scratch_folder(run).exists()
+
+
+def test_a_run_that_started_from_other_weights_starts_from_them_again(tmp_path):
+    import json
+
+    from apf_marl.training.trainer import policy_sha256
+
+    run = _committed_run(tmp_path)
+    source = tmp_path / "stage1" / "model.zip"
+    record = {"init_from": str(source), "policy_sha256": "", "its_agent_steps": 500}
+    (run / "init_from.json").write_text(json.dumps(record))
+    with pytest.raises(FileNotFoundError, match="no model .* to start from"):
+        rebuild(run, trainer=FakeTrainer(), say=lambda s: None)
+    _model(source, 2.0)
+    (run / "init_from.json").write_text(json.dumps({**record, "policy_sha256": policy_sha256(source)}))
+    said, trainer = [], FakeTrainer()
+    rebuild(run, trainer=trainer, say=said.append)
+    assert trainer.calls == [(scratch_folder(run), False, source)]
+    assert "from the weights of" in said[0] and "does not hold" not in " ".join(said)

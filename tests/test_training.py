@@ -389,6 +389,41 @@ def test_train_resume_continues_from_the_newest_checkpoint(tmp_path):
     assert steps[0] <= 256 and steps[-1] == 2048 and steps == sorted(steps) and elapsed == sorted(elapsed)
 
 
+def test_init_from_starts_a_run_from_another_models_weights_and_records_them(tmp_path):
+    import torch
+    from stable_baselines3 import PPO
+
+    from apf_marl.training.trainer import policy_sha256
+
+    base = dict(scenario="single_uav_open", n_envs=1, n_steps=256, batch_size=128, n_epochs=1, checkpoint_every=512)
+    first = train(TrainConfig(timesteps=512, **base), tmp_path / "a", progress=False)
+    # the next stage: other rewards, and a learning rate too small to move the weights it starts from
+    stage = TrainConfig(timesteps=256, learning_rate=1e-12, scenario_overrides={"rewards": {"time": -0.1}}, **base)
+    second = train(stage, tmp_path / "b", progress=False, init_from=first)
+    fresh = train(stage, tmp_path / "c", progress=False)
+
+    def weights(path):
+        return PPO.load(str(path)).policy.state_dict()
+
+    earlier, started, own = weights(first), weights(second), weights(fresh)
+    assert all(torch.allclose(earlier[k], started[k], atol=1e-6) for k in earlier)
+    assert not all(torch.allclose(earlier[k], own[k], atol=1e-6) for k in earlier)
+    record = json.loads((tmp_path / "b" / "init_from.json").read_text())
+    assert record == {"init_from": str(first), "policy_sha256": policy_sha256(first), "its_agent_steps": 512}
+    # refused, and the folder left as it was: another network, a resume, a missing file
+    with pytest.raises(TrainConfigError, match="net_arch"):
+        train(TrainConfig(timesteps=256, net_arch=[16], **base), tmp_path / "d", progress=False, init_from=first)
+    assert not (tmp_path / "d").exists()
+    with pytest.raises(TrainConfigError, match="only for a run's start"):
+        train(TrainConfig(timesteps=1024, **base), tmp_path / "a", resume=True, progress=False, init_from=first)
+    with pytest.raises(TrainConfigError, match="no model file"):
+        train(stage, tmp_path / "e", progress=False, init_from=tmp_path / "nothing.zip")
+    (tmp_path / "junk.zip").write_text("not a model")
+    with pytest.raises(TrainConfigError, match="cannot be read as a ppo model"):
+        train(stage, tmp_path / "e", progress=False, init_from=tmp_path / "junk.zip")
+    assert not (tmp_path / "e").exists()
+
+
 @pytest.mark.parametrize(
     "argv,message",
     [
@@ -398,6 +433,7 @@ def test_train_resume_continues_from_the_newest_checkpoint(tmp_path):
         (["--timesteps", "0"], "must be > 0"),
         (["--alpha", "3"], "alpha: Input should be less than or equal to 2"),
         (["--resume"], "holds no train_config.yaml and checkpoint"),
+        (["--init-from", "nothing.zip"], "--init-from: no model file 'nothing.zip'"),
     ],
 )
 def test_train_cli_bad_input_is_one_line_and_exit_2(tmp_path, capsys, argv, message):

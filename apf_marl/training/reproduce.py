@@ -10,7 +10,9 @@ again from its own ``train_config.yaml`` when the files an evaluation needs are 
   they are the same bit for bit (torch's sums depend on the thread count, so
   ``OMP_NUM_THREADS=1`` as the runs were trained);
 - ``start_from``: a checkpoint of another run to resume from (a run that continued an earlier
-  one, such as ``ppo_mc5km`` from ``ppo_mc5km_2m`` or the 4 M geodesic runs from the 2 M ones).
+  one, such as ``ppo_mc5km`` from ``ppo_mc5km_2m`` or the 4 M geodesic runs from the 2 M ones);
+- a run that started from another model's weights (``apf-marl train --init-from``) starts from
+  the file its ``init_from.json`` names again, and says whether its weights are the recorded ones.
 
 A scratch folder that already holds a checkpoint is resumed, so a killed rebuild continues.
 
@@ -21,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import io
+import json
 import shutil
 import sys
 import zipfile
@@ -101,7 +104,7 @@ def rebuild(run: str | Path, config: TrainConfig | None = None, checkpoints: boo
         return "kept"
     if trainer is None:
         from apf_marl.training.trainer import train as trainer
-    from apf_marl.training.trainer import latest_checkpoint
+    from apf_marl.training.trainer import latest_checkpoint, policy_sha256
 
     scratch = scratch_folder(run)
     resume = latest_checkpoint(scratch) is not None
@@ -115,10 +118,19 @@ def rebuild(run: str | Path, config: TrainConfig | None = None, checkpoints: boo
     if resume and not (scratch / "train_config.yaml").is_file():
         scratch.mkdir(parents=True, exist_ok=True)
         config.dump(scratch / "train_config.yaml")
+    start: dict = {}
+    if (run / "init_from.json").is_file() and not resume:
+        record = json.loads((run / "init_from.json").read_text())
+        source = Path(record["init_from"])
+        if not source.is_file():
+            raise FileNotFoundError(f"init_from.json: no model {source} to start from (rebuild that run first)")
+        if policy_sha256(source) != record.get("policy_sha256"):
+            say(f"{run}: {source} does not hold the weights the run started from; starting from it all the same")
+        start = {"init_from": source}
     if needs_rebuild(scratch, config, checkpoints=True):
         say(f"{run}: training {config.timesteps:,} agent-steps (seed {config.seed}) in {scratch}"
-            + (" (resumed)" if resume else ""))
-        trainer(config, scratch, resume=resume)
+            + (" (resumed)" if resume else "") + (f" from the weights of {start['init_from']}" if start else ""))
+        trainer(config, scratch, resume=resume, **start)
     status = "trained"
     committed = run / "model.zip"
     if committed.is_file():

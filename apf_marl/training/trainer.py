@@ -23,7 +23,7 @@ from apf_marl.training.config import TrainConfig, TrainConfigError, algorithm_cl
 from apf_marl.training.residual import ResidualEnv
 from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
 
-__all__ = ["latest_checkpoint", "make_vec_env", "train"]
+__all__ = ["latest_checkpoint", "make_vec_env", "policy_sha256", "train"]
 
 CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
 
@@ -116,18 +116,49 @@ def _earlier_progress(logs: Path) -> list[dict[str, str]]:
     return list(csv.DictReader(path.open(newline=""))) if path.exists() else []
 
 
+def policy_sha256(model_zip: str | Path) -> str:
+    """SHA-256 of an SB3 ``model.zip``'s policy weights (``policy.pth``): the same for the same
+    weights, whenever the file was written (the zip's own bytes carry its date)."""
+    import hashlib
+    import zipfile
+
+    with zipfile.ZipFile(model_zip) as z:
+        return hashlib.sha256(z.read("policy.pth")).hexdigest()
+
+
+def _start_from_weights(model: Any, earlier: Any, source: Path, out: Path) -> None:
+    """Give ``model`` the policy weights of ``earlier`` (loaded from ``source``; the optimiser
+    starts afresh) and record where they came from in ``out/init_from.json``."""
+    import json
+
+    if earlier.observation_space != model.observation_space or earlier.action_space != model.action_space:
+        raise TrainConfigError(f"--init-from {source}: its observation or action space is not this run's "
+                               f"({earlier.observation_space.shape}, {earlier.action_space.shape} against "
+                               f"{model.observation_space.shape}, {model.action_space.shape})")
+    try:
+        model.policy.load_state_dict(earlier.policy.state_dict())
+    except RuntimeError as e:  # another net_arch
+        raise TrainConfigError(f"--init-from {source}: its network is not this run's net_arch ({e})") from None
+    record = {"init_from": str(source), "policy_sha256": policy_sha256(source),
+              "its_agent_steps": int(earlier.num_timesteps)}
+    (out / "init_from.json").write_text(json.dumps(record, indent=1) + "\n")
+
+
 def train(
     config: TrainConfig,
     out: str | Path,
     resume: bool = False,
     progress: bool = True,
     check_nan: bool = True,
+    init_from: str | Path | None = None,
 ) -> Path:
     """Train ``config`` into ``out``; return the path of the saved ``model.zip``.
 
     ``resume``: continue from the newest checkpoint in ``out`` up to ``config.timesteps`` (the
     run's other settings must be unchanged). ``check_nan``: wrap the env in SB3's
-    ``VecCheckNan(raise_exception=True)``.
+    ``VecCheckNan(raise_exception=True)``. ``init_from``: a model file whose policy weights the
+    run starts from (same inputs, actions and network; the optimiser starts afresh), recorded in
+    ``init_from.json``: the next stage of a curriculum, with rewards or fields of its own.
     """
     import torch
     from stable_baselines3.common.callbacks import CheckpointCallback
@@ -136,6 +167,10 @@ def train(
     out = Path(out)
     saved = out / "train_config.yaml"
     checkpoint = latest_checkpoint(out) if resume else None
+    if init_from is not None and checkpoint is not None:
+        raise TrainConfigError("--init-from: only for a run's start; a resumed run continues from its checkpoint")
+    if init_from is not None and not Path(init_from).is_file():
+        raise TrainConfigError(f"--init-from: no model file {str(init_from)!r}")
     if resume:
         if not saved.is_file() or checkpoint is None:
             raise TrainConfigError(f"--resume: {out} holds no train_config.yaml and checkpoint to resume from")
@@ -147,15 +182,24 @@ def train(
     elif saved.exists() or (out / "model.zip").exists():
         raise TrainConfigError(f"--out {out}: already holds a run; pass --resume or choose another folder")
     config.training_scenario()  # a bad scenario override fails here, before the folder is written
+    algo = algorithm_class(config.algo)
+    earlier = None
+    if init_from is not None:
+        try:
+            earlier = algo.load(str(init_from), device="cpu")
+        except Exception as e:  # not an SB3 model file of this algorithm
+            raise TrainConfigError(f"--init-from {init_from}: cannot be read as a {config.algo} model ({e})") from None
     out.mkdir(parents=True, exist_ok=True)
     config.dump(saved)
     torch.set_num_threads(1)
-    algo = algorithm_class(config.algo)
     start = 0
     if checkpoint is not None:
         start = int(CHECKPOINT.search(checkpoint.name).group(1))
-    # a resumed run draws fresh training fields rather than replaying the first ones
-    env_seed = config.seed if start == 0 else int(np.random.SeedSequence([config.seed, start]).generate_state(1)[0])
+    # a resumed run, or one that starts from another's weights, draws fresh training fields
+    # rather than replaying the first ones (seeded by the steps trained before it)
+    trained_before = start if earlier is None else int(earlier.num_timesteps)
+    env_seed = (config.seed if trained_before == 0
+                else int(np.random.SeedSequence([config.seed, trained_before]).generate_state(1)[0]))
     venv: Any = make_vec_env(config, seed=env_seed)
     if check_nan:
         venv = VecCheckNan(venv, raise_exception=True)
@@ -185,6 +229,14 @@ def train(
             device="cpu",
             verbose=0,
         )
+        if init_from is not None:
+            try:
+                _start_from_weights(model, earlier, Path(init_from), out)
+            except TrainConfigError:
+                saved.unlink()  # a refused start leaves the folder as it was
+                if not any(out.iterdir()):
+                    out.rmdir()
+                raise
     # the log up to the checkpoint resumed from (a killed run may have logged past it)
     earlier = [r for r in _earlier_progress(out / "logs") if checkpoint is not None
                and float(r.get("time/total_timesteps") or 0) <= start]

@@ -37,6 +37,8 @@ class FakeTrainer:
         for k in range(config.checkpoint_every, config.timesteps + 1, config.checkpoint_every):
             _model(Path(out) / "checkpoints" / f"model_{k}_steps.zip", self.value)
         _model(Path(out) / "model.zip", self.value)
+        (Path(out) / "logs").mkdir(exist_ok=True)
+        (Path(out) / "logs" / "events.out.tfevents.1").write_text("rebuilt")
         return Path(out) / "model.zip"
 
 
@@ -58,6 +60,7 @@ def test_a_run_without_its_model_is_trained_in_scratch_and_the_committed_record_
     assert trainer.calls == [(scratch_folder(run), False)]
     assert (run / "model.zip").is_file() and (run / "checkpoints" / "model_1000_steps.zip").is_file()
     assert (run / "logs" / "progress.csv").read_text() == "committed\n"
+    assert sorted(p.name for p in (run / "logs").iterdir()) == ["progress.csv"]  # the rebuilt curve stays in scratch
     # a second call finds everything and trains nothing
     assert rebuild(run, checkpoints=True, trainer=trainer, say=lambda s: None) == "kept"
     assert len(trainer.calls) == 1

@@ -74,9 +74,13 @@ def same_weights(a: Path, b: Path) -> tuple[bool, float]:
 
 
 def _copy_missing(src: Path, dst: Path) -> list[str]:
-    """Copy the files of ``src`` that ``dst`` lacks (never overwriting one); return their names."""
+    """Copy the files of ``src`` that ``dst`` lacks (never overwriting one); return their names.
+    The committed ``logs/`` stay as they are (the rebuilt curve is in the scratch folder)."""
     copied = []
+    keep_logs = (dst / "logs").is_dir()
     for f in sorted(p for p in src.rglob("*") if p.is_file()):
+        if keep_logs and f.relative_to(src).parts[0] == "logs":
+            continue
         target = dst / f.relative_to(src)
         if not target.exists():
             target.parent.mkdir(parents=True, exist_ok=True)

@@ -93,11 +93,32 @@ def beats_verdict(iqm: float, low: float, high: float, bar: float) -> str:
     return f"**not met** ({100 * iqm:.1f} %, {ci})"
 
 
-def _wall_time(run: Path) -> float:
-    """Seconds the training run took (SB3's time/time_elapsed at its last log line)."""
+def _started_from(run: Path) -> tuple[Path, int] | None:
+    """The run folder whose weights ``run`` started from (``apf-marl train --init-from``, its
+    ``init_from.json``) and the agent-steps they had been trained for; None for a run from scratch."""
+    path = run / "init_from.json"
+    if not path.is_file():
+        return None
+    record = json.loads(path.read_text())
+    model = Path(record["init_from"])
+    return (model.parent.parent if model.parent.name == "checkpoints" else model.parent), int(record["its_agent_steps"])
+
+
+def _log_rows(run: Path, key: str, up_to: int | None = None) -> list[dict[str, str]]:
     with (run / "logs" / "progress.csv").open(newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r.get("time/time_elapsed")]
-    return float(rows[-1]["time/time_elapsed"]) if rows else float("nan")
+        rows = [r for r in csv.DictReader(f) if r.get(key)]
+    if up_to is not None:
+        rows = [r for r in rows if float(r.get("time/total_timesteps") or 0) <= up_to]
+    return rows
+
+
+def _wall_time(run: Path, up_to: int | None = None) -> float:
+    """Seconds the training took (SB3's time/time_elapsed at the last log line, up to ``up_to``
+    agent-steps), the stage it started from included."""
+    rows = _log_rows(run, "time/time_elapsed", up_to)
+    own = float(rows[-1]["time/time_elapsed"]) if rows else float("nan")
+    earlier = _started_from(run)
+    return own if earlier is None else own + _wall_time(*earlier)
 
 
 def _seed_of_run(run: Path) -> str:
@@ -111,9 +132,10 @@ def _seed_of(controller: str) -> str:
 
 
 def _steps(run: Path) -> int:
-    with (run / "logs" / "progress.csv").open(newline="") as f:
-        rows = [r for r in csv.DictReader(f) if r.get("time/total_timesteps")]
-    return int(float(rows[-1]["time/total_timesteps"])) if rows else 0
+    """Agent-steps the policy trained for, the stage it started from included."""
+    rows = _log_rows(run, "time/total_timesteps")
+    earlier = _started_from(run)
+    return (int(float(rows[-1]["time/total_timesteps"])) if rows else 0) + (earlier[1] if earlier else 0)
 
 
 def _iqm_cell(summary: dict[str, dict[str, Any]], learned: list[str], key: str) -> str:

@@ -129,6 +129,8 @@ def write_selection(selection: Selection, out: Path, command: str = "") -> Path:
     shutil.copyfile(selection.run / "train_config.yaml", out / "train_config.yaml")
     if (selection.run / "logs").is_dir():
         shutil.copytree(selection.run / "logs", out / "logs", dirs_exist_ok=True)
+    if (selection.run / "init_from.json").is_file():  # a curriculum's later stage: where it started
+        shutil.copyfile(selection.run / "init_from.json", out / "init_from.json")
     record = {
         "run": str(selection.run),
         "chosen": str(selection.chosen),

@@ -110,10 +110,12 @@ def test_the_cli_writes_the_chosen_model_and_its_record(tmp_path, capsys):
     dev = _results(tmp_path / "dev", run, {"checkpoints/model_1000_steps.zip": [False],
                                           "checkpoints/model_2000_steps.zip": [True], "model.zip": [False]})
     out = tmp_path / "chosen"
+    (run / "init_from.json").write_text('{"init_from": "earlier/model.zip"}')  # a curriculum's later stage
     assert main(["select", "--run", str(run), "--development", str(dev), "--out", str(out)]) == 0
     assert (out / "model.zip").read_bytes() == b"at 2000"
     assert (out / "train_config.yaml").read_text() == (run / "train_config.yaml").read_text()
     assert (out / "logs" / "progress.csv").read_text() == (run / "logs" / "progress.csv").read_text()
+    assert (out / "init_from.json").read_text() == (run / "init_from.json").read_text()
     record = json.loads((out / "selection.json").read_text())
     assert record["chosen_steps"] == 2000 and record["safe_successes"] == {"1000": 0, "2000": 1, "3000": 0}
     assert record["command"].startswith("apf-marl select --run")

@@ -527,6 +527,23 @@ def test_the_rl_report_takes_the_interquartile_mean_across_seeds():
     assert 0.2 <= lo <= iqm <= hi <= 0.9
 
 
+def test_the_rl_report_counts_the_stage_a_run_started_from_in_its_budget(tmp_path):
+    from apf_marl.rl_report import _steps, _wall_time
+
+    def run(name, rows):
+        (tmp_path / name / "logs").mkdir(parents=True)
+        lines = ["time/total_timesteps,time/time_elapsed"] + [f"{k},{t}" for k, t in rows]
+        (tmp_path / name / "logs" / "progress.csv").write_text("\n".join(lines) + "\n")
+        return tmp_path / name
+
+    first = run("a_seed0", [(1000, 10), (2000, 20), (3000, 30)])
+    later = run("b_seed0", [(500, 4), (1000, 9)])
+    assert (_steps(later), _wall_time(later)) == (1000, 9)
+    record = {"init_from": str(first / "checkpoints" / "model_2000_steps.zip"), "policy_sha256": "", "its_agent_steps": 2000}
+    (later / "init_from.json").write_text(json.dumps(record))
+    assert (_steps(later), _wall_time(later)) == (3000, 29)  # 1000 + 2000 steps, 9 s + the first run's 20 s to 2000
+
+
 def test_the_rl_report_meets_a_bar_only_when_the_interval_clears_it():
     from apf_marl.rl_report import beats_verdict
 

@@ -385,6 +385,33 @@ def test_the_time_weight_charges_every_step_of_a_uav_still_flying(monkeypatch, j
         assert vec.step(np.zeros(vec.action_space.shape))[1].tolist() == [[-0.25]] * 2
 
 
+@pytest.mark.parametrize("jit", [True, False])
+def test_the_heading_weight_charges_each_radian_turned(monkeypatch, jit):
+    """``heading`` is paid per radian of heading change over the step, left and right turns
+    alike and nothing flying straight, by the env and the vector env alike; off by default."""
+    from apf_marl import _jit
+
+    monkeypatch.setattr(_jit, "ENABLED", jit and _jit.ENABLED)
+    quiet = {"progress": 0.0, "control": 0.0}
+    for turn in (1.0, -0.5, 0.0):
+        env = apf_marl.parallel_env(scenario(rewards=dict(quiet, heading=-2.0)))
+        env.reset(seed=0)
+        for _ in range(3):
+            before = env.world.heading[0]
+            _, rew, *_ = env.step({"uav_0": constant_action(env, "uav_0", v=1.0, w=turn)})
+            turned = abs((env.world.heading[0] - before + np.pi) % (2 * np.pi) - np.pi)
+            assert rew["uav_0"] == pytest.approx(-2.0 * turned, abs=1e-12)
+            assert (turned > 0) == (turn != 0.0)
+    assert apf_marl.parallel_env(scenario()).scenario.rewards.heading == 0.0
+    vec = apf_marl.vector_env(scenario(rewards=dict(quiet, heading=-2.0)), num_envs=2)
+    vec.reset(seed=0)
+    action = np.zeros(vec.action_space.shape)
+    action[..., :3] = (1.0, 1.0, 0.0)
+    for _ in range(3):
+        rewards = vec.step(action)[1]
+        assert (rewards < 0).all() and rewards[0, 0] == pytest.approx(rewards[1, 0])
+
+
 @pytest.mark.parametrize("name", ["crossing_3uav", "ring_swap_6uav", "complex_u_clutter", "monte_carlo_5km_swarm"])
 def test_observations_stay_inside_finite_bounds(name):
     """Every bound is finite (SuperSuit's normalize_obs and the checkers need it) and random

@@ -129,6 +129,7 @@ class RewardWeights(NamedTuple):
     clearance: float
     control: float
     time: float
+    heading: float
 
 
 def reward_weights(spec: Any) -> tuple:
@@ -139,10 +140,11 @@ def reward_weights(spec: Any) -> tuple:
 
 @njit
 def step_outcome(goal, position, separation, clearance, d_prev, action, reached, failed, progress_scale,
-                 safe_distance, weights):
+                 safe_distance, weights, heading_before, heading):
     """Goal distances, each UAV's nearest separation (``separation``, the world's: to UAVs active
     before the step) and the rewards of :meth:`UavSwarmEnv.step` (``clearance (N, M)``, the
-    world's; ``weights``: :class:`RewardWeights`): ``(d_now, min_separation, rewards)``."""
+    world's; ``weights``: :class:`RewardWeights`; the headings before and after the step):
+    ``(d_now, min_separation, rewards)``."""
     w = RewardWeights(*weights)
     n = position.shape[0]
     d_now = np.empty(n)
@@ -164,5 +166,5 @@ def step_outcome(goal, position, separation, clearance, d_prev, action, reached,
                       + w.collision * (1.0 if failed[i] else 0.0)
                       + w.separation * (1.0 if sep < safe_distance else 0.0)
                       + w.clearance * (1.0 if nearest < safe_distance else 0.0) + w.control * effort
-                      + w.time)
+                      + w.time + w.heading * abs((heading[i] - heading_before[i] + math.pi) % (2 * math.pi) - math.pi))
     return d_now, min_sep, rewards

@@ -150,6 +150,7 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
         if active[i]:
             idx[k] = i
             k += 1
+    heading_before = heading.copy()
     # World.step: the kernel, then the kept arrays, the clock and the broadcast
     res = step(idx, action, uav, limits, motion, ctx, geometry)
     clearance, separation, velocity = world_out
@@ -175,7 +176,7 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
     d_prev, max_steps, progress_scale, safe_distance, weights = outcome
     goal = ctx[4]
     d_now, min_sep, rewards = step_outcome(goal, position, separation, clearance, d_prev, action, reached, failed,
-                                           progress_scale, safe_distance, weights)
+                                           progress_scale, safe_distance, weights, heading_before, heading)
     d_prev[:] = d_now
     n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity = observe
     obs = observations(OwnState(position, velocity, speed, heading, gamma, goal, goal_velocity),

@@ -15,7 +15,7 @@ from pettingzoo import ParallelEnv
 from apf_marl import _jit, scenarios
 from apf_marl.environment import compiled as compiled_env
 from apf_marl.environment.observation import ObservationLayout, ObservationRanges, decode
-from apf_marl.environment.rewards import step_rewards
+from apf_marl.environment.rewards import heading_turned, step_rewards
 from apf_marl.environment.state import StateLayout
 from apf_marl.scenarios.spec import AgentSpec, Scenario
 from apf_marl.world import DataLink, UavLimits, World
@@ -337,11 +337,13 @@ class UavSwarmEnv(ParallelEnv):
         world, s = self.world, self.scenario
         was_active = world.active.copy()
         d_prev = self._goal_distance
+        heading_before = world.heading.copy()
         events = world.step(action)
         if _jit.ENABLED:
             d_now, min_sep, rewards = compiled_env.step_outcome(
                 world.goal, world.position, world.separation, world.clearance, d_prev, action, events.reached,
                 events.failed, s.uav.speed[1] * s.dt, s.uav.safe_distance, compiled_env.reward_weights(s.rewards),
+                heading_before, world.heading,
             )
         else:
             to_goal = world.goal - world.position
@@ -355,6 +357,7 @@ class UavSwarmEnv(ParallelEnv):
                 min_sep < s.uav.safe_distance,
                 world.clearance.min(axis=1, initial=np.inf) < s.uav.safe_distance,
                 clip(action[:, 1:3], -1.0, 1.0),
+                heading_turned(heading_before, world.heading),
             )
         self._goal_distance = d_now
         obs = self.layout.encode(world, s.uav.sensing_range)

@@ -6,7 +6,12 @@ import numpy as np
 
 from apf_marl.scenarios.spec import RewardSpec
 
-__all__ = ["step_rewards"]
+__all__ = ["heading_turned", "step_rewards"]
+
+
+def heading_turned(before: np.ndarray, after: np.ndarray) -> np.ndarray:
+    """|Δψ| of each UAV over a step, wrapped to [0, π] (the ``heading_change`` metric's step)."""
+    return np.abs((after - before + np.pi) % (2 * np.pi) - np.pi)
 
 
 def step_rewards(
@@ -17,12 +22,14 @@ def step_rewards(
     separation_violation: np.ndarray,
     clearance_violation: np.ndarray,
     turn_climb_action: np.ndarray,
+    turned: np.ndarray,
 ) -> np.ndarray:
     """r = w_p·progress + w_g·reached + w_c·failed + w_s·(UAV closer than L_safe)
-    + w_o·(obstacle closer than L_safe) + w_u·mean(a_ω², a_μ²) + w_t.
+    + w_o·(obstacle closer than L_safe) + w_u·mean(a_ω², a_μ²) + w_t + w_h·|Δψ|.
 
     ``progress`` is the reduction of the goal distance over the step in units of v_max·dt (1 at
-    full speed straight at the goal); ``turn_climb_action (N, 2)`` the clipped normalised ω, μ.
+    full speed straight at the goal); ``turn_climb_action (N, 2)`` the clipped normalised ω, μ;
+    ``turned (N,)`` each UAV's heading change over the step, |Δψ| in radians.
     """
     effort = np.square(turn_climb_action).sum(axis=1) / turn_climb_action.shape[1]  # the mean
     return (
@@ -33,4 +40,5 @@ def step_rewards(
         + weights.clearance * clearance_violation
         + weights.control * effort
         + weights.time
+        + weights.heading * turned
     )

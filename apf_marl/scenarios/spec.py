@@ -401,6 +401,10 @@ class RewardSpec(Spec):
     time: Weight = 0.0
     """Per step of a UAV still flying, whatever it does (off by default): a cost of time, so that
     hovering short of the goal costs more than the discount alone charges."""
+    heading: Weight = 0.0
+    """Times the heading change of the step, |Δψ| in radians (off by default): over a mission it
+    charges the ``heading_change`` metric itself, small turns as much as large ones (``control``
+    squares the command, so it barely sees a weave of small turns)."""
 
 
 GeneratorSpec: Any  # declared only: bound by bind_generators, so Scenario waits for it

@@ -139,6 +139,9 @@ define dev_select_test
 	$(call test_eval,$(call models_of,$(1)_devsel,ppo),$(RL)/$(1)_devsel_test)
 endef
 rl-baselines: $(STAMP)
+	@# compile the kernels once before the seeds start side by side (several processes compiling
+	@# the same kernels into the numba cache at once have left it unreadable)
+	$(BIN)/python -m apf_marl.warm_up
 	@# PPO from scratch on the raw slots: 2 M agent-steps (ppo_mc5km_2m), resumed to 5 M (ppo_mc5km)
 	$(call side_by_side,{ $(REBUILD) $(RL)/ppo_mc5km_2m_seed$$s --checkpoints && $(REBUILD) $(RL)/ppo_mc5km_seed$$s \
 		--start-from $(RL)/ppo_mc5km_2m_seed$$s/checkpoints/model_2000000_steps.zip; })

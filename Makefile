@@ -119,6 +119,8 @@ SURFACE_RUNS := ppo_mc5km_rays ppo_mc5km_rays_geodesic
 RAYS_STEPS := 500000 1000000 1500000 2000000
 G4M := ppo_mc5km_rays_geodesic_4m
 G4M_STEPS := 2000000 2500000 3000000 3500000 4000000
+STAGE2 := ppo_mc5km_rays_geodesic_then_clearance3_lrdecay
+STAGE2_STEPS := 500000 1000000
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
 side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
@@ -171,6 +173,11 @@ rl-baselines: $(STAMP)
 	$(call side_by_side,$(REBUILD) $(RL)/$(G4M)_seed$$s --checkpoints \
 		--start-from $(RL)/ppo_mc5km_rays_geodesic_seed$$s/checkpoints/model_2000000_steps.zip)
 	$(call dev_select_test,$(G4M),$(G4M_STEPS),$(RL)/$(G4M)_dev/checkpoints)
+	@# a second stage for the geodesic runs, from their 2 M weights (init_from.json): 1 M agent-steps
+	@# with a step inside L_safe charged -3 and the learning rate falling to 0; its checkpoints on
+	@# the development fields, the kept ones on the test fields
+	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE2)_seed$$s --checkpoints)
+	$(call dev_select_test,$(STAGE2),$(STAGE2_STEPS),$(RL)/ppo_mc5km_rays_geodesic_then_dev/checkpoints)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

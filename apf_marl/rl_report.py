@@ -28,7 +28,8 @@ from apf_marl.statistics import mcnemar
 
 __all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
 
-METHODS = ("ppo_mc5km_rays_geodesic_4m_devsel", "ppo_mc5km_rays_geodesic_devsel", "ppo_mc5km_rays_geodesic",
+METHODS = ("ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", "ppo_mc5km_rays_geodesic_4m_devsel",
+           "ppo_mc5km_rays_geodesic_devsel", "ppo_mc5km_rays_geodesic",
            "ppo_mc5km_rays_lstm", "ppo_mc5km_rays_devsel", "ppo_mc5km_rays", "ppo_mc5km", "ppo_mc5km_2m")
 """The learned methods of the page: ``<base>/<method>_seed*/`` (training runs) and
 ``<base>/<method>_test/`` (their test rows).  ``ppo_mc5km_rays`` reads the bounds and surface
@@ -39,10 +40,12 @@ blocks; ``ppo_mc5km``, on the raw slots, is its ablation; ``ppo_mc5km_rays_devse
 ``ppo_mc5km_rays_geodesic`` is ``ppo_mc5km_rays`` paid geodesic progress, and ``ppo_mc5km_rays``
 its ablation (``..._devsel`` the same at its dev-chosen checkpoint; ``..._4m_devsel`` the same
 runs resumed to 4 M agent-steps, at the checkpoint from 2 M on kept on the development fields,
-with the 2 M choice as its ablation).  A method
+with the 2 M choice as its ablation; ``..._then_clearance3_lrdecay_devsel`` a second stage
+started from the 2 M weights, with the 2 M final models as its ablation).  A method
 with no ``_test`` folder (not flown on the test fields) is left out."""
 
-ABLATION_OF = {"ppo_mc5km_rays_geodesic_4m_devsel": "ppo_mc5km_rays_geodesic_devsel",
+ABLATION_OF = {"ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel": "ppo_mc5km_rays_geodesic",
+               "ppo_mc5km_rays_geodesic_4m_devsel": "ppo_mc5km_rays_geodesic_devsel",
                "ppo_mc5km_rays_geodesic_devsel": "ppo_mc5km_rays_geodesic",
                "ppo_mc5km_rays_geodesic": "ppo_mc5km_rays", "ppo_mc5km_rays_lstm": "ppo_mc5km_rays",
                "ppo_mc5km_rays_devsel": "ppo_mc5km_rays",
@@ -51,7 +54,7 @@ ABLATION_OF = {"ppo_mc5km_rays_geodesic_4m_devsel": "ppo_mc5km_rays_geodesic_dev
 the test fields: the last checkpoint for the dev-chosen one, the raw slots at the same 2 M
 agent-steps for the surface block, the MLP policy for the LSTM one, the straight-line progress
 reward for the geodesic one (and its last checkpoint for its dev-chosen one; for the 4 M budget,
-the choice among the 2 M run's checkpoints)."""
+the choice among the 2 M run's checkpoints; for a second stage, the weights it started from)."""
 
 CURVES_OF = ("ppo_mc5km_rays_geodesic", "ppo_mc5km_rays_lstm", "ppo_mc5km_rays", "ppo_mc5km")
 """The methods whose learning curves are drawn (the 2 M-step runs are the first part of the

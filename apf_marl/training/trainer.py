@@ -126,21 +126,22 @@ def policy_sha256(model_zip: str | Path) -> str:
         return hashlib.sha256(z.read("policy.pth")).hexdigest()
 
 
-def _start_from_weights(model: Any, earlier: Any, source: Path, out: Path) -> None:
-    """Give ``model`` the policy weights of ``earlier`` (loaded from ``source``; the optimiser
+def _start_from_weights(model: Any, source_model: Any, source: Path, out: Path) -> None:
+    """Give ``model`` the policy weights of ``source_model`` (loaded from ``source``; the optimiser
     starts afresh) and record where they came from in ``out/init_from.json``."""
     import json
 
-    if earlier.observation_space != model.observation_space or earlier.action_space != model.action_space:
+    if (source_model.observation_space != model.observation_space
+            or source_model.action_space != model.action_space):
         raise TrainConfigError(f"--init-from {source}: its observation or action space is not this run's "
-                               f"({earlier.observation_space.shape}, {earlier.action_space.shape} against "
-                               f"{model.observation_space.shape}, {model.action_space.shape})")
+                               f"({source_model.observation_space.shape}, {source_model.action_space.shape} "
+                               f"against {model.observation_space.shape}, {model.action_space.shape})")
     try:
-        model.policy.load_state_dict(earlier.policy.state_dict())
+        model.policy.load_state_dict(source_model.policy.state_dict())
     except RuntimeError as e:  # another net_arch
         raise TrainConfigError(f"--init-from {source}: its network is not this run's net_arch ({e})") from None
     record = {"init_from": str(source), "policy_sha256": policy_sha256(source),
-              "its_agent_steps": int(earlier.num_timesteps)}
+              "its_agent_steps": int(source_model.num_timesteps)}
     (out / "init_from.json").write_text(json.dumps(record, indent=1) + "\n")
 
 
@@ -183,10 +184,10 @@ def train(
         raise TrainConfigError(f"--out {out}: already holds a run; pass --resume or choose another folder")
     config.training_scenario()  # a bad scenario override fails here, before the folder is written
     algo = algorithm_class(config.algo)
-    earlier = None
+    source_model = None
     if init_from is not None:
         try:
-            earlier = algo.load(str(init_from), device="cpu")
+            source_model = algo.load(str(init_from), device="cpu")
         except Exception as e:  # not an SB3 model file of this algorithm
             raise TrainConfigError(f"--init-from {init_from}: cannot be read as a {config.algo} model ({e})") from None
     out.mkdir(parents=True, exist_ok=True)
@@ -197,7 +198,7 @@ def train(
         start = int(CHECKPOINT.search(checkpoint.name).group(1))
     # a resumed run, or one that starts from another's weights, draws fresh training fields
     # rather than replaying the first ones (seeded by the steps trained before it)
-    trained_before = start if earlier is None else int(earlier.num_timesteps)
+    trained_before = start if source_model is None else int(source_model.num_timesteps)
     env_seed = (config.seed if trained_before == 0
                 else int(np.random.SeedSequence([config.seed, trained_before]).generate_state(1)[0]))
     venv: Any = make_vec_env(config, seed=env_seed)
@@ -231,7 +232,7 @@ def train(
         )
         if init_from is not None:
             try:
-                _start_from_weights(model, earlier, Path(init_from), out)
+                _start_from_weights(model, source_model, Path(init_from), out)
             except TrainConfigError:
                 saved.unlink()  # a refused start leaves the folder as it was
                 if not any(out.iterdir()):

@@ -33,7 +33,8 @@ class FakeTrainer:
 
     def __call__(self, config: TrainConfig, out: Path, resume: bool = False, **start) -> Path:
         self.calls.append((Path(out), resume, *start.values()))
-        config.dump(Path(out) / "train_config.yaml") if Path(out).exists() else None
+        Path(out).mkdir(parents=True, exist_ok=True)
+        config.dump(Path(out) / "train_config.yaml")
         for k in range(config.checkpoint_every, config.timesteps + 1, config.checkpoint_every):
             _model(Path(out) / "checkpoints" / f"model_{k}_steps.zip", self.value)
         _model(Path(out) / "model.zip", self.value)
@@ -54,9 +55,12 @@ def _committed_run(tmp_path: Path, model: float | None = None) -> Path:
 
 def test_a_run_without_its_model_is_trained_in_scratch_and_the_committed_record_is_untouched(tmp_path):
     run = _committed_run(tmp_path)
+    scratch_folder(run).mkdir(parents=True)
+    (scratch_folder(run) / "train_config.yaml").write_text("killed before its first checkpoint")
     trainer = FakeTrainer()
     status = rebuild(run, trainer=trainer, say=lambda s: None)
     assert status == "trained"
+    assert TrainConfig.from_file(scratch_folder(run) / "train_config.yaml") == CONFIG  # started again
     assert trainer.calls == [(scratch_folder(run), False)]
     assert (run / "model.zip").is_file() and (run / "checkpoints" / "model_1000_steps.zip").is_file()
     assert (run / "logs" / "progress.csv").read_text() == "committed\n"

@@ -14,7 +14,8 @@ again from its own ``train_config.yaml`` when the files an evaluation needs are 
 - a run that started from another model's weights (``apf-marl train --init-from``) starts from
   the file its ``init_from.json`` names again, and says whether its weights are the recorded ones.
 
-A scratch folder that already holds a checkpoint is resumed, so a killed rebuild continues.
+A scratch folder that already holds a checkpoint is resumed, so a killed rebuild continues (one
+killed before its first checkpoint starts again).
 
     python -m apf_marl.training.reproduce baselines/rl/ppo_mc5km_rays_geodesic_seed1 --checkpoints
 """
@@ -112,6 +113,8 @@ def rebuild(run: str | Path, config: TrainConfig | None = None, checkpoints: boo
 
     scratch = scratch_folder(run)
     resume = latest_checkpoint(scratch) is not None
+    if not resume and scratch.exists():  # a rebuild killed before its first checkpoint: start it again
+        shutil.rmtree(scratch)
     if not resume and start_from is not None:
         start_from = Path(start_from)
         if not start_from.is_file():

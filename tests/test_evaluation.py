@@ -228,11 +228,15 @@ def test_ray_executor_gives_the_local_rows(tmp_path, scenario_file):
     assert rows_without_timing(tmp_path / "ray" / "episodes.csv") == rows_without_timing(tmp_path / "local" / "episodes.csv")
 
 
+_run_job = evaluation.run_job  # the real one: the tests below patch evaluation.run_job with failing_job
+
+
 def failing_job(job):
-    """A stand-in worker job: episode 1 fails, the others run normally."""
+    """A stand-in worker job: episode 1 fails, the others run normally (through the real run_job,
+    not the patched name, which would recurse and fail episodes 0 and 2 as well)."""
     if job.episode == 1:
         raise ValueError("actions of ['uav_0'] contain NaN or inf")
-    return evaluation.run_job(job)
+    return _run_job(job)
 
 
 def test_a_failing_episode_stops_the_run_naming_it_and_keeps_the_finished_rows(tmp_path, scenario_file, monkeypatch):

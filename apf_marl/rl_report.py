@@ -23,6 +23,7 @@ import numpy as np
 
 from apf_marl import plots
 from apf_marl.evaluation import read_episodes, summarize
+from apf_marl.training.config import init_from_record
 from apf_marl.report import display_name, markdown_table, paired_table, rate_cell, results_table, swarm_table
 from apf_marl.statistics import mcnemar
 
@@ -99,10 +100,9 @@ def beats_verdict(iqm: float, low: float, high: float, bar: float) -> str:
 def _started_from(run: Path) -> tuple[Path, int] | None:
     """The run folder whose weights ``run`` started from (``apf-marl train --init-from``, its
     ``init_from.json``) and the agent-steps they had been trained for; None for a run from scratch."""
-    path = run / "init_from.json"
-    if not path.is_file():
+    record = init_from_record(run)
+    if record is None:
         return None
-    record = json.loads(path.read_text())
     model = Path(record["init_from"])
     return (model.parent.parent if model.parent.name == "checkpoints" else model.parent), int(record["its_agent_steps"])
 

@@ -23,6 +23,7 @@ from typing import Any
 import yaml
 
 from apf_marl.evaluation import SPLITS, read_episodes
+from apf_marl.training.config import INIT_FROM
 from apf_marl.training.policy import LEARNED_KINDS
 
 __all__ = ["Selection", "candidates", "select_checkpoint", "write_selection"]
@@ -129,8 +130,8 @@ def write_selection(selection: Selection, out: Path, command: str = "") -> Path:
     shutil.copyfile(selection.run / "train_config.yaml", out / "train_config.yaml")
     if (selection.run / "logs").is_dir():
         shutil.copytree(selection.run / "logs", out / "logs", dirs_exist_ok=True)
-    if (selection.run / "init_from.json").is_file():  # a curriculum's later stage: where it started
-        shutil.copyfile(selection.run / "init_from.json", out / "init_from.json")
+    if (selection.run / INIT_FROM).is_file():  # a curriculum's later stage: where it started
+        shutil.copyfile(selection.run / INIT_FROM, out / INIT_FROM)
     record = {
         "run": str(selection.run),
         "chosen": str(selection.chosen),

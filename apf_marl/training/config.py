@@ -8,7 +8,20 @@ from typing import Annotated, Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator
 
-__all__ = ["ALGORITHMS", "TrainConfig", "TrainConfigError", "algorithm_class", "is_recurrent"]
+__all__ = ["ALGORITHMS", "INIT_FROM", "TrainConfig", "TrainConfigError", "algorithm_class", "init_from_record",
+           "is_recurrent"]
+
+INIT_FROM = "init_from.json"
+"""The record a run started from another model's weights keeps (``apf-marl train --init-from``):
+``init_from`` (the model's path), ``policy_sha256`` and ``its_agent_steps``."""
+
+
+def init_from_record(run: str | Path) -> dict[str, Any] | None:
+    """``run``'s :data:`INIT_FROM` record, or None for a run trained from scratch."""
+    import json
+
+    path = Path(run) / INIT_FROM
+    return json.loads(path.read_text()) if path.is_file() else None
 
 
 class TrainConfigError(ValueError):

@@ -24,14 +24,13 @@ from __future__ import annotations
 
 import argparse
 import io
-import json
 import shutil
 import sys
 import zipfile
 from collections.abc import Callable
 from pathlib import Path
 
-from apf_marl.training.config import TrainConfig, TrainConfigError
+from apf_marl.training.config import TrainConfig, TrainConfigError, init_from_record
 
 __all__ = ["needs_rebuild", "rebuild", "same_weights", "scratch_folder"]
 
@@ -126,8 +125,8 @@ def rebuild(run: str | Path, config: TrainConfig | None = None, checkpoints: boo
         scratch.mkdir(parents=True, exist_ok=True)
         config.dump(scratch / "train_config.yaml")
     start: dict = {}
-    if (run / "init_from.json").is_file() and not resume:
-        record = json.loads((run / "init_from.json").read_text())
+    record = init_from_record(run)
+    if record is not None and not resume:
         source = Path(record["init_from"])
         if not source.is_file():
             raise FileNotFoundError(f"init_from.json: no model {source} to start from (rebuild that run first)")

@@ -19,7 +19,7 @@ from typing import Any
 
 import numpy as np
 
-from apf_marl.training.config import TrainConfig, TrainConfigError, algorithm_class, is_recurrent
+from apf_marl.training.config import INIT_FROM, TrainConfig, TrainConfigError, algorithm_class, is_recurrent
 from apf_marl.training.residual import ResidualEnv
 from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
 
@@ -142,7 +142,7 @@ def _start_from_weights(model: Any, source_model: Any, source: Path, out: Path) 
         raise TrainConfigError(f"--init-from {source}: its network is not this run's net_arch ({e})") from None
     record = {"init_from": str(source), "policy_sha256": policy_sha256(source),
               "its_agent_steps": int(source_model.num_timesteps)}
-    (out / "init_from.json").write_text(json.dumps(record, indent=1) + "\n")
+    (out / INIT_FROM).write_text(json.dumps(record, indent=1) + "\n")
 
 
 def train(

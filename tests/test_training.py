@@ -714,3 +714,32 @@ def test_a_linear_learning_rate_falls_toward_zero_over_the_run_and_across_a_resu
     assert [rate for _, rate in cut] == pytest.approx([line[steps] for steps, _ in cut])
     with pytest.raises(TrainConfigError, match="learning_rate_schedule: Input should be 'constant' or 'linear'"):
         TrainConfig.parse({"learning_rate_schedule": "cosine"})
+
+
+def test_state_dependent_exploration_holds_its_noise_between_draws_and_the_mean_flies_the_evaluation(tmp_path):
+    """use_sde: the noise is a function of the state, redrawn every sde_sample_freq steps, so one
+    observation gets one action until the next draw; a fresh draw moves it; eval flies the mean."""
+    import torch
+
+    config = TrainConfig(scenario="single_uav_open", timesteps=512, n_envs=1, n_steps=256, batch_size=128,
+                         n_epochs=1, checkpoint_every=512, use_sde=True, sde_sample_freq=8, log_std_init=-2.0)
+    path = train(config, tmp_path / "sde", progress=False)
+    from stable_baselines3 import PPO
+
+    model = PPO.load(str(path), device="cpu")
+    assert model.use_sde and model.sde_sample_freq == 8 and model.policy.use_sde
+    obs = torch.as_tensor(np.random.default_rng(0).uniform(-1, 1, (1,) + model.observation_space.shape),
+                          dtype=torch.float32)
+    with torch.no_grad():
+        model.policy.reset_noise(1)
+        first, again = model.policy(obs)[0], model.policy(obs)[0]
+        model.policy.reset_noise(1)
+        redrawn = model.policy(obs)[0]
+    assert torch.equal(first, again) and not torch.equal(first, redrawn)
+    flown = [evaluation.evaluate([f"ppo:{path}"], "single_uav_open", episodes=1, seed=0)[0] for _ in range(2)]
+    assert [(r["path_length"], r["steps"], r["energy"]) for r in flown] == [
+        (flown[0]["path_length"], flown[0]["steps"], flown[0]["energy"])] * 2
+    with pytest.raises(TrainConfigError, match="sde_sample_freq: Value error, applies with use_sde: true only"):
+        TrainConfig.parse({"sde_sample_freq": 4})
+    with pytest.raises(TrainConfigError, match="sde_sample_freq: Value error, must be a positive number"):
+        TrainConfig.parse({"use_sde": True, "sde_sample_freq": 0})

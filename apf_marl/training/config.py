@@ -101,7 +101,18 @@ class TrainConfig(BaseModel):
     clip_range: Positive = 0.2
     ent_coef: Annotated[float, Field(ge=0)] = 0.0
     log_std_init: float = 0.0
-    """Initial log σ of the Gaussian policy (a residual starts quieter with a negative value)."""
+    """Initial log σ of the Gaussian policy (a residual starts quieter with a negative value).
+    With ``use_sde``, the log σ of gSDE's noise weights, one per latent feature and action."""
+    use_sde: bool = False
+    """Explore with generalised state-dependent noise (gSDE, Raffin et al. 2022; SB3's ``use_sde``)
+    instead of noise drawn afresh at every step: the noise is a linear function of the policy's
+    last hidden layer, with weights drawn every ``sde_sample_freq`` steps, so it changes as
+    smoothly as the state does.  A charge on turning (``rewards.heading``) then bills the
+    policy's own weave rather than the step-to-step jitter of the noise.  Evaluation flies the
+    mean and is unaffected."""
+    sde_sample_freq: Annotated[int, Field(ge=-1)] = -1
+    """Steps between draws of gSDE's noise weights; -1: once per rollout (SB3's default).  Only
+    with ``use_sde``."""
     net_arch: list[Annotated[int, Field(gt=0)]] = [64, 64]
     lstm_hidden_size: Annotated[int, Field(gt=0)] | None = None
     """Width of the LSTM of ``algo: recurrent_ppo`` (one layer each for the actor and the critic,
@@ -179,6 +190,15 @@ class TrainConfig(BaseModel):
         if size is not None and not is_recurrent(algo):
             raise ValueError(f"applies to algo recurrent_ppo only, not {algo!r}")
         return size
+
+    @field_validator("sde_sample_freq")
+    @classmethod
+    def _sample_freq_of_sde(cls, freq: int, info: ValidationInfo) -> int:
+        if freq != -1 and not info.data.get("use_sde", False):
+            raise ValueError("applies with use_sde: true only")
+        if freq == 0:
+            raise ValueError("must be a positive number of steps or -1 (once per rollout), got 0")
+        return freq
 
     @field_validator("scenario_overrides")
     @classmethod

@@ -225,6 +225,8 @@ def train(
             gae_lambda=config.gae_lambda,
             clip_range=config.clip_range,
             ent_coef=config.ent_coef,
+            use_sde=config.use_sde,
+            sde_sample_freq=config.sde_sample_freq,
             policy_kwargs=policy_kwargs,
             seed=config.seed,
             device="cpu",

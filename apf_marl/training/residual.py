@@ -121,8 +121,8 @@ class ResidualEnv(ParallelEnv):
     def _augment(self, obs: dict[str, np.ndarray]) -> dict[str, np.ndarray]:
         live = [a for a in self.env.agents if a in obs]
         self._base_actions = self.base.act({a: obs[a] for a in live}) if live else {}
-        if self.gate is not None:
-            self._gates = {a: float(self.gate(obs[a])) for a in live}
+        if self.gate is not None and live:
+            self._gates = dict(zip(live, self.gate(np.stack([obs[a] for a in live])).tolist()))
         zero = np.zeros(3, dtype=np.float32)
         return {
             a: np.concatenate([o, self._base_actions[a][:3] if a in self._base_actions else zero]).astype(np.float32)

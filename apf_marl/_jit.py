@@ -36,7 +36,7 @@ ENABLED: bool = AVAILABLE and os.environ.get("APF_MARL_JIT", "1") != "0"
 KERNEL_SOURCES = (
     "_jit.py", "_libm.py", "slots.py", "controllers/compiled.py", "controllers/compiled_forces.py",
     "controllers/compiled_negotiated.py", "environment/compiled.py", "environment/compiled_vector.py",
-    "world/compiled.py", "world/obstacles.py", "training/compiled_rays.py",
+    "world/angles.py", "world/compiled.py", "world/obstacles.py", "training/compiled_rays.py",
 )
 
 

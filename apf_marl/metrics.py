@@ -17,6 +17,7 @@ from typing import Any
 import numpy as np
 
 from apf_marl.rollout import Episode
+from apf_marl.world.angles import wrap_angle
 
 __all__ = [
     "AGGREGATIONS",
@@ -135,7 +136,7 @@ def angle_changes(angles: np.ndarray, threshold: float, wrap: bool = True) -> tu
         return 0.0, 0.0, 0
     d = np.diff(a)
     if wrap:
-        d = np.mod(d + np.pi, 2 * np.pi) - np.pi
+        d = wrap_angle(d)
     d = np.abs(d)
     return float(d.sum()), float(d.max()), int((d > threshold).sum())
 
@@ -151,7 +152,7 @@ def max_curvature(positions: np.ndarray) -> float:
     if moving.sum() < 2:
         return 0.0
     psi = np.arctan2(step[moving, 1], step[moving, 0])
-    turn = np.abs(np.mod(np.diff(psi) + np.pi, 2 * np.pi) - np.pi)
+    turn = np.abs(wrap_angle(np.diff(psi)))
     arc = 0.5 * (length[moving][1:] + length[moving][:-1])
     return float((turn / arc).max())
 

@@ -18,6 +18,7 @@ import math
 import numpy as np
 
 from apf_marl._jit import njit
+from apf_marl.world.angles import wrap_angle_scalar
 from apf_marl.world.compiled import maximum, minimum
 
 __all__ = [
@@ -200,11 +201,10 @@ def force_to_action(force, heading, gamma, turn_side, keep_side, low, high, g_lo
     u, mag = unit_rows(force)
     n = force.shape[0]
     out = np.empty((n, 3))
-    two_pi = 2 * np.pi
     for i in range(n):
         horiz = math.sqrt(u[i, 0] * u[i, 0] + u[i, 1] * u[i, 1])
         phi_d = math.atan2(u[i, 1], u[i, 0]) if horiz > _TINY else heading[i]
-        err = (phi_d - heading[i] + np.pi) % two_pi - np.pi
+        err = wrap_angle_scalar(phi_d - heading[i])
         if keep_side:
             ts = turn_side[i]
             behind = abs(err) > 0.5 * np.pi

@@ -36,6 +36,7 @@ from apf_marl.controllers import forces
 from apf_marl.controllers.base import Controller
 from apf_marl.controllers.params import ApfParams
 from apf_marl.controllers.perception import Perception
+from apf_marl.world.angles import wrap_angle
 
 __all__ = ["ImApf", "ImApfParams", "adaptive_step", "evaluation_factor", "sub_target_candidates"]
 
@@ -62,11 +63,6 @@ class ImApfParams(ApfParams):
     goal_circle_shrink: float = 1.0
     sub_target_gain_scaled: float = 1.0
     waypoint_bounds_check: float = 1.0
-
-
-def _wrap(angle: np.ndarray | float) -> np.ndarray | float:
-    """Angles to (−π, π]."""
-    return np.mod(np.asarray(angle) + np.pi, 2 * np.pi) - np.pi
 
 
 def sub_target_candidates(center: np.ndarray, d_safe: float, tangent: bool = False) -> np.ndarray:
@@ -201,7 +197,7 @@ class ImApf(Controller):
         c = self.params
         dist = np.hypot(centers[:, 0], centers[:, 1])
         bearing = np.arctan2(centers[:, 1], centers[:, 0])
-        off = np.abs(_wrap(bearing - direction))
+        off = np.abs(wrap_angle(bearing - direction))
         inside = dist <= d_safe
         half = np.arcsin(np.clip(d_safe / np.maximum(dist, 1e-12), 0.0, 1.0))
         risk = np.where(inside, off < np.pi / 2, off <= half)
@@ -224,7 +220,7 @@ class ImApf(Controller):
         for j in range(2):
             J = evaluation_factor(cand[j], goal, centers[beyond], d_safe[beyond], c.influence_obstacle,
                                   c.evaluation_constant, c.length_scale)
-            turn = abs(float(_wrap(math.atan2(cand[j, 1], cand[j, 0]) - direction)))
+            turn = abs(float(wrap_angle(math.atan2(cand[j, 1], cand[j, 0]) - direction)))
             ok = True
             if c.waypoint_bounds_check:
                 ok = bool(self._inside_field(p.position[i, :2] + cand[j]))
@@ -315,8 +311,8 @@ class ImApf(Controller):
             side = mem["side"]
             dist = max(float(np.hypot(*obstacle_rel)), 1e-9)
             theta = math.asin(min(1.0, mem["radius"] / dist))
-            delta = side * float(_wrap(math.atan2(sub_rel[1], sub_rel[0]) - theta_t))
-            psi = side * float(_wrap(direction - theta_t))
+            delta = side * float(wrap_angle(math.atan2(sub_rel[1], sub_rel[0]) - theta_t))
+            psi = side * float(wrap_angle(direction - theta_t))
             step = adaptive_step(psi, theta, 0.0, delta)
         elif risk.any():
             step = c.step_min

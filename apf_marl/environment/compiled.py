@@ -19,6 +19,7 @@ from apf_marl.slots import (
     GAMMA, GOAL_DISTANCE, GOAL_VECTOR, GOAL_VELOCITY, HEADING, NEIGHBORS_START, OBSTACLE_SLOT_SIZE, POSITION, SPEED,
     VELOCITY,
 )
+from apf_marl.world.angles import wrap_angle_scalar
 from apf_marl.world.compiled import maximum, minimum, neighbor_block, obstacle_block
 
 __all__ = ["LinkView", "ObstacleView", "OwnState", "RewardWeights", "SlotSettings", "observations", "reward_weights",
@@ -166,5 +167,5 @@ def step_outcome(goal, position, separation, clearance, d_prev, action, reached,
                       + w.collision * (1.0 if failed[i] else 0.0)
                       + w.separation * (1.0 if sep < safe_distance else 0.0)
                       + w.clearance * (1.0 if nearest < safe_distance else 0.0) + w.control * effort
-                      + w.time + w.heading * abs((heading[i] - heading_before[i] + math.pi) % (2 * math.pi) - math.pi))
+                      + w.time + w.heading * abs(wrap_angle_scalar(heading[i] - heading_before[i])))
     return d_now, min_sep, rewards

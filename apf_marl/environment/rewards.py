@@ -5,13 +5,14 @@ from __future__ import annotations
 import numpy as np
 
 from apf_marl.scenarios.spec import RewardSpec
+from apf_marl.world.angles import wrap_angle
 
 __all__ = ["heading_turned", "step_rewards"]
 
 
 def heading_turned(before: np.ndarray, after: np.ndarray) -> np.ndarray:
     """|Δψ| of each UAV over a step, wrapped to [0, π] (the ``heading_change`` metric's step)."""
-    return np.abs((after - before + np.pi) % (2 * np.pi) - np.pi)
+    return np.abs(wrap_angle(after - before))
 
 
 def step_rewards(

@@ -21,6 +21,7 @@ import numpy as np
 
 from apf_marl._jit import njit
 from apf_marl.slots import NB_POSITION, OB_CENTER, OB_CLEARANCE, OB_VELOCITY
+from apf_marl.world.angles import wrap_angle_scalar
 from apf_marl.world.grid import CellGrid, cell_of, first_ring, ring_bound, ring_cells, ring_covers
 from apf_marl.world.grid import build as build_grid
 from apf_marl.world.grid import centre_distance, close_pairs, nearest_distance
@@ -133,13 +134,6 @@ def minimum(a: float, b: float) -> float:
 
 
 @njit
-def _mod(a: float, b: float) -> float:
-    """``np.mod`` of two floats: numba's float ``%`` follows Python's (fmod, then the divisor's
-    sign), which is numpy's rule too."""
-    return a % b
-
-
-@njit
 def _integrate_one(px, py, pz, speed, heading, gamma, v_cmd, omega, mu, max_acceleration, g_lo, g_hi, lateral,
                    wx, wy, wz, dt, bank, bank_rate):
     """One UAV of :func:`apf_marl.world.kinematics.integrate` (``max_acceleration < 0``,
@@ -189,7 +183,7 @@ def _integrate_one(px, py, pz, speed, heading, gamma, v_cmd, omega, mu, max_acce
     x = px + (0.5 * scale * (c0 + c1) + wx * dt)
     y = py + (0.5 * scale * (s0 + s1) + wy * dt)
     z = pz + (scale * s2 + wz * dt)
-    heading_new = _mod(heading + omega * dt + math.pi, 2 * math.pi) - math.pi
+    heading_new = wrap_angle_scalar(heading + omega * dt)
     return x, y, z, v_new, heading_new, gamma_new, bank_new
 
 

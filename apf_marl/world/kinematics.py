@@ -20,6 +20,7 @@ import numpy as np
 from apf_marl import _jit, _libm
 from apf_marl._fast import clip, stack_last
 from apf_marl.world import compiled
+from apf_marl.world.angles import wrap_angle
 
 __all__ = ["UavLimits", "command_from_action", "integrate"]
 
@@ -142,5 +143,5 @@ def integrate(
     scale = v_mean * dt
     displacement = stack_last(0.5 * scale * (c[0] + c[1]), 0.5 * scale * (s[0] + s[1]), scale * s[2])
     displacement += wind * dt
-    heading_new = np.mod(heading + omega * dt + np.pi, 2 * np.pi) - np.pi
+    heading_new = wrap_angle(heading + omega * dt)
     return position + displacement, v_new, heading_new, gamma_new, bank_new

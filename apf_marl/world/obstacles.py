@@ -17,6 +17,7 @@ import numpy as np
 from apf_marl import _jit
 from apf_marl import slots as S
 from apf_marl.world import compiled
+from apf_marl.world.angles import wrap_angle
 from apf_marl.world.motion import reflect
 from apf_marl.world.geometry import (
     box_closest_rel,
@@ -129,7 +130,7 @@ class ObstacleField:
         d[:, S.OB_CENTER:S.OB_CENTER + 3] = self.center
         d[:, S.OB_DIMENSIONS:S.OB_DIMENSIONS + 3] = self.size
         d[:, S.OB_THICKNESS] = self.thickness
-        d[:, S.OB_YAW] = np.mod(self.yaw + np.pi, 2 * np.pi) - np.pi
+        d[:, S.OB_YAW] = wrap_angle(self.yaw)
         d[:, S.OB_VELOCITY:S.OB_VELOCITY + 3] = self.velocity
         d[:, S.OB_VALID] = 1.0
         return d

@@ -135,10 +135,16 @@ def _seed_of(controller: str) -> str:
 
 
 def _steps(run: Path) -> int:
-    """Agent-steps the policy trained for, the stage it started from included."""
+    """Agent-steps the policy trained for, every stage it started from included."""
     rows = _log_rows(run, "time/total_timesteps")
+    return (int(float(rows[-1]["time/total_timesteps"])) if rows else 0) + _steps_before(run)
+
+
+def _steps_before(run: Path) -> int:
+    """Agent-steps of the stages ``run`` started from (0 for a run from scratch): the weights'
+    own agent-steps, and those of the stage they in turn started from."""
     earlier = _started_from(run)
-    return (int(float(rows[-1]["time/total_timesteps"])) if rows else 0) + (earlier[1] if earlier else 0)
+    return 0 if earlier is None else earlier[1] + _steps_before(earlier[0])
 
 
 def _iqm_cell(summary: dict[str, dict[str, Any]], learned: list[str], key: str) -> str:

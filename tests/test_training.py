@@ -542,6 +542,11 @@ def test_the_rl_report_counts_the_stage_a_run_started_from_in_its_budget(tmp_pat
     record = {"init_from": str(first / "checkpoints" / "model_2000_steps.zip"), "policy_sha256": "", "its_agent_steps": 2000}
     (later / "init_from.json").write_text(json.dumps(record))
     assert (_steps(later), _wall_time(later)) == (3000, 29)  # 1000 + 2000 steps, 9 s + the first run's 20 s to 2000
+    # a third stage counts both earlier ones
+    third = run("c_seed0", [(700, 5)])
+    record = {"init_from": str(later / "checkpoints" / "model_1000_steps.zip"), "policy_sha256": "", "its_agent_steps": 1000}
+    (third / "init_from.json").write_text(json.dumps(record))
+    assert (_steps(third), _wall_time(third)) == (3700, 34)  # 700 + 1000 + 2000 steps, 5 + 9 + 20 s
 
 
 def test_the_rl_report_meets_a_bar_only_when_the_interval_clears_it():

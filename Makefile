@@ -121,6 +121,7 @@ G4M := ppo_mc5km_rays_geodesic_4m
 G4M_STEPS := 2000000 2500000 3000000 3500000 4000000
 STAGE2 := ppo_mc5km_rays_geodesic_then_clearance3_lrdecay
 STAGE2_STEPS := 500000 1000000
+STAGE3 := ppo_mc5km_rays_geodesic_stage3_clearance10
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
 side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
@@ -178,6 +179,10 @@ rl-baselines: $(STAMP)
 	@# the development fields, the kept ones on the test fields
 	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE2)_seed$$s --checkpoints)
 	$(call dev_select_test,$(STAGE2),$(STAGE2_STEPS),$(RL)/ppo_mc5km_rays_geodesic_then_dev/checkpoints)
+	@# a third stage, from the second stage's kept weights: 1 M agent-steps with a step inside L_safe
+	@# charged -10 and the learning rate falling from 5e-5 to 0; the same route to the test fields
+	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE3)_seed$$s --checkpoints)
+	$(call dev_select_test,$(STAGE3),$(STAGE2_STEPS),$(RL)/ppo_mc5km_rays_geodesic_stage3_dev/checkpoints)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

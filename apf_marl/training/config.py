@@ -104,8 +104,8 @@ class TrainConfig(BaseModel):
     """Initial log σ of the Gaussian policy (a residual starts quieter with a negative value).
     With ``use_sde``, the log σ of gSDE's noise weights, one per latent feature and action."""
     use_sde: bool = False
-    """Explore with generalised state-dependent noise (gSDE, Raffin et al. 2022; SB3's ``use_sde``)
-    instead of noise drawn afresh at every step: the noise is a linear function of the policy's
+    """Explore with generalised state-dependent noise (gSDE, Raffin, Kober & Stulp, CoRL 2021;
+    SB3's ``use_sde``) instead of noise drawn afresh at every step: the noise is a linear map of the policy's
     last hidden layer, with weights drawn every ``sde_sample_freq`` steps, so it changes as
     smoothly as the state does.  A charge on turning (``rewards.heading``) then bills the
     policy's own weave rather than the step-to-step jitter of the noise.  Evaluation flies the

@@ -122,6 +122,7 @@ G4M_STEPS := 2000000 2500000 3000000 3500000 4000000
 STAGE2 := ppo_mc5km_rays_geodesic_then_clearance3_lrdecay
 STAGE2_STEPS := 500000 1000000
 STAGE3 := ppo_mc5km_rays_geodesic_stage3_clearance10
+STAGE4 := ppo_mc5km_rays_geodesic_stage4_clearance30
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
 side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
@@ -183,6 +184,9 @@ rl-baselines: $(STAMP)
 	@# charged -10 and the learning rate falling from 5e-5 to 0; the same route to the test fields
 	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE3)_seed$$s --checkpoints)
 	$(call dev_select_test,$(STAGE3),$(STAGE2_STEPS),$(RL)/ppo_mc5km_rays_geodesic_stage3_dev/checkpoints)
+	@# a fourth, from the third stage's kept weights: the same with a step inside L_safe charged -30
+	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE4)_seed$$s --checkpoints)
+	$(call dev_select_test,$(STAGE4),$(STAGE2_STEPS),$(RL)/ppo_mc5km_rays_geodesic_stage4_dev/checkpoints)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -29,7 +29,7 @@ from apf_marl.statistics import mcnemar
 
 __all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
 
-METHODS = ("ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
+METHODS = ("ppo_mc5km_rays_geodesic_stage4_clearance30_devsel", "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
            "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", "ppo_mc5km_rays_geodesic_4m_devsel",
            "ppo_mc5km_rays_geodesic_devsel", "ppo_mc5km_rays_geodesic",
            "ppo_mc5km_rays_lstm", "ppo_mc5km_rays_devsel", "ppo_mc5km_rays", "ppo_mc5km", "ppo_mc5km_2m")
@@ -45,10 +45,11 @@ runs resumed to 4 M agent-steps, at the checkpoint from 2 M on kept on the devel
 with the 2 M choice as its ablation; ``..._then_clearance3_lrdecay_devsel`` a second stage
 started from the 2 M weights, with the 2 M final models as its ablation;
 ``..._stage3_clearance10_devsel`` a third stage started from the second stage's kept weights,
-with those as its ablation).  A method
+with those as its ablation, and ``..._stage4_clearance30_devsel`` a fourth from the third's).  A method
 with no ``_test`` folder (not flown on the test fields) is left out."""
 
-ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage3_clearance10_devsel":
+ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage4_clearance30_devsel": "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
+               "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel":
                "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel",
                "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel": "ppo_mc5km_rays_geodesic",
                "ppo_mc5km_rays_geodesic_4m_devsel": "ppo_mc5km_rays_geodesic_devsel",

@@ -14,7 +14,8 @@ from apf_marl import evaluation  # noqa: E402
 RL = Path(__file__).resolve().parent.parent / "baselines" / "rl"
 
 
-@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage3_clearance10_devsel", 2),
+@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage4_clearance30_devsel", 2),
+                                       ("ppo_mc5km_rays_geodesic_stage3_clearance10_devsel", 2),
                                        ("ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", 1),
                                        ("ppo_mc5km_rays_geodesic_devsel", 1), ("ppo_mc5km_rays_geodesic", 1), ("ppo_mc5km_rays_devsel", 0), ("ppo_mc5km_rays", 1), ("ppo_mc5km", 1)])
 def test_a_shipped_single_uav_policy_flies_its_first_test_fields_as_committed(run, seed):

@@ -120,7 +120,7 @@ RAYS_STEPS := 500000 1000000 1500000 2000000
 G4M := ppo_mc5km_rays_geodesic_4m
 G4M_STEPS := 2000000 2500000 3000000 3500000 4000000
 STAGE2 := ppo_mc5km_rays_geodesic_then_clearance3_lrdecay
-STAGE2_STEPS := 500000 1000000
+STAGE_STEPS := 500000 1000000
 STAGE3 := ppo_mc5km_rays_geodesic_stage3_clearance10
 STAGE4 := ppo_mc5km_rays_geodesic_stage4_clearance30
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
@@ -141,6 +141,12 @@ define dev_select_test
 	for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/$(1)_seed$$s --checkpoints-only \
 		--development $(3) --out $(RL)/$(1)_devsel_seed$$s || exit 1; done
 	$(call test_eval,$(call models_of,$(1)_devsel,ppo),$(RL)/$(1)_devsel_test)
+endef
+# $(call curriculum_stage,run,development folder): a stage that starts from an earlier one's weights
+# (init_from.json): its seeds rebuilt with their checkpoints, then dev_select_test at STAGE_STEPS
+define curriculum_stage
+	$(call side_by_side,$(REBUILD) $(RL)/$(1)_seed$$s --checkpoints)
+	$(call dev_select_test,$(1),$(STAGE_STEPS),$(2))
 endef
 rl-baselines: $(STAMP)
 	@# compile the kernels once before the seeds start side by side (several processes compiling
@@ -178,15 +184,12 @@ rl-baselines: $(STAMP)
 	@# a second stage for the geodesic runs, from their 2 M weights (init_from.json): 1 M agent-steps
 	@# with a step inside L_safe charged -3 and the learning rate falling to 0; its checkpoints on
 	@# the development fields, the kept ones on the test fields
-	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE2)_seed$$s --checkpoints)
-	$(call dev_select_test,$(STAGE2),$(STAGE2_STEPS),$(RL)/ppo_mc5km_rays_geodesic_then_dev/checkpoints)
+	$(call curriculum_stage,$(STAGE2),$(RL)/ppo_mc5km_rays_geodesic_then_dev/checkpoints)
 	@# a third stage, from the second stage's kept weights: 1 M agent-steps with a step inside L_safe
 	@# charged -10 and the learning rate falling from 5e-5 to 0; the same route to the test fields
-	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE3)_seed$$s --checkpoints)
-	$(call dev_select_test,$(STAGE3),$(STAGE2_STEPS),$(RL)/ppo_mc5km_rays_geodesic_stage3_dev/checkpoints)
+	$(call curriculum_stage,$(STAGE3),$(RL)/ppo_mc5km_rays_geodesic_stage3_dev/checkpoints)
 	@# a fourth, from the third stage's kept weights: the same with a step inside L_safe charged -30
-	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE4)_seed$$s --checkpoints)
-	$(call dev_select_test,$(STAGE4),$(STAGE2_STEPS),$(RL)/ppo_mc5km_rays_geodesic_stage4_dev/checkpoints)
+	$(call curriculum_stage,$(STAGE4),$(RL)/ppo_mc5km_rays_geodesic_stage4_dev/checkpoints)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -389,6 +389,26 @@ def test_train_resume_continues_from_the_newest_checkpoint(tmp_path):
     assert steps[0] <= 256 and steps[-1] == 2048 and steps == sorted(steps) and elapsed == sorted(elapsed)
 
 
+def test_field_stream_separates_the_training_fields_of_stages_that_start_from_equal_step_counts():
+    from apf_marl.training.trainer import make_vec_env, training_fields_seed
+
+    stage = TrainConfig(scenario="train_fields_2km", seed=2)  # procedural: each seed its own fields
+    assert training_fields_seed(stage, 0) == 2  # from scratch: the run's own seed
+    # every run saved before field_stream existed keeps its fields (the value SeedSequence([2, 1 M]) gave)
+    assert training_fields_seed(stage, 1_000_000) == 1379900011
+    later = stage.model_copy(update={"field_stream": 5})
+    assert training_fields_seed(later, 0) == 2 and training_fields_seed(later, 1_000_000) == 3254446657
+
+    def first_observations(config):
+        venv = make_vec_env(config.model_copy(update={"n_envs": 2}), seed=training_fields_seed(config, 1_000_000))
+        return venv.reset()
+
+    assert np.array_equal(first_observations(stage), first_observations(stage))
+    assert not np.allclose(first_observations(stage), first_observations(later))
+    with pytest.raises(ValueError, match="field_stream"):
+        TrainConfig(field_stream=-1)
+
+
 def test_init_from_starts_a_run_from_another_models_weights_and_records_them(tmp_path):
     import torch
     from stable_baselines3 import PPO

@@ -85,6 +85,12 @@ class TrainConfig(BaseModel):
     """Agent-steps to train for (SB3's total_timesteps)."""
     seed: Annotated[int, Field(ge=0)] = 0
     n_envs: Annotated[int, Field(gt=0, le=256)] = 4
+    field_stream: Annotated[int, Field(ge=0)] = 0
+    """Mixed into the seed of the training fields of a run that starts from other weights
+    (``--init-from``) or resumes: 0 draws them from ``[seed, agent-steps trained before]``, as every
+    run did before this setting; ``k > 0`` from ``[seed, agent-steps trained before, k]``.  A stage
+    whose starting weights have the same agent-step count as an earlier stage's (SB3 counts each
+    stage from 0) would otherwise train on that stage's fields in the same order."""
     checkpoint_every: Annotated[int, Field(gt=0)] = 50_000
     """Agent-steps between checkpoints."""
     learning_rate: Positive = 3e-4

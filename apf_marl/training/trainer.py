@@ -28,6 +28,16 @@ __all__ = ["latest_checkpoint", "make_vec_env", "policy_sha256", "train"]
 CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
 
 
+
+def training_fields_seed(config: TrainConfig, trained_before: int) -> int:
+    """The seed of a run's training fields: ``config.seed`` from scratch; after ``trained_before``
+    agent-steps (a resumed run, or one started ``--init-from`` other weights) a fresh stream, so
+    that it does not replay the first fields, separated further by ``config.field_stream``."""
+    if trained_before == 0:
+        return config.seed
+    entropy = [config.seed, trained_before] + ([config.field_stream] if config.field_stream else [])
+    return int(np.random.SeedSequence(entropy).generate_state(1)[0])
+
 def make_env(config: TrainConfig) -> Any:
     """One ParallelEnv of the run: the scenario, wrapped in a ResidualEnv for residual RL."""
     import apf_marl
@@ -199,8 +209,7 @@ def train(
     # a resumed run, or one that starts from another's weights, draws fresh training fields
     # rather than replaying the first ones (seeded by the steps trained before it)
     trained_before = start if source_model is None else int(source_model.num_timesteps)
-    env_seed = (config.seed if trained_before == 0
-                else int(np.random.SeedSequence([config.seed, trained_before]).generate_state(1)[0]))
+    env_seed = training_fields_seed(config, trained_before)
     venv: Any = make_vec_env(config, seed=env_seed)
     if check_nan:
         venv = VecCheckNan(venv, raise_exception=True)

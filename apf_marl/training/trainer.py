@@ -23,10 +23,9 @@ from apf_marl.training.config import INIT_FROM, TrainConfig, TrainConfigError, a
 from apf_marl.training.residual import ResidualEnv
 from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
 
-__all__ = ["latest_checkpoint", "make_vec_env", "policy_sha256", "train"]
+__all__ = ["latest_checkpoint", "make_vec_env", "policy_sha256", "train", "training_fields_seed"]
 
 CHECKPOINT = re.compile(r"model_(\d+)_steps\.zip$")
-
 
 
 def training_fields_seed(config: TrainConfig, trained_before: int) -> int:
@@ -37,6 +36,7 @@ def training_fields_seed(config: TrainConfig, trained_before: int) -> int:
         return config.seed
     entropy = [config.seed, trained_before] + ([config.field_stream] if config.field_stream else [])
     return int(np.random.SeedSequence(entropy).generate_state(1)[0])
+
 
 def make_env(config: TrainConfig) -> Any:
     """One ParallelEnv of the run: the scenario, wrapped in a ResidualEnv for residual RL."""

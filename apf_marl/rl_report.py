@@ -70,9 +70,15 @@ CURVES_OF = ("ppo_mc5km_rays_geodesic", "ppo_mc5km_rays_lstm", "ppo_mc5km_rays",
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
-SWARM_METHODS = ("ppo_swarm_mc5km_rays", "ppo_swarm_mc5km", "residual_swarm_mc5km", "ppo_swarm_2km")
+SWARM_METHODS = ("ppo_swarm_mc5km_rays_stage2_clearance3", "ppo_swarm_mc5km_rays", "ppo_swarm_mc5km",
+                 "residual_swarm_mc5km", "ppo_swarm_2km")
 """The learned swarm methods: ``<base>/<method>_seed*/`` and ``<base>/<method>_test_n<N>/`` (the
 ``monte_carlo_5km_swarm`` test split at N UAVs), scored beside ``baselines/swarm_<N>``."""
+
+SWARM_ABLATION_OF = {"ppo_swarm_mc5km_rays_stage2_clearance3": "ppo_swarm_mc5km_rays",
+                     "ppo_swarm_mc5km_rays": "ppo_swarm_mc5km"}
+"""A swarm method's ablation row: seed k of the method against seed k of the run it adds one
+change to (a stage against the weights it started from), on the same test fields."""
 
 SWARM_SIZES = (8, 4, 16)
 """The swarm sizes scored: the one trained at first, then the generalisation to fewer and more."""
@@ -171,6 +177,26 @@ def _mcnemar_rows(rows: list[dict[str, Any]], pairs: list[tuple[str, str]],
     return out
 
 
+def _agents_at_goal_rows(rows: list[dict[str, Any]], pairs: list[tuple[str, str]],
+                         lead: tuple[str, ...] = ()) -> list[list[str]]:
+    """One table row per (method, ablation) pair of swarm rows: ``lead`` cells, the two names, the
+    fields, the mean per-mission difference in UAVs at their goal (method − ablation) with its 95 %
+    bootstrap interval, the missions where the method brings more home / fewer, and each one's
+    UAV–UAV collisions."""
+    from apf_marl.statistics import bootstrap_interval, paired_rows
+
+    out = []
+    for c, a in pairs:
+        both = paired_rows(rows, a, c)
+        d = np.array([float(y["agents_succeeded"]) - float(x["agents_succeeded"]) for x, y in both])
+        lo, hi = bootstrap_interval(d)
+        mean = float(d.mean()) if d.size else float("nan")
+        collisions = [sum(int(pair[k]["collisions_uav"]) for pair in both) for k in (1, 0)]
+        out.append([*lead, display_name(c), display_name(a), str(len(both)), f"{mean:+.2f} [{lo:+.2f}, {hi:+.2f}]",
+                    f"{int((d > 0).sum())} / {int((d < 0).sum())}", f"{collisions[0]} / {collisions[1]}"])
+    return out
+
+
 def base_controller(controller: str) -> str | None:
     """The base controller of a ``residual:PATH`` row, read from the ``train_config.yaml`` saved
     beside its model (None for any other row, or when the file is missing)."""
@@ -262,6 +288,7 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
     notes: list[str] = []
     pairs: list[list[str]] = []
     differences: list[str] = []
+    ablations: list[list[str]] = []
     for n in SWARM_SIZES:
         path = base / f"{method}_test_n{n}" / "episodes.csv"
         if not path.exists():
@@ -289,11 +316,23 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
             paired = _mcnemar_rows(rows + apfs, [(c, "negotiated_apf") for c in learned], (str(n),))
             pairs += [[row[0], row[1], *row[3:]] for row in paired]  # one APF: its name column dropped
         differences += _against_base(rows + apfs, learned, summary, lead=f"N = {n}, each")
+        ablation = SWARM_ABLATION_OF.get(method)
+        other_path = base / f"{ablation}_test_n{n}" / "episodes.csv"
+        if ablation is not None and other_path.exists():
+            other = read_episodes(other_path)
+            undone = {_seed_of(r["controller"]): r["controller"] for r in other}
+            ablations += _agents_at_goal_rows(rows + other, [(c, undone[_seed_of(c)]) for c in learned
+                                                             if _seed_of(c) in undone], (str(n),))
     out += [swarm_table(table), ""] if table else []
     out += notes + [""]
     if pairs:
         out += ["Paired with the negotiated APF on the same fields (exact McNemar on safe success):", "",
                 markdown_table(["N", "learned", "fields", "only learned", "only negotiated APF", "p"], pairs), ""]
+    if ablations:
+        out += [f"Against its ablation `{SWARM_ABLATION_OF[method]}`, seed by seed on the same fields (UAVs at "
+                "their goal per mission, method − ablation, 95 % bootstrap CI):", "",
+                markdown_table(["N", "method", "ablation", "fields", "Δ UAVs at their goal", "missions more / fewer",
+                                "UAV–UAV collisions, method / ablation"], ablations), ""]
     out += differences
     eight = [s for s in table if s["n_uavs"] == 8 and s["controller"] not in SWARM_APFS]
     if eight:

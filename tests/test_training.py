@@ -613,6 +613,29 @@ def test_the_rl_report_scores_a_swarm_method_beside_the_apfs_of_the_same_fields(
     assert "each residual seed against its base controller" in text and "Δ heading change" in text
 
 
+def test_the_rl_report_pairs_a_swarm_stage_with_its_ablation_by_the_uavs_at_their_goal(tmp_path, monkeypatch):
+    """``SWARM_ABLATION_OF`` pairs seed k of a swarm method with seed k of its ablation on the same
+    fields: the per-mission difference in UAVs at their goal with its interval, the missions with
+    more / fewer, and both sides' UAV–UAV collisions."""
+    pytest.importorskip("rliable")
+    from apf_marl import rl_report
+
+    apf = evaluation.evaluate(["t_apf"], "monte_carlo_5km", 3, seed=1, max_steps=40)
+    rl = tmp_path / "rl"
+    for method, extra in (("new", 2), ("old", 0)):
+        rows = [{**r, "controller": f"ppo:{rl}/{method}_seed{k}/model.zip", "agents": 8,
+                 "agents_succeeded": 3 + (extra if k == 0 else 0), "collisions_uav": 1 if method == "old" else 0}
+                for k in range(2) for r in apf]
+        (rl / f"{method}_test_n8").mkdir(parents=True)
+        evaluation.write_episodes(rl / f"{method}_test_n8" / "episodes.csv", rows)
+    monkeypatch.setattr(rl_report, "SWARM_ABLATION_OF", {"new": "old"})
+    text = rl_report.swarm_method_section(rl, "new", [], tmp_path / "no_apfs")
+    assert "Against its ablation `old`" in text
+    assert "| 8 | ppo:new_seed0 | ppo:old_seed0 | 3 | +2.00 [+2.00, +2.00] | 3 / 0 | 0 / 3 |" in text
+    assert "| 8 | ppo:new_seed1 | ppo:old_seed1 | 3 | +0.00 [+0.00, +0.00] | 0 / 0 | 0 / 3 |" in text
+    assert "Against its ablation" not in rl_report.swarm_method_section(rl, "old", [], tmp_path / "no_apfs")
+
+
 def test_the_rl_report_pairs_a_method_with_its_ablation_and_names_its_kept_checkpoints(tmp_path, monkeypatch):
     """``ABLATION_OF`` pairs seed k of a method with seed k of its ablation (McNemar on safe
     success); a seed folder with ``selection.json`` lists the checkpoint ``apf-marl select`` kept;

@@ -123,6 +123,7 @@ STAGE2 := ppo_mc5km_rays_geodesic_then_clearance3_lrdecay
 STAGE_STEPS := 500000 1000000
 STAGE3 := ppo_mc5km_rays_geodesic_stage3_clearance10
 STAGE4 := ppo_mc5km_rays_geodesic_stage4_clearance30
+SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
 side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
@@ -164,6 +165,18 @@ rl-baselines: $(STAMP)
 		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
 		--out $(RL)/$${run}_test_n$$n --resume --no-plots || exit 1; done; done
+	@# two second stages for the surface-block swarm policy from each seed's 3 M weights
+	@# (init_from.json), all on the 20 swarm development fields at N = 8 beside those weights; the
+	@# one their rule flew (the dearer charges) on the 100 test fields at N = 8, 4 and 16
+	$(call side_by_side,{ $(REBUILD) $(RL)/ppo_swarm_mc5km_rays_stage2_lrdecay_seed$$s && \
+		$(REBUILD) $(RL)/$(SWARM_STAGE2)_seed$$s; })
+	$(BIN)/apf-marl eval --controllers $(call models_of,ppo_swarm_mc5km_rays,ppo),$(call \
+		models_of,ppo_swarm_mc5km_rays_stage2_lrdecay,ppo),$(call models_of,$(SWARM_STAGE2),ppo) \
+		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --set link.delay=0.1 --set link.drop=0.0 \
+		--episodes 20 --split development --workers 2 --out $(RL)/ppo_swarm_mc5km_rays_stage2_dev --resume --no-plots
+	for n in 8 4 16; do $(BIN)/apf-marl eval --controllers $(call models_of,$(SWARM_STAGE2),ppo) \
+		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
+		--out $(RL)/$(SWARM_STAGE2)_test_n$$n --resume --no-plots || exit 1; done
 	@# residual PPO on the negotiated APF for swarms (N = 8)
 	$(call side_by_side,$(REBUILD) $(RL)/residual_swarm_mc5km_seed$$s)
 	$(BIN)/apf-marl eval --controllers $(call models_of,residual_swarm_mc5km,residual) \

@@ -32,3 +32,20 @@ def test_a_shipped_single_uav_policy_flies_its_first_test_fields_as_committed(ru
         assert str(row["success"]) == want["success"] and str(row["safe_success"]) == want["safe_success"]
         assert row["steps"] == int(want["steps"])
         assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)
+
+
+@pytest.mark.parametrize("run, seed", [("ppo_swarm_mc5km_rays", 2)])
+def test_a_shipped_swarm_policy_flies_its_first_test_field_as_committed(run, seed):
+    """``ppo:baselines/rl/<run>/model.zip`` (the best seed) on the first N = 8 test field of
+    ``monte_carlo_5km_swarm``: the same UAVs at their goal, UAV–UAV collisions, step count and
+    path length as that seed's row in ``<run>_test_n8/episodes.csv``."""
+    model = RL / run / "model.zip"
+    assert model.resolve().parent.name == f"{run}_seed{seed}"
+    with (RL / f"{run}_test_n8" / "episodes.csv").open(newline="") as f:
+        committed = {int(r["episode"]): r for r in csv.DictReader(f)
+                     if r["controller"] == f"ppo:baselines/rl/{run}_seed{seed}/model.zip"}
+    (row,) = evaluation.evaluate([f"ppo:{model}"], "monte_carlo_5km_swarm", 1, seed=evaluation.SPLITS["test"])
+    want = committed[row["episode"]]
+    assert row["agents_succeeded"] == int(want["agents_succeeded"]) and row["collisions_uav"] == int(want["collisions_uav"])
+    assert row["steps"] == int(want["steps"])
+    assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)

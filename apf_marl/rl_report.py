@@ -177,6 +177,12 @@ def _mcnemar_rows(rows: list[dict[str, Any]], pairs: list[tuple[str, str]],
     return out
 
 
+def _same_seed_pairs(learned: list[str], other: list[dict[str, Any]]) -> list[tuple[str, str]]:
+    """Each learned controller with the controller of ``other``'s rows that has its training seed."""
+    by_seed = {_seed_of(r["controller"]): r["controller"] for r in other}
+    return [(c, by_seed[_seed_of(c)]) for c in learned if _seed_of(c) in by_seed]
+
+
 def _agents_at_goal_rows(rows: list[dict[str, Any]], pairs: list[tuple[str, str]],
                          lead: tuple[str, ...] = ()) -> list[list[str]]:
     """One table row per (method, ablation) pair of swarm rows: ``lead`` cells, the two names, the
@@ -260,8 +266,7 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     ablation = ABLATION_OF.get(method)
     if ablation is not None and (base / f"{ablation}_test" / "episodes.csv").exists():
         other = read_episodes(base / f"{ablation}_test" / "episodes.csv")
-        undone = {_seed_of(r["controller"]): r["controller"] for r in other}
-        pairs = [(c, undone[_seed_of(c)]) for c in learned if _seed_of(c) in undone]
+        pairs = _same_seed_pairs(learned, other)
         if pairs:
             out += [f"Against its ablation `{ablation}`, seed by seed on the same fields (exact McNemar on "
                     "safe success):", ""]
@@ -320,9 +325,7 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
         other_path = base / f"{ablation}_test_n{n}" / "episodes.csv"
         if ablation is not None and other_path.exists():
             other = read_episodes(other_path)
-            undone = {_seed_of(r["controller"]): r["controller"] for r in other}
-            ablations += _agents_at_goal_rows(rows + other, [(c, undone[_seed_of(c)]) for c in learned
-                                                             if _seed_of(c) in undone], (str(n),))
+            ablations += _agents_at_goal_rows(rows + other, _same_seed_pairs(learned, other), (str(n),))
     out += [swarm_table(table), ""] if table else []
     out += notes + [""]
     if pairs:

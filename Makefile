@@ -134,6 +134,11 @@ checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$
 # $(call test_eval,controllers,out): the 300 test fields of monte_carlo_5km
 test_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km --episodes 300 --split test \
 	--workers 2 --out $(2) --resume --no-plots
+# $(call swarm_test_eval,controllers,out prefix): the 100 test fields of monte_carlo_5km_swarm at
+# N = 8, 4 and 16, into <out prefix>_test_n<N>
+swarm_test_eval = for n in 8 4 16; do $(BIN)/apf-marl eval --controllers $(1) \
+	--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
+	--out $(2)_test_n$$n --resume --no-plots || exit 1; done
 # $(call dev_select_test,run,steps,development folder): every seed's checkpoints at `steps` on the
 # 40 development fields, the one `apf-marl select` keeps per seed, the kept ones on the test fields
 define dev_select_test
@@ -161,10 +166,7 @@ rl-baselines: $(STAMP)
 	@# the swarm policies (raw slots, then with the surface block): trained on 8 UAVs, scored on 100
 	@# test fields at N = 8, 4 and 16
 	for run in $(SWARM_RUNS); do { $(call side_by_side,$(REBUILD) $(RL)/$${run}_seed$$s); } || exit 1; \
-	for n in 8 4 16; do $(BIN)/apf-marl eval \
-		--controllers $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),ppo:$(RL)/$${run}_seed$(s)/model.zip)) \
-		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
-		--out $(RL)/$${run}_test_n$$n --resume --no-plots || exit 1; done; done
+	$(call swarm_test_eval,$(call models_of,$${run},ppo),$(RL)/$${run}); done
 	@# two second stages for the surface-block swarm policy from each seed's 3 M weights
 	@# (init_from.json), all on the 20 swarm development fields at N = 8 beside those weights; the
 	@# one their rule flew (the dearer charges) on the 100 test fields at N = 8, 4 and 16
@@ -174,9 +176,7 @@ rl-baselines: $(STAMP)
 		models_of,ppo_swarm_mc5km_rays_stage2_lrdecay,ppo),$(call models_of,$(SWARM_STAGE2),ppo) \
 		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --set link.delay=0.1 --set link.drop=0.0 \
 		--episodes 20 --split development --workers 2 --out $(RL)/ppo_swarm_mc5km_rays_stage2_dev --resume --no-plots
-	for n in 8 4 16; do $(BIN)/apf-marl eval --controllers $(call models_of,$(SWARM_STAGE2),ppo) \
-		--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
-		--out $(RL)/$(SWARM_STAGE2)_test_n$$n --resume --no-plots || exit 1; done
+	$(call swarm_test_eval,$(call models_of,$(SWARM_STAGE2),ppo),$(RL)/$(SWARM_STAGE2))
 	@# residual PPO on the negotiated APF for swarms (N = 8)
 	$(call side_by_side,$(REBUILD) $(RL)/residual_swarm_mc5km_seed$$s)
 	$(BIN)/apf-marl eval --controllers $(call models_of,residual_swarm_mc5km,residual) \

@@ -14,6 +14,17 @@ from apf_marl import evaluation  # noqa: E402
 RL = Path(__file__).resolve().parent.parent / "baselines" / "rl"
 
 
+def shipped_model_and_rows(run: str, seed: int, scored: str) -> tuple[Path, dict[int, dict[str, str]]]:
+    """``baselines/rl/<run>/model.zip``, checked to be seed ``seed``'s, and that seed's committed
+    rows in ``<scored>/episodes.csv`` by episode."""
+    model = RL / run / "model.zip"
+    assert model.resolve().parent.name == f"{run}_seed{seed}"
+    with (RL / scored / "episodes.csv").open(newline="") as f:
+        committed = {int(r["episode"]): r for r in csv.DictReader(f)
+                     if r["controller"] == f"ppo:baselines/rl/{run}_seed{seed}/model.zip"}
+    return model, committed
+
+
 @pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage4_clearance30_devsel", 2),
                                        ("ppo_mc5km_rays_geodesic_stage3_clearance10_devsel", 2),
                                        ("ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", 1),
@@ -21,11 +32,7 @@ RL = Path(__file__).resolve().parent.parent / "baselines" / "rl"
 def test_a_shipped_single_uav_policy_flies_its_first_test_fields_as_committed(run, seed):
     """``ppo:baselines/rl/<run>/model.zip`` (the best seed) on the first two test fields: the same
     outcome, step count and path length as that seed's rows in ``<run>_test/episodes.csv``."""
-    model = RL / run / "model.zip"
-    assert model.resolve().parent.name == f"{run}_seed{seed}"
-    with (RL / f"{run}_test" / "episodes.csv").open(newline="") as f:
-        committed = {int(r["episode"]): r for r in csv.DictReader(f)
-                     if r["controller"] == f"ppo:baselines/rl/{run}_seed{seed}/model.zip"}
+    model, committed = shipped_model_and_rows(run, seed, f"{run}_test")
     rows = evaluation.evaluate([f"ppo:{model}"], "monte_carlo_5km", 2, seed=evaluation.SPLITS["test"])
     for row in rows:
         want = committed[row["episode"]]
@@ -39,11 +46,7 @@ def test_a_shipped_swarm_policy_flies_its_first_test_field_as_committed(run, see
     """``ppo:baselines/rl/<run>/model.zip`` (the best seed) on the first N = 8 test field of
     ``monte_carlo_5km_swarm``: the same UAVs at their goal, UAV–UAV collisions, step count and
     path length as that seed's row in ``<run>_test_n8/episodes.csv``."""
-    model = RL / run / "model.zip"
-    assert model.resolve().parent.name == f"{run}_seed{seed}"
-    with (RL / f"{run}_test_n8" / "episodes.csv").open(newline="") as f:
-        committed = {int(r["episode"]): r for r in csv.DictReader(f)
-                     if r["controller"] == f"ppo:baselines/rl/{run}_seed{seed}/model.zip"}
+    model, committed = shipped_model_and_rows(run, seed, f"{run}_test_n8")
     (row,) = evaluation.evaluate([f"ppo:{model}"], "monte_carlo_5km_swarm", 1, seed=evaluation.SPLITS["test"])
     want = committed[row["episode"]]
     assert row["agents_succeeded"] == int(want["agents_succeeded"]) and row["collisions_uav"] == int(want["collisions_uav"])

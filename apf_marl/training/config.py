@@ -132,6 +132,12 @@ class TrainConfig(BaseModel):
     (13 range rays and each obstacle slot's closest surface point).  Off by default, like
     ``bounds_features``; ``configs/ppo_mc5km_rays.yaml`` turns it on."""
 
+    critic: Literal["local", "centralised"] = "local"
+    """What the value function reads: ``local``, the policy's own inputs (independent PPO with a
+    shared policy); ``centralised``, those and every other UAV of the world as it is, undelayed
+    (MAPPO's agent-specific global state; :mod:`apf_marl.training.centralised`).  Training only:
+    the actor reads the same inputs either way, so evaluation is unchanged.  ``algo: ppo`` only."""
+
     progress_reward: Literal["euclidean", "geodesic", "geodesic_climb"] = "euclidean"
     """The progress term of the training reward: ``euclidean``, the scenario's own (the
     reduction of the straight-line goal distance); ``geodesic``, the reduction of the shortest
@@ -223,6 +229,14 @@ class TrainConfig(BaseModel):
         if len(gate) != 2 or not gate[0] < gate[1]:
             raise ValueError(f"must be [inner, outer] metres with inner < outer, got {gate}")
         return gate
+
+    @field_validator("critic")
+    @classmethod
+    def _centralised_with_ppo(cls, critic: str, info: ValidationInfo) -> str:
+        algo = info.data.get("algo", "ppo")
+        if critic == "centralised" and algo != "ppo":
+            raise ValueError(f"centralised applies to algo ppo only, not {algo!r}")
+        return critic
 
     @field_validator("geodesic_margin")
     @classmethod

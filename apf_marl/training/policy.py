@@ -81,7 +81,10 @@ class LearnedPolicy(Controller):
         extra = 3 if self.base is not None else 0
         switches = self.config.feature_switches()
         self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, **switches)
-        expected = self.model.observation_space.shape
+        inputs = self.model.observation_space.shape
+        # a centralised critic's block follows the actor's inputs; the actor never reads it (zeros here)
+        expected = (getattr(self.model.policy, "actor_inputs", inputs[0]),) if len(inputs) == 1 else inputs
+        self.critic_padding = inputs[0] - expected[0] if len(inputs) == 1 else 0
         more = (expected[0] - self.features.size) / self.features.neighbor_size if len(expected) == 1 else -1
         if more > 0 and more == int(more):  # trained with more neighbor slots: those are empty here
             self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, **switches,
@@ -116,10 +119,13 @@ class LearnedPolicy(Controller):
             x = np.concatenate([observations, base[:, :3]], axis=1)
         else:
             x = observations
+        inputs = self.features(x)
+        if self.critic_padding:
+            inputs = np.concatenate([inputs, np.zeros((len(inputs), self.critic_padding), np.float32)], axis=1)
         if is_recurrent(self.config.algo):
-            action = self._predict_recurrent(self.features(x), agents)
+            action = self._predict_recurrent(inputs, agents)
         else:
-            action, _ = self.model.predict(self.features(x), deterministic=True)
+            action, _ = self.model.predict(inputs, deterministic=True)
         action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
         if self.base is not None:
             gate = self.gate(observations) if self.gate is not None else None

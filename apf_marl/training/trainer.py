@@ -55,7 +55,8 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
     return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
                              residual=config.residual, alpha=config.alpha, gate=config.gate,
                              feature_switches=config.feature_switches(), progress=config.progress_reward,
-                             progress_margin=config.geodesic_margin, **config.scenario_arguments())
+                             progress_margin=config.geodesic_margin,
+                             centralised_critic=config.critic == "centralised", **config.scenario_arguments())
 
 
 def latest_checkpoint(out: Path) -> Path | None:
@@ -210,7 +211,8 @@ def train(
     # rather than replaying the first ones (seeded by the steps trained before it)
     trained_before = start if source_model is None else int(source_model.num_timesteps)
     env_seed = training_fields_seed(config, trained_before)
-    venv: Any = make_vec_env(config, seed=env_seed)
+    slots = make_vec_env(config, seed=env_seed)
+    venv: Any = slots
     if check_nan:
         venv = VecCheckNan(venv, raise_exception=True)
     if checkpoint is not None:
@@ -223,6 +225,11 @@ def train(
 
             policy = SequenceLstmPolicy
             policy_kwargs["lstm_hidden_size"] = config.lstm_size
+        if config.critic == "centralised":
+            from apf_marl.training.centralised import CentralisedCriticPolicy
+
+            policy = CentralisedCriticPolicy
+            policy_kwargs["actor_inputs"] = slots.actor_size
         model = algo(
             policy,
             venv,

@@ -23,7 +23,8 @@ import numpy as np
 from gymnasium import spaces
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepReturn
 
-from apf_marl.training.features import PolicyFeatures
+from apf_marl.training.centralised import CriticView
+from apf_marl.training.features import CLIP, PolicyFeatures
 from apf_marl.training.geodesic import PROGRESS_REWARDS, GeodesicProgress
 from apf_marl.training.residual import ResidualGate, residual_command
 from apf_marl.training.splits import train_seed
@@ -40,14 +41,17 @@ class VectorSwarmVecEnv(VecEnv):
     (:meth:`TrainConfig.feature_switches`, e.g. ``{"bounds": True}``); ``progress``: the
     progress reward, ``euclidean`` (the env's own), ``geodesic`` (around the obstacles) or
     ``geodesic_climb`` (around them at a bounded climb angle; :mod:`apf_marl.training.geodesic`);
-    ``progress_margin``: the clearance the geodesic paths keep (None: L_safe); ``overrides``
-    patch the scenario.
+    ``progress_margin``: the clearance the geodesic paths keep (None: L_safe);
+    ``centralised_critic``: append :class:`~apf_marl.training.centralised.CriticView`'s block
+    (every other UAV, undelayed) to each slot's inputs, for a critic that reads it (``actor_size``
+    values come first); ``overrides`` patch the scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
                  residual: str | None = None, alpha: float = 0.5, gate: tuple[float, float] | None = None,
                  feature_switches: Mapping[str, bool] | None = None, progress: str = "euclidean",
-                 progress_margin: float | None = None, **overrides: Any) -> None:
+                 progress_margin: float | None = None, centralised_critic: bool = False,
+                 **overrides: Any) -> None:
         import apf_marl
         from apf_marl import controllers
 
@@ -74,13 +78,23 @@ class VectorSwarmVecEnv(VecEnv):
         self.raw_size = self.vec.layout.size
         self.features = PolicyFeatures(self.vec.layout, self.vec.scenario, extra=extra,
                                        **(feature_switches or {})) if features else None
+        if centralised_critic and self.features is None:
+            raise ValueError("centralised_critic needs features=True")
+        u = self.vec.scenario.uav
+        self.critic_view = (CriticView(self.n_agents, u.sensing_range, u.speed[1]) if centralised_critic
+                            else None)
+        """The centralised critic's block appended to every slot's inputs, or None."""
         if self.features is not None:
-            obs_space = self.features.space
+            self.actor_size = self.features.size
+            """The values the actor reads: the first of each slot's inputs."""
+            critic_size = self.critic_view.size if self.critic_view is not None else 0
+            obs_space = spaces.Box(-CLIP, CLIP, (self.actor_size + critic_size,), dtype=np.float32)
         else:
             single = self.vec.single_observation_space
             low = np.concatenate([single.low[0], -np.ones(extra, dtype=np.float32)])
             high = np.concatenate([single.high[0], np.ones(extra, dtype=np.float32)])
             obs_space = spaces.Box(low, high, dtype=np.float32)
+            self.actor_size = obs_space.shape[0]
         self.action_width = self.vec.single_action_space.shape[-1]
         super().__init__(num_envs * self.n_agents, obs_space, spaces.Box(-1.0, 1.0, (3,), dtype=np.float32))
         self.render_mode = None
@@ -100,8 +114,15 @@ class VectorSwarmVecEnv(VecEnv):
         flat = obs.reshape(obs.shape[0] * obs.shape[1], -1)
         return self.features(flat) if self.features is not None else flat.astype(np.float32)
 
-    def _encode(self, obs: np.ndarray, alive: np.ndarray) -> np.ndarray:
-        """The policy inputs of the live slots (0 elsewhere), the base controller acting on them."""
+    def _critic_block(self, alive: np.ndarray) -> np.ndarray | None:
+        """The centralised critic's block of every slot in the worlds as they are now, or None."""
+        if self.critic_view is None:
+            return None
+        return self.critic_view([e.world for e in self.vec.envs], alive)
+
+    def _encode(self, obs: np.ndarray, alive: np.ndarray, critic: np.ndarray | None = None) -> np.ndarray:
+        """The policy inputs of the live slots (0 elsewhere), the base controller acting on them;
+        ``critic``: their centralised critic's block (computed here when None and needed)."""
         base = None
         if self.base is not None:
             self._base_actions = self.base.act(obs, alive)
@@ -109,6 +130,8 @@ class VectorSwarmVecEnv(VecEnv):
             if self.gate is not None:
                 self._gates = self.gate(obs)
         out = self._inputs(obs, base)
+        if self.critic_view is not None:
+            out = np.concatenate([out, self._critic_block(alive) if critic is None else critic], axis=1)
         out[~alive.reshape(-1)] = 0.0
         return out
 
@@ -165,7 +188,11 @@ class VectorSwarmVecEnv(VecEnv):
         last = np.where(reset_envs[:, None, None], info["final_obs"], obs)
         # a finished agent's terminal observation carries no base command (ResidualEnv's zeros)
         terminal = self._inputs(last, np.zeros(last.shape[:2] + (3,), dtype=np.float32)) if ended.any() else None
-        policy_obs = self._encode(obs, self._alive)
+        critic = self._critic_block(self._alive)
+        if critic is not None and terminal is not None:
+            # an env that reset has no UAV of that episode left flying: its block is all zeros
+            terminal = np.concatenate([terminal, np.where(np.repeat(reset_envs, n)[:, None], 0.0, critic)], axis=1)
+        policy_obs = self._encode(obs, self._alive, critic)
         dones = ended | (np.repeat(reset_envs, n) & ~flat_was)
         infos: list[dict[str, Any]] = []
         goal = info["goal_reached"].reshape(-1)

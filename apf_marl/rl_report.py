@@ -25,7 +25,7 @@ from apf_marl import plots
 from apf_marl.evaluation import read_episodes, summarize
 from apf_marl.training.config import init_from_record
 from apf_marl.report import display_name, markdown_table, paired_table, rate_cell, results_table, swarm_table
-from apf_marl.statistics import mcnemar
+from apf_marl.statistics import bootstrap_interval, mcnemar, paired_rows
 
 __all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
 
@@ -189,8 +189,6 @@ def _agents_at_goal_rows(rows: list[dict[str, Any]], pairs: list[tuple[str, str]
     fields, the mean per-mission difference in UAVs at their goal (method − ablation) with its 95 %
     bootstrap interval, the missions where the method brings more home / fewer, and each one's
     UAV–UAV collisions."""
-    from apf_marl.statistics import bootstrap_interval, paired_rows
-
     out = []
     for c, a in pairs:
         both = paired_rows(rows, a, c)

@@ -124,6 +124,7 @@ STAGE_STEPS := 500000 1000000
 STAGE3 := ppo_mc5km_rays_geodesic_stage3_clearance10
 STAGE4 := ppo_mc5km_rays_geodesic_stage4_clearance30
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
+SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
 side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
@@ -139,6 +140,11 @@ test_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km -
 swarm_test_eval = for n in 8 4 16; do $(BIN)/apf-marl eval --controllers $(1) \
 	--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
 	--out $(2)_test_n$$n --resume --no-plots || exit 1; done
+# $(call swarm_dev_eval,controllers,N,out): the 20 development fields of monte_carlo_5km_swarm at
+# N UAVs with the link of every swarm development comparison
+swarm_dev_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km_swarm \
+	--set generator.n_uavs=$(2) --set link.delay=0.1 --set link.drop=0.0 --episodes 20 --split development \
+	--workers 2 --out $(3) --resume --no-plots
 # $(call dev_select_test,run,steps,development folder): every seed's checkpoints at `steps` on the
 # 40 development fields, the one `apf-marl select` keeps per seed, the kept ones on the test fields
 define dev_select_test
@@ -172,11 +178,20 @@ rl-baselines: $(STAMP)
 	@# one their rule flew (the dearer charges) on the 100 test fields at N = 8, 4 and 16
 	$(call side_by_side,{ $(REBUILD) $(RL)/ppo_swarm_mc5km_rays_stage2_lrdecay_seed$$s && \
 		$(REBUILD) $(RL)/$(SWARM_STAGE2)_seed$$s; })
-	$(BIN)/apf-marl eval --controllers $(call models_of,ppo_swarm_mc5km_rays,ppo),$(call \
-		models_of,ppo_swarm_mc5km_rays_stage2_lrdecay,ppo),$(call models_of,$(SWARM_STAGE2),ppo) \
-		--scenario monte_carlo_5km_swarm --set generator.n_uavs=8 --set link.delay=0.1 --set link.drop=0.0 \
-		--episodes 20 --split development --workers 2 --out $(RL)/ppo_swarm_mc5km_rays_stage2_dev --resume --no-plots
+	$(call swarm_dev_eval,$(call models_of,ppo_swarm_mc5km_rays,ppo)$(comma)$(call \
+		models_of,ppo_swarm_mc5km_rays_stage2_lrdecay,ppo)$(comma)$(call models_of,$(SWARM_STAGE2),ppo),8,$(RL)/ppo_swarm_mc5km_rays_stage2_dev)
 	$(call swarm_test_eval,$(call models_of,$(SWARM_STAGE2),ppo),$(RL)/$(SWARM_STAGE2))
+	@# two third stages from each seed's second-stage weights (init_from.json), a step closer than
+	@# L_safe to another UAV charged -10 or -30: both on the 20 development fields at N = 8, and with
+	@# their start at N = 16
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_STAGE3)10_seed$$s && $(REBUILD) $(RL)/$(SWARM_STAGE3)30_seed$$s; })
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_STAGE3)10,ppo)$(comma)$(call \
+		models_of,$(SWARM_STAGE3)30,ppo),8,$(RL)/ppo_swarm_mc5km_rays_stage3_dev_n8)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_STAGE2),ppo)$(comma)$(call models_of,$(SWARM_STAGE3)10,ppo)$(comma)$(call \
+		models_of,$(SWARM_STAGE3)30,ppo),16,$(RL)/ppo_swarm_mc5km_rays_stage3_dev_n16)
+	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
+	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
+	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)
 	@# residual PPO on the negotiated APF for swarms (N = 8)
 	$(call side_by_side,$(REBUILD) $(RL)/residual_swarm_mc5km_seed$$s)
 	$(BIN)/apf-marl eval --controllers $(call models_of,residual_swarm_mc5km,residual) \

@@ -183,12 +183,14 @@ rl-baselines: $(STAMP)
 	$(call swarm_test_eval,$(call models_of,$(SWARM_STAGE2),ppo),$(RL)/$(SWARM_STAGE2))
 	@# two third stages from each seed's second-stage weights (init_from.json), a step closer than
 	@# L_safe to another UAV charged -10 or -30: both on the 20 development fields at N = 8, and with
-	@# their start at N = 16
+	@# their start at N = 16;
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_STAGE3)10_seed$$s && $(REBUILD) $(RL)/$(SWARM_STAGE3)30_seed$$s; })
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_STAGE3)10,ppo)$(comma)$(call \
 		models_of,$(SWARM_STAGE3)30,ppo),8,$(RL)/ppo_swarm_mc5km_rays_stage3_dev_n8)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_STAGE2),ppo)$(comma)$(call models_of,$(SWARM_STAGE3)10,ppo)$(comma)$(call \
 		models_of,$(SWARM_STAGE3)30,ppo),16,$(RL)/ppo_swarm_mc5km_rays_stage3_dev_n16)
+	@# the one their rule flew (-10: fewer UAV-UAV collisions than the start) on the test fields
+	$(call swarm_test_eval,$(call models_of,$(SWARM_STAGE3)10,ppo),$(RL)/$(SWARM_STAGE3)10)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)

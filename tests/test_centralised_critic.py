@@ -111,3 +111,5 @@ def test_a_centralised_critic_needs_plain_ppo():
         TrainConfig.parse({"algo": "recurrent_ppo", "critic": "centralised"})
     with pytest.raises(TrainConfigError, match="critic"):
         TrainConfig.parse({"critic": "global"})
+    with pytest.raises(ValueError, match="centralised_critic needs features=True"):
+        VectorSwarmVecEnv(STAGGERED, num_envs=1, features=False, centralised_critic=True)

@@ -120,9 +120,9 @@ class VectorSwarmVecEnv(VecEnv):
             return None
         return self.critic_view([e.world for e in self.vec.envs], alive)
 
-    def _encode(self, obs: np.ndarray, alive: np.ndarray, critic: np.ndarray | None = None) -> np.ndarray:
+    def _encode(self, obs: np.ndarray, alive: np.ndarray, critic: np.ndarray | None) -> np.ndarray:
         """The policy inputs of the live slots (0 elsewhere), the base controller acting on them;
-        ``critic``: their centralised critic's block (computed here when None and needed)."""
+        ``critic``: the centralised critic's block appended to them (:meth:`_critic_block`), or None."""
         base = None
         if self.base is not None:
             self._base_actions = self.base.act(obs, alive)
@@ -130,8 +130,8 @@ class VectorSwarmVecEnv(VecEnv):
             if self.gate is not None:
                 self._gates = self.gate(obs)
         out = self._inputs(obs, base)
-        if self.critic_view is not None:
-            out = np.concatenate([out, self._critic_block(alive) if critic is None else critic], axis=1)
+        if critic is not None:
+            out = np.concatenate([out, critic], axis=1)
         out[~alive.reshape(-1)] = 0.0
         return out
 
@@ -152,7 +152,7 @@ class VectorSwarmVecEnv(VecEnv):
         self._return[:] = 0.0
         self._length[:] = 0
         self.reset_infos = [{} for _ in range(self.num_envs)]
-        return self._encode(obs, self._alive)
+        return self._encode(obs, self._alive, self._critic_block(self._alive))
 
     def step_async(self, actions: np.ndarray) -> None:
         self._actions = np.asarray(actions)

@@ -537,6 +537,17 @@ def test_a_config_file_cannot_name_a_model_to_load(tmp_path):
     assert TrainConfig.parse({"residual": "negotiated_apf[safety_margin=0]"}, "x").residual.startswith("negotiated")
 
 
+def test_every_committed_training_config_parses_and_its_scenario_patch_fits():
+    """A config declared before its runs must still read as they were trained; a renamed or
+    retired setting would otherwise break only ``make rl-baselines``."""
+    from apf_marl.training.config import TrainConfig
+
+    paths = [p for p in sorted((Path(__file__).parents[1] / "configs").glob("*.yaml")) if p.name != "apf_seed000.yaml"]
+    assert len(paths) > 30
+    for path in paths:
+        TrainConfig.from_file(path).training_scenario()
+
+
 def test_the_rl_report_takes_the_interquartile_mean_across_seeds():
     """rliable's IQM of per-seed rates, with an interval inside the seeds' range."""
     pytest.importorskip("rliable")

@@ -151,6 +151,18 @@ class TrainConfig(BaseModel):
     only); null: the scenario's L_safe.  A wider margin pays the way round that keeps a buffer
     outside L_safe, so a policy that follows Φ's path loosely still keeps L_safe."""
 
+    closing_reward: Annotated[float, Field(le=0)] = 0.0
+    """Per step: a charge for flying on a collision course with another UAV (a project addition,
+    :mod:`apf_marl.training.closing`): ``closing_reward · max(0, 1 − d*/closing_distance)``, with d*
+    the closest approach to any other flying UAV predicted on straight lines over the next
+    ``closing_horizon`` seconds.  0: off.  Training only, like ``progress_reward``; the env's own
+    ``rewards.separation`` charges a step only once two UAVs are closer than L_safe."""
+    closing_horizon: Positive = 5.0
+    """s: how far ahead ``closing_reward`` predicts.  Only with ``closing_reward``."""
+    closing_distance: Positive | None = None
+    """m: the predicted miss below which ``closing_reward`` charges; null: the scenario's L_safe.
+    Only with ``closing_reward``."""
+
     def learning_rate_value(self) -> Any:
         """The ``learning_rate`` argument of the SB3 algorithm: a number, or a schedule of SB3's
         ``progress_remaining`` (1 at the start of the run, 0 at ``timesteps``; a resumed run
@@ -246,6 +258,14 @@ class TrainConfig(BaseModel):
             raise ValueError("applies to a geodesic progress_reward only (geodesic or geodesic_climb), "
                              "not 'euclidean'")
         return margin
+
+    @field_validator("closing_horizon", "closing_distance")
+    @classmethod
+    def _of_a_closing_charge(cls, value: float | None, info: ValidationInfo) -> float | None:
+        default = cls.model_fields[info.field_name].default
+        if value != default and info.data.get("closing_reward", 0.0) == 0.0:
+            raise ValueError("applies with a closing_reward below 0 only")
+        return value
 
     @property
     def gate(self) -> tuple[float, float] | None:

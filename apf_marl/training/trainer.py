@@ -56,7 +56,9 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
                              residual=config.residual, alpha=config.alpha, gate=config.gate,
                              feature_switches=config.feature_switches(), progress=config.progress_reward,
                              progress_margin=config.geodesic_margin,
-                             centralised_critic=config.critic == "centralised", **config.scenario_arguments())
+                             centralised_critic=config.critic == "centralised",
+                             closing_weight=config.closing_reward, closing_horizon=config.closing_horizon,
+                             closing_distance=config.closing_distance, **config.scenario_arguments())
 
 
 def latest_checkpoint(out: Path) -> Path | None:

@@ -24,6 +24,7 @@ from gymnasium import spaces
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepReturn
 
 from apf_marl.training.centralised import CriticView
+from apf_marl.training.closing import ClosingCharge
 from apf_marl.training.features import CLIP, PolicyFeatures
 from apf_marl.training.geodesic import PROGRESS_REWARDS, GeodesicProgress
 from apf_marl.training.residual import ResidualGate, residual_command
@@ -44,13 +45,16 @@ class VectorSwarmVecEnv(VecEnv):
     ``progress_margin``: the clearance the geodesic paths keep (None: L_safe);
     ``centralised_critic``: append :class:`~apf_marl.training.centralised.CriticView`'s block
     (every other UAV, undelayed) to each slot's inputs, for a critic that reads it (``actor_size``
-    values come first); ``overrides`` patch the scenario.
+    values come first); ``closing_weight`` (< 0 turns it on), ``closing_horizon`` (s) and
+    ``closing_distance`` (m; None: L_safe): add :class:`~apf_marl.training.closing.ClosingCharge`
+    for a predicted closest approach to another UAV; ``overrides`` patch the scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
                  residual: str | None = None, alpha: float = 0.5, gate: tuple[float, float] | None = None,
                  feature_switches: Mapping[str, bool] | None = None, progress: str = "euclidean",
                  progress_margin: float | None = None, centralised_critic: bool = False,
+                 closing_weight: float = 0.0, closing_horizon: float = 5.0, closing_distance: float | None = None,
                  **overrides: Any) -> None:
         import apf_marl
         from apf_marl import controllers
@@ -84,6 +88,10 @@ class VectorSwarmVecEnv(VecEnv):
         self.critic_view = (CriticView(self.n_agents, u.sensing_range, u.speed[1]) if centralised_critic
                             else None)
         """The centralised critic's block appended to every slot's inputs, or None."""
+        self.closing = (ClosingCharge(closing_weight, closing_horizon,
+                                      u.safe_distance if closing_distance is None else closing_distance)
+                        if closing_weight != 0.0 else None)
+        """The charge for a predicted closest approach to another UAV (a reward term), or None."""
         if self.features is not None:
             self.actor_size = self.features.size
             """The values the actor reads: the first of each slot's inputs."""
@@ -181,6 +189,9 @@ class VectorSwarmVecEnv(VecEnv):
         flat_was = was_alive.reshape(-1)
         if self.progress is not None:
             rew = rew + self.progress.correction(was_alive & self._alive & ~reset_envs[:, None], reset_envs)
+        if self.closing is not None:
+            # the UAVs of an episode that still fly after the step (an env that reset holds a new one)
+            rew = rew + self.closing([e.world for e in self.vec.envs], self._alive & ~reset_envs[:, None])
         rewards = np.where(flat_was, rew.reshape(-1), 0.0).astype(np.float32)
         self._return += rewards
         self._length += flat_was

@@ -125,6 +125,7 @@ STAGE3 := ppo_mc5km_rays_geodesic_stage3_clearance10
 STAGE4 := ppo_mc5km_rays_geodesic_stage4_clearance30
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
+SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
 side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
@@ -140,10 +141,10 @@ test_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km -
 swarm_test_eval = for n in 8 4 16; do $(BIN)/apf-marl eval --controllers $(1) \
 	--scenario monte_carlo_5km_swarm --set generator.n_uavs=$$n --episodes 100 --split test --workers 2 \
 	--out $(2)_test_n$$n --resume --no-plots || exit 1; done
-# $(call swarm_dev_eval,controllers,N,out): the 20 development fields of monte_carlo_5km_swarm at
-# N UAVs with the link of every swarm development comparison
+# $(call swarm_dev_eval,controllers,N,out[,fields]): the first 20 (or `fields`) development fields of
+# monte_carlo_5km_swarm at N UAVs with the link of every swarm development comparison
 swarm_dev_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km_swarm \
-	--set generator.n_uavs=$(2) --set link.delay=0.1 --set link.drop=0.0 --episodes 20 --split development \
+	--set generator.n_uavs=$(2) --set link.delay=0.1 --set link.drop=0.0 --episodes $(or $(4),20) --split development \
 	--workers 2 --out $(3) --resume --no-plots
 # $(call dev_select_test,run,steps,development folder): every seed's checkpoints at `steps` on the
 # 40 development fields, the one `apf-marl select` keeps per seed, the kept ones on the test fields
@@ -191,6 +192,12 @@ rl-baselines: $(STAMP)
 		models_of,$(SWARM_STAGE3)30,ppo),16,$(RL)/ppo_swarm_mc5km_rays_stage3_dev_n16)
 	@# the one their rule flew (-10: fewer UAV-UAV collisions than the start) on the test fields
 	$(call swarm_test_eval,$(call models_of,$(SWARM_STAGE3)10,ppo),$(RL)/$(SWARM_STAGE3)10)
+	@# the -10 stage with a charge for a collision course (closing_reward), from the same weights:
+	@# both on 60 development fields at N = 16, the new one on the 20 at N = 8
+	$(call side_by_side,$(REBUILD) $(RL)/$(SWARM_CLOSING)_seed$$s)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_STAGE3)10,ppo),16,$(RL)/$(SWARM_CLOSING)_dev_n16/separation10,60)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_CLOSING),ppo),16,$(RL)/$(SWARM_CLOSING)_dev_n16/closing,60)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_CLOSING),ppo),8,$(RL)/$(SWARM_CLOSING)_dev_n8)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)

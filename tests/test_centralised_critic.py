@@ -102,6 +102,11 @@ def test_a_centralised_critic_run_trains_saves_and_flies_as_ppo(tmp_path):
     env = apf_marl.parallel_env("crossing_3uav")
     controller = policies.make(f"ppo:{path}", env)
     assert controller.critic_padding == 2 * 8
+    # the flown action is SB3's deterministic prediction with the critic's block zero, bit for bit
+    observations = np.random.default_rng(1).uniform(-500, 500, (64, env.layout.size))
+    padded = np.concatenate([controller.features(observations), np.zeros((64, 16), np.float32)], axis=1)
+    np.testing.assert_array_equal(controller.act_batch(observations, ["uav_0"] * 64)[:, :3],
+                                  controller.model.predict(padded, deterministic=True)[0])
     episode = run_episode(env, controller, seed=0, max_steps=50)
     assert np.isfinite(episode.positions[~np.isnan(episode.positions)]).all()
 

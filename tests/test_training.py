@@ -795,6 +795,12 @@ def test_state_dependent_exploration_holds_its_noise_between_draws_and_the_mean_
         model.policy.reset_noise(1)
         redrawn = model.policy(obs)[0]
     assert torch.equal(first, again) and not torch.equal(first, redrawn)
+    # the flown action is SB3's deterministic prediction, bit for bit (policy.py computes it directly)
+    env = apf_marl.parallel_env("single_uav_open")
+    controller = policies.make(f"ppo:{path}", env)
+    observations = np.random.default_rng(1).uniform(-500, 500, (64, env.layout.size))
+    np.testing.assert_array_equal(controller.act_batch(observations, ["uav_0"] * 64)[:, :3],
+                                  model.predict(controller.features(observations), deterministic=True)[0])
     flown = [evaluation.evaluate([f"ppo:{path}"], "single_uav_open", episodes=1, seed=0)[0] for _ in range(2)]
     assert [(r["path_length"], r["steps"], r["energy"]) for r in flown] == [
         (flown[0]["path_length"], flown[0]["steps"], flown[0]["energy"])] * 2

@@ -69,6 +69,7 @@ class LearnedPolicy(Controller):
         self.base: Controller | None = None
         super().__init__(env, scenario=scenario, layout=layout)
         self.model, self.config = _load(str(model_path.resolve()), model_path.stat().st_mtime)
+        self.model.policy.set_training_mode(False)  # once here, rather than in every predict()
         if (self.config.residual is not None) != (kind == "residual"):
             trained = f"residual on {self.config.residual}" if self.config.residual else "plain ppo"
             raise ControllerError(f"{kind}:{path}: the model was trained as {trained}; use "
@@ -113,6 +114,20 @@ class LearnedPolicy(Controller):
             self.memory[a] = {"lstm": (h[:, i:i + 1], c[:, i:i + 1])}
         return action
 
+    def _deterministic_action(self, inputs: np.ndarray) -> np.ndarray:
+        """The policy's mean action for a batch of inputs, clipped to [−1, 1]: what SB3's
+        ``predict(deterministic=True)`` returns (the mode of its Gaussian, with or without gSDE, is
+        the action net's output), computed by the same layers without building the distribution,
+        checking the input and switching to evaluation mode at every call
+        (``benchmarks/learned_policy_step.py``)."""
+        import torch
+
+        policy = self.model.policy
+        with torch.no_grad():
+            features = policy.extract_features(torch.as_tensor(inputs), policy.pi_features_extractor)
+            action = policy.action_net(policy.mlp_extractor.forward_actor(features))
+        return np.clip(action.numpy(), -1.0, 1.0)
+
     def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
         if self.base is not None:
             base = self.base.act_batch(observations, agents)
@@ -125,7 +140,7 @@ class LearnedPolicy(Controller):
         if is_recurrent(self.config.algo):
             action = self._predict_recurrent(inputs, agents)
         else:
-            action, _ = self.model.predict(inputs, deterministic=True)
+            action = self._deterministic_action(inputs)
         action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
         if self.base is not None:
             gate = self.gate(observations) if self.gate is not None else None

@@ -37,6 +37,7 @@ KERNEL_SOURCES = (
     "_jit.py", "_libm.py", "slots.py", "controllers/compiled.py", "controllers/compiled_forces.py",
     "controllers/compiled_negotiated.py", "environment/compiled.py", "environment/compiled_vector.py",
     "world/angles.py", "world/compiled.py", "world/obstacles.py", "training/compiled_rays.py",
+    "training/compiled_features.py",
 )
 
 

@@ -15,8 +15,8 @@ __all__ = ["warm_up"]
 
 def warm_up() -> float:
     """Fly a few steps through scenes that use every kernel (boxes and U-shapes, moving
-    obstacles, several UAVs) and trace a learned policy's range rays once; returns the seconds
-    spent."""
+    obstacles, several UAVs) and compute a learned policy's inputs once (its range rays
+    included); returns the seconds spent."""
     from apf_marl import parallel_env, policies
     from apf_marl.rollout import run_episode
 
@@ -26,13 +26,11 @@ def warm_up() -> float:
                                      ("crossing_3uav", "negotiated_apf"), ("monte_carlo_5km", "t_apf")):
             env = parallel_env(scenario)
             run_episode(env, policies.make(controller, env), seed=0, max_steps=5)
-        from apf_marl.training.surface import SurfaceView  # the learned policies' range rays
+        from apf_marl.training.features import PolicyFeatures  # a learned policy's inputs, range rays included
 
         env = parallel_env("complex_u_clutter")
         obs, _ = env.reset(seed=0)
-        bounds = env.scenario.bounds
-        SurfaceView(env.layout, bounds.min, bounds.max, env.scenario.uav.sensing_range)(
-            obs[env.possible_agents[0]][None])
+        PolicyFeatures(env.layout, env.scenario, bounds=True, surface=True)(obs[env.possible_agents[0]][None])
     return time.perf_counter() - t0
 
 

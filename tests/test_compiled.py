@@ -626,3 +626,30 @@ def test_the_kernels_reward_weights_are_every_reward_field_by_name():
     assert set(RewardWeights._fields) == set(RewardSpec.model_fields)
     spec = RewardSpec(progress=2.0, goal=50.0, collision=-7.0, separation=-0.5, clearance=-3.0, control=-0.25)
     assert RewardWeights(*reward_weights(spec))._asdict() == spec.model_dump()
+
+
+@pytest.mark.parametrize("scenario, switches", [("monte_carlo_5km_swarm", {"bounds": True, "surface": True}),
+                                                ("monte_carlo_5km_swarm", {"n_neighbors": 9, "extra": 3}),
+                                                ("complex_u_clutter", {"bounds": True, "n_neighbors": 6})])
+def test_policy_features_kernel_is_bit_identical(monkeypatch, scenario, switches):
+    """A learned policy's inputs (apf_marl.training.compiled_features): a flown field's first
+    observations and random ones with nan slots and headings past ±π, plus residual RL's extra
+    slots. Every number has the same bits; a nan input gives nan in both, its sign bit unspecified
+    (the compiler may negate a product rather than a factor; so may numpy's SIMD loops)."""
+    from apf_marl import slots as S
+    from apf_marl.training.features import PolicyFeatures
+
+    env = apf_marl.parallel_env(scenario)
+    features = PolicyFeatures(env.layout, env.scenario, **switches)
+    obs, _ = env.reset(seed=1)
+    rng = np.random.default_rng(2)
+    flown = np.stack([obs[a] for a in env.possible_agents])
+    noise = rng.normal(0.0, 300.0, (64, env.layout.size))
+    noise[rng.random(noise.shape) < 0.05] = np.nan
+    noise[:, S.HEADING] = rng.uniform(-7.0, 7.0, 64)
+    for raw in (flown, noise):
+        if switches.get("extra"):
+            raw = np.concatenate([raw, rng.uniform(-1.0, 1.0, (len(raw), switches["extra"]))], axis=1)
+        fast, reference = both(monkeypatch, lambda: features(raw))
+        assert (np.isnan(fast) == np.isnan(reference)).all()
+        assert_same_bits(np.where(np.isnan(fast), 0.0, fast), np.where(np.isnan(reference), 0.0, reference))

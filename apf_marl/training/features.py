@@ -14,10 +14,11 @@ from __future__ import annotations
 import numpy as np
 from gymnasium import spaces
 
-from apf_marl import _libm
+from apf_marl import _jit, _libm
 from apf_marl import slots as S
 from apf_marl.environment.observation import ObservationLayout
 from apf_marl.scenarios.spec import Scenario
+from apf_marl.training.compiled_features import OBSTACLE_FEATURES, FeatureQuery, policy_features
 from apf_marl.training.frames import to_heading_frame, to_heading_frame_3d
 from apf_marl.training.surface import SurfaceView
 
@@ -72,7 +73,7 @@ class PolicyFeatures:
         self.gamma_max = float(max(abs(u.flight_path_angle[0]), abs(u.flight_path_angle[1])))
         m = layout.message_size
         self.neighbor_size = 6 + m + 2
-        self.obstacle_size = 3 + 3 + 3 + 1 + 2 + 3 + 1 + 1
+        self.obstacle_size = OBSTACLE_FEATURES
         self.bounds_size = BOUNDS_SIZE if self.bounds else 0
         self.surface = SurfaceView(layout, self.low, self.high, self.reach) if surface else None
         """The range rays and closest points (class doc), or None."""
@@ -104,6 +105,27 @@ class PolicyFeatures:
         L = self.layout
         if obs.shape[1] != L.size + self.extra:
             raise ValueError(f"observation has {obs.shape[1]} slots, expected {L.size + self.extra}")
+        parts = self._compiled_blocks(obs) if _jit.ENABLED else self._blocks(obs)
+        if self.surface is not None:
+            parts.append(self.surface(obs))
+        if self.extra:
+            parts.append(obs[:, L.size :])
+        out = np.clip(np.concatenate(parts, axis=1), -CLIP, CLIP).astype(np.float32)
+        return out[0] if single else out
+
+    def _compiled_blocks(self, obs: np.ndarray) -> list[np.ndarray]:
+        """The own, neighbour, obstacle and bounds blocks as one array, from the kernel of
+        :mod:`apf_marl.training.compiled_features`."""
+        L = self.layout
+        head = self.size - self.surface_size - self.extra
+        query = FeatureQuery(np.ascontiguousarray(obs), self.reach, self.v_min, max(self.v_max - self.v_min, 1e-9),
+                             self.v_max, max(self.gamma_max, 1e-9), L.n_neighbors, L.neighbor_size, L.message_size,
+                             self.n_neighbors, L.n_obstacles, self.bounds, self.low, self.high, head)
+        return [policy_features(tuple(query))]
+
+    def _blocks(self, obs: np.ndarray) -> list[np.ndarray]:
+        """The own, neighbour, obstacle and bounds blocks in numpy (the compiled kernel's reference)."""
+        L = self.layout
         n = obs.shape[0]
         heading = obs[:, S.HEADING]
         cos, sin = np.cos(heading), np.sin(heading)
@@ -159,9 +181,4 @@ class PolicyFeatures:
             parts.append((block * valid).reshape(n, -1))
         if self.bounds:
             parts.append(self._bounds_block(obs[:, S.POSITION:S.POSITION + 3], cos, sin))
-        if self.surface is not None:
-            parts.append(self.surface(obs))
-        if self.extra:
-            parts.append(obs[:, L.size :])
-        out = np.clip(np.concatenate(parts, axis=1), -CLIP, CLIP).astype(np.float32)
-        return out[0] if single else out
+        return parts

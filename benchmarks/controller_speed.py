@@ -22,9 +22,9 @@ from apf_marl import _jit, controllers
 from step_throughput import benchmark_scenario
 
 
-def measure(env, name: str, steps: int, compiled: bool = _jit.AVAILABLE, warmup: int = 50) -> tuple[float, float]:
-    _jit.ENABLED = compiled
-    ctrl = controllers.make(name, env)
+def time_controller(env, ctrl, steps: int, warmup: int = 50, clock=time.perf_counter) -> tuple[float, float]:
+    """(act, env step) µs per step of ``ctrl`` flying ``env`` from reset seed 0 (resetting when
+    every agent has ended), after ``warmup`` untimed steps, by ``clock``."""
     obs, _ = env.reset(seed=0)
     ctrl.reset(seed=0)
     t_act = t_env = 0.0
@@ -35,15 +35,20 @@ def measure(env, name: str, steps: int, compiled: bool = _jit.AVAILABLE, warmup:
             ctrl.reset()
         if n == warmup:
             t_act = t_env = 0.0
-        t0 = time.perf_counter()
+        t0 = clock()
         actions = ctrl.act({a: obs[a] for a in env.agents})
-        t1 = time.perf_counter()
+        t1 = clock()
         obs, *_ = env.step(actions)
-        t2 = time.perf_counter()
+        t2 = clock()
         t_act += t1 - t0
         t_env += t2 - t1
         n += 1
     return t_act / steps * 1e6, t_env / steps * 1e6
+
+
+def measure(env, name: str, steps: int, compiled: bool = _jit.AVAILABLE, warmup: int = 50) -> tuple[float, float]:
+    _jit.ENABLED = compiled
+    return time_controller(env, controllers.make(name, env), steps, warmup)
 
 
 def main() -> None:
@@ -62,7 +67,11 @@ def main() -> None:
           f"{'total us':>10}{ratio}")
     for label, make in cases:
         for name in controllers.names():
-            act, env_t = best(make, name)
+            try:
+                act, env_t = best(make, name)
+            except controllers.ControllerError as e:  # e.g. a formation controller on a scene without one
+                print(f"{label:<24}{name:<16} skipped: {e}")
+                continue
             row = f"{label:<24}{name:<16}{act:>13.0f}{env_t:>13.0f}{act / (act + env_t):>10.0%}{act + env_t:>10.0f}"
             if _jit.AVAILABLE:
                 ref = sum(best(make, name, compiled=False))

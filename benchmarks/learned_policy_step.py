@@ -27,6 +27,8 @@ import numpy as np
 import apf_marl
 from apf_marl import policies
 
+from controller_speed import time_controller
+
 RL = Path(__file__).resolve().parents[1] / "baselines" / "rl"
 CASES = (("swarm, N = 8", "monte_carlo_5km_swarm", {"generator": {"n_uavs": 8}},
           "ppo_swarm_mc5km_rays_stage3_separation10"),
@@ -35,30 +37,14 @@ CASES = (("swarm, N = 8", "monte_carlo_5km_swarm", {"generator": {"n_uavs": 8}},
          ("one UAV", "monte_carlo_5km", {}, "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel"))
 
 
-def measure(scenario: str, overrides: dict, run: str, steps: int, through_predict: bool,
-            warmup: int = 50) -> tuple[float, float]:
-    """(act, env step) µs per step of ``run``'s model on ``scenario``'s first field."""
+def measure(scenario: str, overrides: dict, run: str, steps: int, through_predict: bool) -> tuple[float, float]:
+    """(act, env step) µs of CPU time per step of ``run``'s model flying ``scenario``."""
     env = apf_marl.parallel_env(scenario, **overrides)
     ctrl = policies.make(f"ppo:{RL / run / 'model.zip'}", env)
     if through_predict:  # the reference: SB3's predict, and the numpy blocks before the surface block
         ctrl._deterministic_action = lambda x: ctrl.model.predict(x, deterministic=True)[0]
         ctrl.features._compiled_blocks = ctrl.features._blocks
-    obs, _ = env.reset(seed=0)
-    ctrl.reset(seed=0)
-    t_act = t_env = 0.0
-    for n in range(steps + warmup):
-        if not env.agents:
-            obs, _ = env.reset()
-            ctrl.reset()
-        if n == warmup:
-            t_act = t_env = 0.0
-        t0 = time.process_time()
-        actions = ctrl.act({a: obs[a] for a in env.agents})
-        t1 = time.process_time()
-        obs, *_ = env.step(actions)
-        t_act += t1 - t0
-        t_env += time.process_time() - t1
-    return t_act / steps * 1e6, t_env / steps * 1e6
+    return time_controller(env, ctrl, steps, clock=time.process_time)
 
 
 def main() -> None:

@@ -194,13 +194,15 @@ rl-baselines: $(STAMP)
 	@# the one their rule flew (-10: fewer UAV-UAV collisions than the start) on the test fields
 	$(call swarm_test_eval,$(call models_of,$(SWARM_STAGE3)10,ppo),$(RL)/$(SWARM_STAGE3)10)
 	@# the -10 stage with a charge for a collision course (closing_reward), from the same weights:
-	@# both on 60 development fields at N = 16, the new one on the 20 at N = 8
+	@# both on 60 development fields at N = 16, the new one on the 20 at N = 8 (it did not pass its
+	@# rule, so no test fields)
 	$(call side_by_side,$(REBUILD) $(RL)/$(SWARM_CLOSING)_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_STAGE3)10,ppo),16,$(RL)/$(SWARM_CLOSING)_dev_n16/separation10,60)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_CLOSING),ppo),16,$(RL)/$(SWARM_CLOSING)_dev_n16/closing,60)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_CLOSING),ppo),8,$(RL)/$(SWARM_CLOSING)_dev_n8)
 	@# the -10 stage trained on 16-UAV crossings, without and with the closing charge: both on the
-	@# same 60 development fields at N = 16 and the 20 at N = 8
+	@# same 60 development fields at N = 16 and the 20 at N = 8 (neither passed their rule, so no
+	@# test fields)
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_N16)_seed$$s && $(REBUILD) $(RL)/$(SWARM_N16)_closing_seed$$s; })
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_N16),ppo)$(comma)$(call \
 		models_of,$(SWARM_N16)_closing,ppo),16,$(RL)/$(SWARM_N16)_dev_n16,60)

@@ -33,8 +33,7 @@ def fly_sampled(job: tuple[str, str, int]) -> dict:
     torch.manual_seed(1000 + episode)
     env = apf_marl.parallel_env(scenario)
     policy = policies.make(controller, env)
-    mean_predict = policy.model.predict
-    policy.model.predict = lambda x, deterministic=True, **kw: mean_predict(x, deterministic=False, **kw)
+    policy.deterministic = False
     row = metrics.episode_metrics(run_episode(env, policy, seed=episode_seed(0, episode))).row()
     return {"controller": controller, **row}
 

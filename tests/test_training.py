@@ -801,6 +801,13 @@ def test_state_dependent_exploration_holds_its_noise_between_draws_and_the_mean_
     observations = np.random.default_rng(1).uniform(-500, 500, (64, env.layout.size))
     np.testing.assert_array_equal(controller.act_batch(observations, ["uav_0"] * 64)[:, :3],
                                   model.predict(controller.features(observations), deterministic=True)[0])
+    controller.deterministic = False  # sampled actions (examples/sampled_actions.py): SB3's own draw
+    torch.manual_seed(3)
+    sampled = controller.act_batch(observations, ["uav_0"] * 64)[:, :3]
+    torch.manual_seed(3)
+    inputs = controller.features(observations)
+    np.testing.assert_array_equal(sampled, controller.model.predict(inputs, deterministic=False)[0])
+    assert not np.array_equal(sampled, controller.model.predict(inputs, deterministic=True)[0])
     flown = [evaluation.evaluate([f"ppo:{path}"], "single_uav_open", episodes=1, seed=0)[0] for _ in range(2)]
     assert [(r["path_length"], r["steps"], r["energy"]) for r in flown] == [
         (flown[0]["path_length"], flown[0]["steps"], flown[0]["energy"])] * 2

@@ -70,6 +70,9 @@ class LearnedPolicy(Controller):
         super().__init__(env, scenario=scenario, layout=layout)
         self.model, self.config = _load(str(model_path.resolve()), model_path.stat().st_mtime)
         self.model.policy.set_training_mode(False)  # once here, rather than in every predict()
+        self.deterministic = True
+        """Fly the policy's mean action (as ``apf-marl eval`` does); False: sample from the policy
+        with torch's global generator (a diagnostic, ``examples/sampled_actions.py``)."""
         if (self.config.residual is not None) != (kind == "residual"):
             trained = f"residual on {self.config.residual}" if self.config.residual else "plain ppo"
             raise ControllerError(f"{kind}:{path}: the model was trained as {trained}; use "
@@ -109,7 +112,7 @@ class LearnedPolicy(Controller):
         states = [self.memory.get(a, {}).get("lstm", (zero, zero)) for a in agents]
         h = np.concatenate([s[0] for s in states], axis=1)
         c = np.concatenate([s[1] for s in states], axis=1)
-        action, (h, c) = self.model.predict(x, state=(h, c), episode_start=starts, deterministic=True)
+        action, (h, c) = self.model.predict(x, state=(h, c), episode_start=starts, deterministic=self.deterministic)
         for i, a in enumerate(agents):
             self.memory[a] = {"lstm": (h[:, i:i + 1], c[:, i:i + 1])}
         return action
@@ -139,8 +142,10 @@ class LearnedPolicy(Controller):
             inputs = np.concatenate([inputs, np.zeros((len(inputs), self.critic_padding), np.float32)], axis=1)
         if is_recurrent(self.config.algo):
             action = self._predict_recurrent(inputs, agents)
-        else:
+        elif self.deterministic:
             action = self._deterministic_action(inputs)
+        else:
+            action, _ = self.model.predict(inputs, deterministic=False)
         action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
         if self.base is not None:
             gate = self.gate(observations) if self.gate is not None else None

@@ -67,7 +67,8 @@ def test_the_surface_block_is_off_by_default_and_reaches_the_training_env():
     from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
 
     assert TrainConfig().surface_features is False
-    assert TrainConfig(surface_features=True).feature_switches() == {"bounds": False, "surface": True}
+    assert TrainConfig(surface_features=True).feature_switches() == {"bounds": False, "surface": True,
+                                                                     "course": False}
     plain = VectorSwarmVecEnv("train_fields_2km", 2, seed=5)
     venv = VectorSwarmVecEnv("train_fields_2km", 2, seed=5, feature_switches={"surface": True})
     obs = venv.reset()

@@ -24,7 +24,19 @@ from typing import Any, Sequence
 
 import numpy as np
 
-__all__ = ["ClosingCharge"]
+__all__ = ["ClosingCharge", "closest_approach"]
+
+
+def closest_approach(rel: np.ndarray, vel: np.ndarray, horizon: float) -> tuple[np.ndarray, np.ndarray]:
+    """The closest point of approach of straight-line motion (module doc): ``rel`` and ``vel``
+    ``(..., 3)``, the other body's position and velocity relative to this one; returns t* ``(...)``
+    (s, clipped to [0, ``horizon``]) and the offset r + v t* ``(..., 3)`` at that time (its norm is
+    the miss distance d*)."""
+    speed2 = np.square(vel).sum(axis=-1)
+    moving = speed2 > 1e-12
+    t = np.where(moving, -(rel * vel).sum(axis=-1) / np.where(moving, speed2, 1.0), 0.0)
+    t = np.clip(t, 0.0, horizon)
+    return t, rel + vel * t[..., None]
 
 
 class ClosingCharge:
@@ -51,11 +63,8 @@ class ClosingCharge:
         n = position.shape[1]
         rel = position[:, None, :, :] - position[:, :, None, :]  # [b, i, j]: UAV j seen from UAV i
         vel = velocity[:, None, :, :] - velocity[:, :, None, :]
-        speed2 = np.square(vel).sum(axis=-1)
-        moving = speed2 > 1e-12
-        t = np.where(moving, -(rel * vel).sum(axis=-1) / np.where(moving, speed2, 1.0), 0.0)
-        t = np.clip(t, 0.0, self.horizon)
-        miss = np.sqrt(np.square(rel + vel * t[..., None]).sum(axis=-1))
+        _, offset = closest_approach(rel, vel, self.horizon)
+        miss = np.sqrt(np.square(offset).sum(axis=-1))
         pair = flying[:, :, None] & flying[:, None, :] & ~np.eye(n, dtype=bool)
         return np.where(pair, miss, np.inf).min(axis=-1, initial=np.inf)
 

@@ -131,6 +131,10 @@ class TrainConfig(BaseModel):
     """Feed the policy the surface block of :class:`~apf_marl.training.features.PolicyFeatures`
     (13 range rays and each obstacle slot's closest surface point).  Off by default, like
     ``bounds_features``; ``configs/ppo_mc5km_rays.yaml`` turns it on."""
+    course_features: bool = False
+    """Feed the policy the collision-course block of :class:`~apf_marl.training.features.PolicyFeatures`
+    (each neighbor slot's predicted closest approach: threat, urgency and side; a project
+    addition, :mod:`apf_marl.training.course`).  Off by default, like ``bounds_features``."""
 
     critic: Literal["local", "centralised"] = "local"
     """What the value function reads: ``local``, the policy's own inputs (independent PPO with a
@@ -193,7 +197,7 @@ class TrainConfig(BaseModel):
     def feature_switches(self) -> dict[str, bool]:
         """The optional blocks of :class:`~apf_marl.training.features.PolicyFeatures` this run's
         policy reads, as its keyword arguments."""
-        return {"bounds": self.bounds_features, "surface": self.surface_features}
+        return {"bounds": self.bounds_features, "surface": self.surface_features, "course": self.course_features}
 
     @classmethod
     def parse(cls, data: dict[str, Any], source: str = "config") -> "TrainConfig":

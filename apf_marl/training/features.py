@@ -19,6 +19,7 @@ from apf_marl import slots as S
 from apf_marl.environment.observation import ObservationLayout
 from apf_marl.scenarios.spec import Scenario
 from apf_marl.training.compiled_features import OBSTACLE_FEATURES, FeatureQuery, policy_features
+from apf_marl.training.course import COURSE_SLOT_SIZE, CourseView
 from apf_marl.training.frames import to_heading_frame, to_heading_frame_3d
 from apf_marl.training.surface import SurfaceView
 
@@ -51,10 +52,15 @@ class PolicyFeatures:
     ``surface=True`` adds :class:`~apf_marl.training.surface.SurfaceView`'s block after it: the
     free range along 13 rays (the field's bounds count as walls) and each obstacle slot's
     closest surface point, both in the heading frame (13 + 3·M values).
+
+    ``course=True`` adds :class:`~apf_marl.training.course.CourseView`'s block after that: per
+    neighbor slot its predicted closest approach as a threat, its urgency and the side it will
+    pass on (5 values, all 0 for an empty slot or a wide miss).
     """
 
     def __init__(self, layout: ObservationLayout, scenario: Scenario, extra: int = 0,
-                 n_neighbors: int | None = None, bounds: bool = False, surface: bool = False) -> None:
+                 n_neighbors: int | None = None, bounds: bool = False, surface: bool = False,
+                 course: bool = False) -> None:
         self.layout = layout
         self.extra = int(extra)
         self.bounds = bool(bounds)
@@ -78,8 +84,13 @@ class PolicyFeatures:
         self.surface = SurfaceView(layout, self.low, self.high, self.reach) if surface else None
         """The range rays and closest points (class doc), or None."""
         self.surface_size = self.surface.size if self.surface is not None else 0
+        self.course = CourseView(layout, self.n_neighbors, u.safe_distance) if course else None
+        """Each neighbor slot's predicted closest approach (class doc), or None."""
+        self.course_size = self.course.size if self.course is not None else 0
+        self.per_neighbor = self.neighbor_size + (COURSE_SLOT_SIZE if course else 0)
+        """Inputs per fed neighbor slot, over every block (how a saved policy's slot count is read)."""
         self.size = (8 + self.n_neighbors * self.neighbor_size + layout.n_obstacles * self.obstacle_size
-                     + self.bounds_size + self.surface_size + self.extra)
+                     + self.bounds_size + self.surface_size + self.course_size + self.extra)
 
     def _bounds_block(self, position: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
         """The four walls as proximity vectors in the heading frame, then floor and ceiling
@@ -108,6 +119,8 @@ class PolicyFeatures:
         parts = self._compiled_blocks(obs) if _jit.ENABLED else self._blocks(obs)
         if self.surface is not None:
             parts.append(self.surface(obs))
+        if self.course is not None:
+            parts.append(self.course(obs))
         if self.extra:
             parts.append(obs[:, L.size :])
         out = np.clip(np.concatenate(parts, axis=1), -CLIP, CLIP).astype(np.float32)
@@ -117,7 +130,7 @@ class PolicyFeatures:
         """The own, neighbour, obstacle and bounds blocks as one array, from the kernel of
         :mod:`apf_marl.training.compiled_features`."""
         L = self.layout
-        head = self.size - self.surface_size - self.extra
+        head = self.size - self.surface_size - self.course_size - self.extra
         query = FeatureQuery(np.ascontiguousarray(obs), self.reach, self.v_min, max(self.v_max - self.v_min, 1e-9),
                              self.v_max, max(self.gamma_max, 1e-9), L.n_neighbors, L.neighbor_size, L.message_size,
                              self.n_neighbors, L.n_obstacles, self.bounds, self.low, self.high, head)

@@ -89,7 +89,7 @@ class LearnedPolicy(Controller):
         # a centralised critic's block follows the actor's inputs; the actor never reads it (zeros here)
         expected = (getattr(self.model.policy, "actor_inputs", inputs[0]),) if len(inputs) == 1 else inputs
         self.critic_padding = inputs[0] - expected[0] if len(inputs) == 1 else 0
-        more = (expected[0] - self.features.size) / self.features.neighbor_size if len(expected) == 1 else -1
+        more = (expected[0] - self.features.size) / self.features.per_neighbor if len(expected) == 1 else -1
         if more > 0 and more == int(more):  # trained with more neighbor slots: those are empty here
             self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, **switches,
                                            n_neighbors=self.layout.n_neighbors + int(more))

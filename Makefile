@@ -127,6 +127,7 @@ SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
 SWARM_N16 := ppo_swarm_mc5km_rays_stage3_n16
+SWARM_COURSE := ppo_swarm_mc5km_rays_course
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
 side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
@@ -208,6 +209,13 @@ rl-baselines: $(STAMP)
 		models_of,$(SWARM_N16)_closing,ppo),16,$(RL)/$(SWARM_N16)_dev_n16,60)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_N16),ppo)$(comma)$(call \
 		models_of,$(SWARM_N16)_closing,ppo),8,$(RL)/$(SWARM_N16)_dev_n8)
+	@# the whole surface-block curriculum again with the collision-course block (course_features):
+	@# from scratch, then the second and the -10 third stage; the last on the same 60 development
+	@# fields at N = 16 and the 20 at N = 8
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_COURSE)_seed$$s && $(REBUILD) \
+		$(RL)/$(SWARM_COURSE)_stage2_clearance3_seed$$s && $(REBUILD) $(RL)/$(SWARM_COURSE)_stage3_separation10_seed$$s; })
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)_stage3_separation10,ppo),16,$(RL)/$(SWARM_COURSE)_dev_n16,60)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)_stage3_separation10,ppo),8,$(RL)/$(SWARM_COURSE)_dev_n8)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)

@@ -211,11 +211,19 @@ rl-baselines: $(STAMP)
 		models_of,$(SWARM_N16)_closing,ppo),8,$(RL)/$(SWARM_N16)_dev_n8)
 	@# the whole surface-block curriculum again with the collision-course block (course_features):
 	@# from scratch, then the second and the -10 third stage; the last on the same 60 development
-	@# fields at N = 16 and the 20 at N = 8
+	@# fields at N = 16 and the 20 at N = 8 (below its rule, so no test fields)
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_COURSE)_seed$$s && $(REBUILD) \
 		$(RL)/$(SWARM_COURSE)_stage2_clearance3_seed$$s && $(REBUILD) $(RL)/$(SWARM_COURSE)_stage3_separation10_seed$$s; })
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)_stage3_separation10,ppo),16,$(RL)/$(SWARM_COURSE)_dev_n16,60)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)_stage3_separation10,ppo),8,$(RL)/$(SWARM_COURSE)_dev_n8)
+	@# two fourth stages from the third (an obstacle inside L_safe charged -10, or 1 M agent-steps more
+	@# at the same charges) on the same development fields (neither passed its rule, so no test fields)
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_COURSE)_stage4_clearance10_seed$$s && $(REBUILD) \
+		$(RL)/$(SWARM_COURSE)_stage4_more_seed$$s; })
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)_stage4_clearance10,ppo)$(comma)$(call \
+		models_of,$(SWARM_COURSE)_stage4_more,ppo),16,$(RL)/$(SWARM_COURSE)_stage4_dev_n16,60)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)_stage4_clearance10,ppo)$(comma)$(call \
+		models_of,$(SWARM_COURSE)_stage4_more,ppo),8,$(RL)/$(SWARM_COURSE)_stage4_dev_n8)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)

@@ -92,3 +92,25 @@ def test_the_switch_reaches_the_features_and_a_saved_policy_reads_its_slot_count
     actions = policy.act(obs)
     assert set(actions) == set(env.agents)
     assert all(np.isfinite(a).all() for a in actions.values())
+
+
+def test_the_threat_distance_is_a_setting_of_its_own():
+    """``course_distance`` sets D: the neighbour that passes 30 m to the left is no threat at
+    D = 20 m, and one that passes 10 m away is a threat of 1 − 10/20; it is refused without the
+    block, as a bad value is."""
+    from apf_marl.training import TrainConfigError
+
+    left = _hear(_own(), 0, (100.0, 30.0, 0.0), (-20.0, 0.0, 0.0))
+    near = _hear(_own(), 0, (100.0, 10.0, 0.0), (-20.0, 0.0, 0.0))
+    out = CourseView(LAYOUT, 2, L_SAFE, distance=20.0)(np.stack([left, near])).reshape(2, 2, COURSE_SLOT_SIZE)
+    np.testing.assert_array_equal(out[0], 0.0)
+    np.testing.assert_allclose(out[1, 0, :4], [0.5, 0.375, 0.0, 0.5], atol=1e-12)
+    config = TrainConfig(course_features=True, course_distance=20.0)
+    assert config.feature_switches()["course_distance"] == 20.0
+    assert "course_distance" not in TrainConfig(course_features=True).feature_switches()
+    with pytest.raises(TrainConfigError, match="course_distance: .*course_features: true only"):
+        TrainConfig.parse({"course_distance": 20.0})
+    with pytest.raises(TrainConfigError, match="course_distance"):
+        TrainConfig.parse({"course_features": True, "course_distance": -1.0})
+    with pytest.raises(ValueError, match="course distance must be > 0"):
+        CourseView(LAYOUT, 2, L_SAFE, distance=0.0)

@@ -135,6 +135,9 @@ class TrainConfig(BaseModel):
     """Feed the policy the collision-course block of :class:`~apf_marl.training.features.PolicyFeatures`
     (each neighbor slot's predicted closest approach: threat, urgency and side; a project
     addition, :mod:`apf_marl.training.course`).  Off by default, like ``bounds_features``."""
+    course_distance: Positive | None = None
+    """m: the predicted miss below which the collision-course block counts a neighbour as a threat
+    (D of :mod:`apf_marl.training.course`); null: 5·L_safe.  Only with ``course_features``."""
 
     critic: Literal["local", "centralised"] = "local"
     """What the value function reads: ``local``, the policy's own inputs (independent PPO with a
@@ -194,10 +197,14 @@ class TrainConfig(BaseModel):
             field = "scenario_overrides" if self.scenario_overrides else "scenario"
             raise TrainConfigError(f"{field}: {' '.join(str(e).split())}") from None
 
-    def feature_switches(self) -> dict[str, bool]:
+    def feature_switches(self) -> dict[str, Any]:
         """The optional blocks of :class:`~apf_marl.training.features.PolicyFeatures` this run's
-        policy reads, as its keyword arguments."""
-        return {"bounds": self.bounds_features, "surface": self.surface_features, "course": self.course_features}
+        policy reads (and the collision-course block's distance, when set), as its keyword arguments."""
+        switches: dict[str, Any] = {"bounds": self.bounds_features, "surface": self.surface_features,
+                                    "course": self.course_features}
+        if self.course_distance is not None:
+            switches["course_distance"] = self.course_distance
+        return switches
 
     @classmethod
     def parse(cls, data: dict[str, Any], source: str = "config") -> "TrainConfig":
@@ -262,6 +269,13 @@ class TrainConfig(BaseModel):
             raise ValueError("applies to a geodesic progress_reward only (geodesic or geodesic_climb), "
                              "not 'euclidean'")
         return margin
+
+    @field_validator("course_distance")
+    @classmethod
+    def _of_a_course_block(cls, distance: float | None, info: ValidationInfo) -> float | None:
+        if distance is not None and not info.data.get("course_features", False):
+            raise ValueError("applies with course_features: true only")
+        return distance
 
     @field_validator("closing_horizon", "closing_distance")
     @classmethod

@@ -17,9 +17,9 @@ world's):
 * ``threat · (r + v t*)/d*``, the direction in which the neighbour will pass at its closest, in
   the heading frame (zero for a head-on course, where there is no side yet).
 
-D = ``COURSE_DISTANCE_FACTOR`` · L_safe and T = ``COURSE_HORIZON``. Empty slots, and the slots
-beyond the layout's that a policy trained with more neighbours is fed, are all zero, the same as a
-neighbour that passes wide.
+D = ``COURSE_DISTANCE_FACTOR`` · L_safe unless a run sets ``course_distance``, and
+T = ``COURSE_HORIZON``. Empty slots, and the slots beyond the layout's that a policy trained with
+more neighbours is fed, are all zero, the same as a neighbour that passes wide.
 """
 
 from __future__ import annotations
@@ -45,16 +45,20 @@ COURSE_SLOT_SIZE = 5
 
 class CourseView:
     """``(N, D)`` float64 raw observations → ``(N, n_neighbors · 5)`` collision-course block
-    (module doc). ``safe_distance``: the scenario's L_safe, m."""
+    (module doc). ``safe_distance``: the scenario's L_safe, m; ``distance``: D, m (None:
+    ``COURSE_DISTANCE_FACTOR`` · L_safe)."""
 
-    def __init__(self, layout: ObservationLayout, n_neighbors: int, safe_distance: float) -> None:
+    def __init__(self, layout: ObservationLayout, n_neighbors: int, safe_distance: float,
+                 distance: float | None = None) -> None:
         if n_neighbors < layout.n_neighbors:
             raise ValueError(f"n_neighbors={n_neighbors} is fewer than the observation's "
                              f"{layout.n_neighbors} neighbor slots")
         self.layout = layout
         self.n_neighbors = int(n_neighbors)
         self.horizon = COURSE_HORIZON
-        self.distance = COURSE_DISTANCE_FACTOR * float(safe_distance)
+        if distance is not None and not distance > 0.0:
+            raise ValueError(f"course distance must be > 0 m, got {distance!r}")
+        self.distance = COURSE_DISTANCE_FACTOR * float(safe_distance) if distance is None else float(distance)
         self.size = self.n_neighbors * COURSE_SLOT_SIZE
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:

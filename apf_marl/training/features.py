@@ -55,12 +55,13 @@ class PolicyFeatures:
 
     ``course=True`` adds :class:`~apf_marl.training.course.CourseView`'s block after that: per
     neighbor slot its predicted closest approach as a threat, its urgency and the side it will
-    pass on (5 values, all 0 for an empty slot or a wide miss).
+    pass on (5 values, all 0 for an empty slot or a wide miss); ``course_distance`` is its D (m,
+    None: 5·L_safe).
     """
 
     def __init__(self, layout: ObservationLayout, scenario: Scenario, extra: int = 0,
                  n_neighbors: int | None = None, bounds: bool = False, surface: bool = False,
-                 course: bool = False) -> None:
+                 course: bool = False, course_distance: float | None = None) -> None:
         self.layout = layout
         self.extra = int(extra)
         self.bounds = bool(bounds)
@@ -84,7 +85,9 @@ class PolicyFeatures:
         self.surface = SurfaceView(layout, self.low, self.high, self.reach) if surface else None
         """The range rays and closest points (class doc), or None."""
         self.surface_size = self.surface.size if self.surface is not None else 0
-        self.course = CourseView(layout, self.n_neighbors, u.safe_distance) if course else None
+        if course_distance is not None and not course:
+            raise ValueError("course_distance applies with course=True only")
+        self.course = CourseView(layout, self.n_neighbors, u.safe_distance, course_distance) if course else None
         """Each neighbor slot's predicted closest approach (class doc), or None."""
         self.course_size = self.course.size if self.course is not None else 0
         self.per_neighbor = self.neighbor_size + (COURSE_SLOT_SIZE if course else 0)

@@ -49,7 +49,7 @@ class SwarmVecEnv(VecEnv):
         seed: int | None = None,
         features: bool = True,
         command_only: bool = True,
-        feature_switches: Mapping[str, bool] | None = None,
+        feature_switches: Mapping[str, Any] | None = None,
     ) -> None:
         if not env_fns:
             raise ValueError("env_fns must hold at least one env factory")

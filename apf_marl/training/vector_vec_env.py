@@ -52,7 +52,7 @@ class VectorSwarmVecEnv(VecEnv):
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
                  residual: str | None = None, alpha: float = 0.5, gate: tuple[float, float] | None = None,
-                 feature_switches: Mapping[str, bool] | None = None, progress: str = "euclidean",
+                 feature_switches: Mapping[str, Any] | None = None, progress: str = "euclidean",
                  progress_margin: float | None = None, centralised_critic: bool = False,
                  closing_weight: float = 0.0, closing_horizon: float = 5.0, closing_distance: float | None = None,
                  **overrides: Any) -> None:

@@ -224,6 +224,11 @@ rl-baselines: $(STAMP)
 		models_of,$(SWARM_COURSE)_stage4_more,ppo),16,$(RL)/$(SWARM_COURSE)_stage4_dev_n16,60)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)_stage4_clearance10,ppo)$(comma)$(call \
 		models_of,$(SWARM_COURSE)_stage4_more,ppo),8,$(RL)/$(SWARM_COURSE)_stage4_dev_n8)
+	@# a check of the N = 8 shortfall, after the rule was applied: the fourth stage with obstacle -10
+	@# and -10 without the block on the first 60 development fields at N = 8
+	$(call side_by_side,$(REBUILD) $(RL)/$(SWARM_STAGE3)10_seed$$s)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_STAGE3)10,ppo)$(comma)$(call \
+		models_of,$(SWARM_COURSE)_stage4_clearance10,ppo),8,$(RL)/$(SWARM_COURSE)_stage4_dev_n8_60,60)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)

@@ -229,6 +229,13 @@ rl-baselines: $(STAMP)
 	$(call side_by_side,$(REBUILD) $(RL)/$(SWARM_STAGE3)10_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_STAGE3)10,ppo)$(comma)$(call \
 		models_of,$(SWARM_COURSE)_stage4_clearance10,ppo),8,$(RL)/$(SWARM_COURSE)_stage4_dev_n8_60,60)
+	@# the same curriculum with the block's threat distance at 20 m (course_distance): its third
+	@# stage on the same development fields, and, as its rule passed, on the test fields
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_COURSE)20_seed$$s && $(REBUILD) \
+		$(RL)/$(SWARM_COURSE)20_stage2_clearance3_seed$$s && $(REBUILD) $(RL)/$(SWARM_COURSE)20_stage3_separation10_seed$$s; })
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)20_stage3_separation10,ppo),16,$(RL)/$(SWARM_COURSE)20_dev_n16,60)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)20_stage3_separation10,ppo),8,$(RL)/$(SWARM_COURSE)20_dev_n8)
+	$(call swarm_test_eval,$(call models_of,$(SWARM_COURSE)20_stage3_separation10,ppo),$(RL)/$(SWARM_COURSE)20_stage3_separation10)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)

@@ -70,12 +70,14 @@ CURVES_OF = ("ppo_mc5km_rays_geodesic", "ppo_mc5km_rays_lstm", "ppo_mc5km_rays",
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
-SWARM_METHODS = ("ppo_swarm_mc5km_rays_stage3_separation10", "ppo_swarm_mc5km_rays_stage2_clearance3",
+SWARM_METHODS = ("ppo_swarm_mc5km_rays_course20_stage3_separation10", "ppo_swarm_mc5km_rays_stage3_separation10",
+                 "ppo_swarm_mc5km_rays_stage2_clearance3",
                  "ppo_swarm_mc5km_rays", "ppo_swarm_mc5km", "residual_swarm_mc5km", "ppo_swarm_2km")
 """The learned swarm methods: ``<base>/<method>_seed*/`` and ``<base>/<method>_test_n<N>/`` (the
 ``monte_carlo_5km_swarm`` test split at N UAVs), scored beside ``baselines/swarm_<N>``."""
 
-SWARM_ABLATION_OF = {"ppo_swarm_mc5km_rays_stage3_separation10": "ppo_swarm_mc5km_rays_stage2_clearance3",
+SWARM_ABLATION_OF = {"ppo_swarm_mc5km_rays_course20_stage3_separation10": "ppo_swarm_mc5km_rays_stage3_separation10",
+                     "ppo_swarm_mc5km_rays_stage3_separation10": "ppo_swarm_mc5km_rays_stage2_clearance3",
                      "ppo_swarm_mc5km_rays_stage2_clearance3": "ppo_swarm_mc5km_rays",
                      "ppo_swarm_mc5km_rays": "ppo_swarm_mc5km"}
 """A swarm method's ablation row: seed k of the method against seed k of the run it adds one

@@ -41,7 +41,8 @@ def test_a_shipped_single_uav_policy_flies_its_first_test_fields_as_committed(ru
         assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)
 
 
-@pytest.mark.parametrize("run, seed", [("ppo_swarm_mc5km_rays_stage3_separation10", 0),
+@pytest.mark.parametrize("run, seed", [("ppo_swarm_mc5km_rays_course20_stage3_separation10", 2),
+                                       ("ppo_swarm_mc5km_rays_stage3_separation10", 0),
                                        ("ppo_swarm_mc5km_rays_stage2_clearance3", 2), ("ppo_swarm_mc5km_rays", 2)])
 def test_a_shipped_swarm_policy_flies_its_first_test_field_as_committed(run, seed):
     """``ppo:baselines/rl/<run>/model.zip`` (the best seed) on the first N = 8 test field of

@@ -27,6 +27,7 @@ from __future__ import annotations
 import numpy as np
 
 from apf_marl import slots as S
+from apf_marl.controllers.perception import dead_reckoning
 from apf_marl.environment.observation import ObservationLayout
 from apf_marl.training.closing import closest_approach
 from apf_marl.training.frames import to_heading_frame
@@ -71,7 +72,7 @@ class CourseView:
             velocity = nb[..., S.NB_VELOCITY:S.NB_VELOCITY + 3]
             age = nb[..., S.nb_age(m)]
             valid = nb[..., S.nb_valid(m)] > 0.5
-            rel = nb[..., S.NB_POSITION:S.NB_POSITION + 3] + velocity * age[..., None]
+            rel = dead_reckoning(nb[..., S.NB_POSITION:S.NB_POSITION + 3], velocity, age)
             closing = velocity - obs[:, None, S.VELOCITY:S.VELOCITY + 3]
             t, offset = closest_approach(rel, closing, self.horizon)
             miss = np.sqrt(np.square(offset).sum(axis=-1))

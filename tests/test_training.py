@@ -548,6 +548,37 @@ def test_every_committed_training_config_parses_and_its_scenario_patch_fits():
         TrainConfig.from_file(path).training_scenario()
 
 
+def test_a_buffer_beyond_l_safe_widens_only_the_charged_zone():
+    """``scenario_overrides: {uav: {safe_distance: 15}}`` (the buffer stages of baselines/rl): the
+    training scenario charges a step 12 m from an obstacle or a neighbour, which the 10 m zone does
+    not, while the scored scenario keeps L_safe = 10 m and the config keeps the geodesic margin."""
+    from apf_marl import scenarios
+    from apf_marl.environment import compiled
+    from apf_marl.training.config import TrainConfig
+
+    config = TrainConfig.from_file(Path(__file__).parents[1] / "configs" / "ppo_mc5km_rays_geodesic_stage5_buffer15.yaml")
+    wide, plain = config.training_scenario(), scenarios.load(config.scenario)
+    assert (wide.uav.safe_distance, plain.uav.safe_distance) == (15.0, 10.0)
+    assert scenarios.load("monte_carlo_5km").uav.safe_distance == 10.0 and config.geodesic_margin == 10.0
+
+    def charge(s, clearance: float, separation: float) -> float:
+        """The step reward of one UAV that neither moved nor turned, at these distances."""
+        zero, position = np.zeros((1, 3)), np.zeros((1, 3))
+        _, _, rewards = compiled.step_outcome(position + 100.0, position, np.array([separation]),
+                                              np.array([[clearance]]), np.array([np.sqrt(3e4)]), zero,
+                                              np.zeros(1, bool), np.zeros(1, bool), s.uav.speed[1] * s.dt,
+                                              s.uav.safe_distance, compiled.reward_weights(s.rewards),
+                                              np.zeros(1), np.zeros(1))
+        return float(rewards[0])
+
+    clear = charge(wide, 16.0, np.inf)
+    assert charge(wide, 12.0, np.inf) == pytest.approx(clear - 30.0)  # the buffer is charged
+    assert charge(plain, 12.0, np.inf) == pytest.approx(charge(plain, 16.0, np.inf))  # 10 m: not
+    swarm = TrainConfig.from_file(Path(__file__).parents[1] / "configs"
+                                  / "ppo_swarm_mc5km_rays_course20_stage4_buffer15.yaml").training_scenario()
+    assert charge(swarm, 100.0, 12.0) == pytest.approx(charge(swarm, 100.0, 16.0) - 10.0)
+
+
 def test_the_rl_report_takes_the_interquartile_mean_across_seeds():
     """rliable's IQM of per-seed rates, with an interval inside the seeds' range."""
     pytest.importorskip("rliable")

@@ -123,6 +123,8 @@ STAGE2 := ppo_mc5km_rays_geodesic_then_clearance3_lrdecay
 STAGE_STEPS := 500000 1000000
 STAGE3 := ppo_mc5km_rays_geodesic_stage3_clearance10
 STAGE4 := ppo_mc5km_rays_geodesic_stage4_clearance30
+STAGE5_BUFFER := ppo_mc5km_rays_geodesic_stage5_buffer15
+STAGE6_BUFFER := ppo_mc5km_rays_geodesic_stage6_buffer20
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -148,11 +150,13 @@ swarm_test_eval = for n in 8 4 16; do $(BIN)/apf-marl eval --controllers $(1) \
 swarm_dev_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km_swarm \
 	--set generator.n_uavs=$(2) --set link.delay=0.1 --set link.drop=0.0 --episodes $(or $(4),20) --split development \
 	--workers 2 --out $(3) --resume --no-plots
+# $(call dev_eval,controllers,out[,fields]): the first 40 (or `fields`) development fields of monte_carlo_5km
+dev_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km --episodes $(or $(3),40) \
+	--split development --workers 2 --out $(2) --resume --no-plots
 # $(call dev_select_test,run,steps,development folder): every seed's checkpoints at `steps` on the
 # 40 development fields, the one `apf-marl select` keeps per seed, the kept ones on the test fields
 define dev_select_test
-	$(BIN)/apf-marl eval --controllers $(call checkpoints_at,$(1),$(2)) --scenario monte_carlo_5km \
-		--episodes 40 --split development --workers 2 --out $(3) --resume --no-plots
+	$(call dev_eval,$(call checkpoints_at,$(1),$(2)),$(3))
 	for s in $(RL_SEEDS); do $(BIN)/apf-marl select --run $(RL)/$(1)_seed$$s --checkpoints-only \
 		--development $(3) --out $(RL)/$(1)_devsel_seed$$s || exit 1; done
 	$(call test_eval,$(call models_of,$(1)_devsel,ppo),$(RL)/$(1)_devsel_test)
@@ -236,6 +240,18 @@ rl-baselines: $(STAMP)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)20_stage3_separation10,ppo),16,$(RL)/$(SWARM_COURSE)20_dev_n16,60)
 	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)20_stage3_separation10,ppo),8,$(RL)/$(SWARM_COURSE)20_dev_n8)
 	$(call swarm_test_eval,$(call models_of,$(SWARM_COURSE)20_stage3_separation10,ppo),$(RL)/$(SWARM_COURSE)20_stage3_separation10)
+	@# two fourth stages from it: a 15 m buffer charged (uav.safe_distance of the training scenario),
+	@# or 1 M agent-steps more at the same charges; both and the third stage on the first 60
+	@# development fields at N = 16 and N = 8
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_COURSE)20_stage4_buffer15_seed$$s && $(REBUILD) \
+		$(RL)/$(SWARM_COURSE)20_stage4_more_seed$$s; })
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)20_stage4_buffer15,ppo)$(comma)$(call \
+		models_of,$(SWARM_COURSE)20_stage4_more,ppo),16,$(RL)/$(SWARM_COURSE)20_stage4_dev_n16,60)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)20_stage3_separation10,ppo)$(comma)$(call \
+		models_of,$(SWARM_COURSE)20_stage4_buffer15,ppo)$(comma)$(call \
+		models_of,$(SWARM_COURSE)20_stage4_more,ppo),8,$(RL)/$(SWARM_COURSE)20_stage4_dev_n8,60)
+	@# the one its rule flew (the buffer) on the test fields
+	$(call swarm_test_eval,$(call models_of,$(SWARM_COURSE)20_stage4_buffer15,ppo),$(RL)/$(SWARM_COURSE)20_stage4_buffer15)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)
@@ -265,6 +281,16 @@ rl-baselines: $(STAMP)
 	$(call curriculum_stage,$(STAGE3),$(RL)/ppo_mc5km_rays_geodesic_stage3_dev/checkpoints)
 	@# a fourth, from the third stage's kept weights: the same with a step inside L_safe charged -30
 	$(call curriculum_stage,$(STAGE4),$(RL)/ppo_mc5km_rays_geodesic_stage4_dev/checkpoints)
+	@# a fifth, from the fourth stage's kept weights, charging a 15 m buffer: its final models and
+	@# the fourth stage's kept ones on the first 100 development fields
+	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE5_BUFFER)_seed$$s)
+	$(call dev_eval,$(call models_of,$(STAGE4)_devsel,ppo)$(comma)$(call models_of,$(STAGE5_BUFFER),ppo),$(RL)/$(STAGE5_BUFFER)_dev,100)
+	@# its rule passed (more safe successes there than the fourth stage), so its final models fly the test fields
+	$(call test_eval,$(call models_of,$(STAGE5_BUFFER),ppo),$(RL)/$(STAGE5_BUFFER)_test)
+	@# a sixth, from the fifth stage's final weights, with a 20 m buffer: its final models on the same
+	@# 100 development fields (below its rule, so no test fields)
+	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE6_BUFFER)_seed$$s)
+	$(call dev_eval,$(call models_of,$(STAGE6_BUFFER),ppo),$(RL)/$(STAGE6_BUFFER)_dev,100)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

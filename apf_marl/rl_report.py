@@ -29,7 +29,8 @@ from apf_marl.statistics import bootstrap_interval, mcnemar, paired_rows
 
 __all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
 
-METHODS = ("ppo_mc5km_rays_geodesic_stage4_clearance30_devsel", "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
+METHODS = ("ppo_mc5km_rays_geodesic_stage5_buffer15", "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
+           "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
            "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", "ppo_mc5km_rays_geodesic_4m_devsel",
            "ppo_mc5km_rays_geodesic_devsel", "ppo_mc5km_rays_geodesic",
            "ppo_mc5km_rays_lstm", "ppo_mc5km_rays_devsel", "ppo_mc5km_rays", "ppo_mc5km", "ppo_mc5km_2m")
@@ -45,10 +46,12 @@ runs resumed to 4 M agent-steps, at the checkpoint from 2 M on kept on the devel
 with the 2 M choice as its ablation; ``..._then_clearance3_lrdecay_devsel`` a second stage
 started from the 2 M weights, with the 2 M final models as its ablation;
 ``..._stage3_clearance10_devsel`` a third stage started from the second stage's kept weights,
-with those as its ablation, and ``..._stage4_clearance30_devsel`` a fourth from the third's).  A method
+with those as its ablation, ``..._stage4_clearance30_devsel`` a fourth from the third's, and
+``..._stage5_buffer15`` a fifth charging a 15 m buffer, from the fourth's).  A method
 with no ``_test`` folder (not flown on the test fields) is left out."""
 
-ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage4_clearance30_devsel": "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
+ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage5_buffer15": "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
+               "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel": "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
                "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel":
                "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel",
                "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel": "ppo_mc5km_rays_geodesic",
@@ -70,13 +73,16 @@ CURVES_OF = ("ppo_mc5km_rays_geodesic", "ppo_mc5km_rays_lstm", "ppo_mc5km_rays",
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
-SWARM_METHODS = ("ppo_swarm_mc5km_rays_course20_stage3_separation10", "ppo_swarm_mc5km_rays_stage3_separation10",
+SWARM_METHODS = ("ppo_swarm_mc5km_rays_course20_stage4_buffer15", "ppo_swarm_mc5km_rays_course20_stage3_separation10",
+                 "ppo_swarm_mc5km_rays_stage3_separation10",
                  "ppo_swarm_mc5km_rays_stage2_clearance3",
                  "ppo_swarm_mc5km_rays", "ppo_swarm_mc5km", "residual_swarm_mc5km", "ppo_swarm_2km")
 """The learned swarm methods: ``<base>/<method>_seed*/`` and ``<base>/<method>_test_n<N>/`` (the
 ``monte_carlo_5km_swarm`` test split at N UAVs), scored beside ``baselines/swarm_<N>``."""
 
-SWARM_ABLATION_OF = {"ppo_swarm_mc5km_rays_course20_stage3_separation10": "ppo_swarm_mc5km_rays_stage3_separation10",
+SWARM_ABLATION_OF = {"ppo_swarm_mc5km_rays_course20_stage4_buffer15":
+                     "ppo_swarm_mc5km_rays_course20_stage3_separation10",
+                     "ppo_swarm_mc5km_rays_course20_stage3_separation10": "ppo_swarm_mc5km_rays_stage3_separation10",
                      "ppo_swarm_mc5km_rays_stage3_separation10": "ppo_swarm_mc5km_rays_stage2_clearance3",
                      "ppo_swarm_mc5km_rays_stage2_clearance3": "ppo_swarm_mc5km_rays",
                      "ppo_swarm_mc5km_rays": "ppo_swarm_mc5km"}

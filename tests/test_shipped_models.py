@@ -25,7 +25,8 @@ def shipped_model_and_rows(run: str, seed: int, scored: str) -> tuple[Path, dict
     return model, committed
 
 
-@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage4_clearance30_devsel", 2),
+@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage5_buffer15", 2),
+                                       ("ppo_mc5km_rays_geodesic_stage4_clearance30_devsel", 2),
                                        ("ppo_mc5km_rays_geodesic_stage3_clearance10_devsel", 2),
                                        ("ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", 1),
                                        ("ppo_mc5km_rays_geodesic_devsel", 1), ("ppo_mc5km_rays_geodesic", 1), ("ppo_mc5km_rays_devsel", 0), ("ppo_mc5km_rays", 1), ("ppo_mc5km", 1)])
@@ -41,7 +42,8 @@ def test_a_shipped_single_uav_policy_flies_its_first_test_fields_as_committed(ru
         assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)
 
 
-@pytest.mark.parametrize("run, seed", [("ppo_swarm_mc5km_rays_course20_stage3_separation10", 2),
+@pytest.mark.parametrize("run, seed", [("ppo_swarm_mc5km_rays_course20_stage4_buffer15", 2),
+                                       ("ppo_swarm_mc5km_rays_course20_stage3_separation10", 2),
                                        ("ppo_swarm_mc5km_rays_stage3_separation10", 0),
                                        ("ppo_swarm_mc5km_rays_stage2_clearance3", 2), ("ppo_swarm_mc5km_rays", 2)])
 def test_a_shipped_swarm_policy_flies_its_first_test_field_as_committed(run, seed):

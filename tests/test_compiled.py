@@ -532,12 +532,13 @@ FOUR_WAY = {  # UAVs crossing within 200 m, at different distances from their go
 }
 
 
-def test_env_steps_do_not_depend_on_the_kernels(monkeypatch):
+@pytest.mark.parametrize("rewards", [{"clearance": -2.0}, {"clearance": -2.0, "buffer": 25.0, "intrusion": -5.0}])
+def test_env_steps_do_not_depend_on_the_kernels(monkeypatch, rewards):
     """What ``UavSwarmEnv.step`` returns — observations, rewards, terminations, truncations and
     infos — with the kernels and with numpy, the same actions in both (noisy negotiated APF
-    commands: close encounters, separation penalties, agents ending)."""
-    envs = [apf_marl.parallel_env(FOUR_WAY, link={"delay": 0.2, "drop": 0.2}, rewards={"clearance": -2.0})
-            for _ in range(2)]
+    commands: close encounters, separation penalties, agents ending), with the charged zone at
+    L_safe and with a buffer and an inner tier."""
+    envs = [apf_marl.parallel_env(FOUR_WAY, link={"delay": 0.2, "drop": 0.2}, rewards=rewards) for _ in range(2)]
     ctrl = controllers.make("negotiated_apf", envs[0])
     out = [env.reset(seed=7)[0] for env in envs]
     rng = np.random.default_rng(7)
@@ -623,9 +624,10 @@ def test_the_kernels_reward_weights_are_every_reward_field_by_name():
     from apf_marl.environment.compiled import RewardWeights, reward_weights
     from apf_marl.scenarios.spec import RewardSpec
 
-    assert set(RewardWeights._fields) == set(RewardSpec.model_fields)
-    spec = RewardSpec(progress=2.0, goal=50.0, collision=-7.0, separation=-0.5, clearance=-3.0, control=-0.25)
-    assert RewardWeights(*reward_weights(spec))._asdict() == spec.model_dump()
+    assert set(RewardWeights._fields) == set(RewardSpec.model_fields) - {"buffer"}  # buffer: a distance
+    spec = RewardSpec(progress=2.0, goal=50.0, collision=-7.0, separation=-0.5, clearance=-3.0, control=-0.25,
+                      intrusion=-4.0)
+    assert RewardWeights(*reward_weights(spec))._asdict() == spec.model_dump(exclude={"buffer"})
 
 
 @pytest.mark.parametrize("scenario, switches", [("monte_carlo_5km_swarm", {"bounds": True, "surface": True}),

@@ -567,7 +567,7 @@ def test_a_buffer_beyond_l_safe_widens_only_the_charged_zone():
         _, _, rewards = compiled.step_outcome(position + 100.0, position, np.array([separation]),
                                               np.array([[clearance]]), np.array([np.sqrt(3e4)]), zero,
                                               np.zeros(1, bool), np.zeros(1, bool), s.uav.speed[1] * s.dt,
-                                              s.uav.safe_distance, compiled.reward_weights(s.rewards),
+                                              compiled.charge_zones(s), compiled.reward_weights(s.rewards),
                                               np.zeros(1), np.zeros(1))
         return float(rewards[0])
 
@@ -577,6 +577,36 @@ def test_a_buffer_beyond_l_safe_widens_only_the_charged_zone():
     swarm = TrainConfig.from_file(Path(__file__).parents[1] / "configs"
                                   / "ppo_swarm_mc5km_rays_course20_stage4_buffer15.yaml").training_scenario()
     assert charge(swarm, 100.0, 12.0) == pytest.approx(charge(swarm, 100.0, 16.0) - 10.0)
+
+
+def test_rewards_buffer_and_intrusion_charge_two_tiers_and_leave_l_safe_alone():
+    """``rewards: {buffer: 15, clearance: -30, intrusion: -30}``: a step 12 m from an obstacle
+    pays the buffer's charge, one 8 m away that and the inner tier's, one 16 m away neither; the
+    UAV's L_safe, which scoring reads, stays 10 m (a buffer set through ``uav.safe_distance``
+    moves both zones)."""
+    from apf_marl import scenarios
+    from apf_marl.environment import compiled
+
+    s = scenarios.load("train_fields_2km")
+    tiers = scenarios.load("train_fields_2km", rewards={"clearance": -30.0, "buffer": 15.0, "intrusion": -30.0})
+    assert tiers.uav.safe_distance == 10.0 and compiled.charge_zones(tiers) == (10.0, 15.0)
+    assert compiled.charge_zones(s) == (10.0, 10.0)
+
+    def charge(clearance: float, scenario=tiers) -> float:
+        zero, position = np.zeros((1, 3)), np.zeros((1, 3))
+        _, _, rewards = compiled.step_outcome(position + 100.0, position, np.array([np.inf]), np.array([[clearance]]),
+                                              np.array([np.sqrt(3e4)]), zero, np.zeros(1, bool), np.zeros(1, bool),
+                                              scenario.uav.speed[1] * scenario.dt, compiled.charge_zones(scenario),
+                                              compiled.reward_weights(scenario.rewards), np.zeros(1), np.zeros(1))
+        return float(rewards[0])
+
+    assert charge(12.0) == pytest.approx(charge(16.0) - 30.0)
+    assert charge(8.0) == pytest.approx(charge(16.0) - 60.0)
+    # without the inner tier, rewards.buffer charges the steps that uav.safe_distance did
+    buffer = scenarios.load("train_fields_2km", rewards={"clearance": -30.0, "buffer": 15.0})
+    moved = scenarios.load("train_fields_2km", uav={"safe_distance": 15.0}, rewards={"clearance": -30.0})
+    for d in (5.0, 9.0, 12.0, 14.9, 15.1, 30.0):
+        assert charge(d, buffer) == charge(d, moved)
 
 
 def test_the_rl_report_takes_the_interquartile_mean_across_seeds():

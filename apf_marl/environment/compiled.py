@@ -22,8 +22,8 @@ from apf_marl.slots import (
 from apf_marl.world.angles import wrap_angle_scalar
 from apf_marl.world.compiled import maximum, minimum, neighbor_block, obstacle_block
 
-__all__ = ["LinkView", "ObstacleView", "OwnState", "RewardWeights", "SlotSettings", "observations", "reward_weights",
-           "step_outcome"]
+__all__ = ["ChargeZones", "LinkView", "ObstacleView", "OwnState", "RewardWeights", "SlotSettings", "charge_zones",
+           "observations", "reward_weights", "step_outcome"]
 
 
 class OwnState(NamedTuple):
@@ -131,22 +131,40 @@ class RewardWeights(NamedTuple):
     control: float
     time: float
     heading: float
+    intrusion: float
+
+
+class ChargeZones(NamedTuple):
+    """The distances a step is charged within, m, as :func:`step_outcome` reads them:
+    ``safe_distance`` (L_safe, ``intrusion``'s) and ``buffer`` (``separation``'s and ``clearance``'s)."""
+
+    safe_distance: float
+    buffer: float
 
 
 def reward_weights(spec: Any) -> tuple:
     """A :class:`RewardWeights` of a ``RewardSpec``, as the plain tuple a kernel takes (read by
-    the field names, which ``tests/test_compiled.py`` holds equal to ``RewardSpec``'s)."""
+    the field names, which ``tests/test_compiled.py`` holds equal to ``RewardSpec``'s weights)."""
     return tuple(float(getattr(spec, name)) for name in RewardWeights._fields)
+
+
+def charge_zones(scenario: Any) -> tuple:
+    """A :class:`ChargeZones` of a ``Scenario`` (``rewards.buffer``, or L_safe when it is unset),
+    as the plain tuple a kernel takes."""
+    safe = float(scenario.uav.safe_distance)
+    buffer = scenario.rewards.buffer
+    return (safe, safe if buffer is None else float(buffer))
 
 
 @njit
 def step_outcome(goal, position, separation, clearance, d_prev, action, reached, failed, progress_scale,
-                 safe_distance, weights, heading_before, heading):
+                 zones, weights, heading_before, heading):
     """Goal distances, each UAV's nearest separation (``separation``, the world's: to UAVs active
     before the step) and the rewards of :meth:`UavSwarmEnv.step` (``clearance (N, M)``, the
-    world's; ``weights``: :class:`RewardWeights`; the headings before and after the step):
-    ``(d_now, min_separation, rewards)``."""
+    world's; ``zones``: :class:`ChargeZones`; ``weights``: :class:`RewardWeights`; the headings
+    before and after the step): ``(d_now, min_separation, rewards)``."""
     w = RewardWeights(*weights)
+    z = ChargeZones(*zones)
     n = position.shape[0]
     d_now = np.empty(n)
     min_sep = np.empty(n)
@@ -165,7 +183,9 @@ def step_outcome(goal, position, separation, clearance, d_prev, action, reached,
             nearest = minimum(nearest, clearance[i, k])
         rewards[i] = (w.progress * progress + w.goal * (1.0 if reached[i] else 0.0)
                       + w.collision * (1.0 if failed[i] else 0.0)
-                      + w.separation * (1.0 if sep < safe_distance else 0.0)
-                      + w.clearance * (1.0 if nearest < safe_distance else 0.0) + w.control * effort
+                      + w.separation * (1.0 if sep < z.buffer else 0.0)
+                      + w.clearance * (1.0 if nearest < z.buffer else 0.0)
+                      + w.intrusion * (1.0 if sep < z.safe_distance or nearest < z.safe_distance else 0.0)
+                      + w.control * effort
                       + w.time + w.heading * abs(wrap_angle_scalar(heading[i] - heading_before[i])))
     return d_now, min_sep, rewards

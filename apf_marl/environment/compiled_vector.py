@@ -23,7 +23,7 @@ import numpy as np
 
 from apf_marl._jit import AVAILABLE, njit, prange
 from apf_marl.environment.compiled import (
-    LinkView, ObstacleView, OwnState, SlotSettings, observations, reward_weights, step_outcome,
+    LinkView, ObstacleView, OwnState, SlotSettings, charge_zones, observations, reward_weights, step_outcome,
 )
 from apf_marl.world.compiled import broadcast_live, broadcast_mask, deliver_packets, queue_packets, step
 
@@ -47,7 +47,7 @@ class VectorSlot(NamedTuple):
     link: tuple  # (ring, pair_step, live_until, sending, pending_mask, pending_step, counters, drop_draw)
     link_settings: tuple  # (delay_steps, history, max_age_steps, dt, drop)
     observe: tuple  # (n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity)
-    outcome: tuple  # (d_prev (N,), max_steps, progress_scale, safe_distance, RewardWeights)
+    outcome: tuple  # (d_prev (N,), max_steps, progress_scale, ChargeZones, RewardWeights)
 
 
 class VectorOutput(NamedTuple):
@@ -97,7 +97,7 @@ def slot_of(env: Any, drop_draw: np.ndarray) -> tuple:
         (link.delay_steps, link.history, link.max_age_steps, link.dt, link.drop),
         (env.layout.n_neighbors, env.layout.n_obstacles, w.obstacles.n > 0, float(s.uav.sensing_range), low, high,
          w.goal_velocity),
-        (env._goal_distance, s.max_steps, s.uav.speed[1] * s.dt, s.uav.safe_distance, reward_weights(r)),
+        (env._goal_distance, s.max_steps, s.uav.speed[1] * s.dt, charge_zones(s), reward_weights(r)),
     )
 
 
@@ -173,10 +173,10 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
     queue_packets(pending_mask, pending_step, counters, mask, attempted, now, drop, drop_draw)  # DataLink._send
     deliver_packets(pending_mask, pending_step, counters, pair_step, delay_steps, now)  # DataLink.deliver
     # UavSwarmEnv.advance: outcome, then the observations
-    d_prev, max_steps, progress_scale, safe_distance, weights = outcome
+    d_prev, max_steps, progress_scale, zones, weights = outcome
     goal = ctx[4]
     d_now, min_sep, rewards = step_outcome(goal, position, separation, clearance, d_prev, action, reached, failed,
-                                           progress_scale, safe_distance, weights, heading_before, heading)
+                                           progress_scale, zones, weights, heading_before, heading)
     d_prev[:] = d_now
     n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity = observe
     obs = observations(OwnState(position, velocity, speed, heading, gamma, goal, goal_velocity),

@@ -342,20 +342,23 @@ class UavSwarmEnv(ParallelEnv):
         if _jit.ENABLED:
             d_now, min_sep, rewards = compiled_env.step_outcome(
                 world.goal, world.position, world.separation, world.clearance, d_prev, action, events.reached,
-                events.failed, s.uav.speed[1] * s.dt, s.uav.safe_distance, compiled_env.reward_weights(s.rewards),
-                heading_before, world.heading,
+                events.failed, s.uav.speed[1] * s.dt, compiled_env.charge_zones(s),
+                compiled_env.reward_weights(s.rewards), heading_before, world.heading,
             )
         else:
             to_goal = world.goal - world.position
             d_now = np.sqrt((to_goal * to_goal).sum(axis=1))
             min_sep = world.separation
+            nearest = world.clearance.min(axis=1, initial=np.inf)
+            safe, buffer = compiled_env.charge_zones(s)
             rewards = step_rewards(
                 s.rewards,
                 (d_prev - d_now) / (s.uav.speed[1] * s.dt),
                 events.reached,
                 events.failed,
-                min_sep < s.uav.safe_distance,
-                world.clearance.min(axis=1, initial=np.inf) < s.uav.safe_distance,
+                min_sep < buffer,
+                nearest < buffer,
+                (min_sep < safe) | (nearest < safe),
                 clip(action[:, 1:3], -1.0, 1.0),
                 heading_turned(heading_before, world.heading),
             )

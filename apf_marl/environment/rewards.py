@@ -22,11 +22,13 @@ def step_rewards(
     failed: np.ndarray,
     separation_violation: np.ndarray,
     clearance_violation: np.ndarray,
+    intrusion: np.ndarray,
     turn_climb_action: np.ndarray,
     turned: np.ndarray,
 ) -> np.ndarray:
-    """r = w_p·progress + w_g·reached + w_c·failed + w_s·(UAV closer than L_safe)
-    + w_o·(obstacle closer than L_safe) + w_u·mean(a_ω², a_μ²) + w_t + w_h·|Δψ|.
+    """r = w_p·progress + w_g·reached + w_c·failed + w_s·(UAV closer than the buffer)
+    + w_o·(obstacle closer than the buffer) + w_i·(either closer than L_safe)
+    + w_u·mean(a_ω², a_μ²) + w_t + w_h·|Δψ|  (the buffer is L_safe unless ``rewards.buffer`` is set).
 
     ``progress`` is the reduction of the goal distance over the step in units of v_max·dt (1 at
     full speed straight at the goal); ``turn_climb_action (N, 2)`` the clipped normalised ω, μ;
@@ -39,6 +41,7 @@ def step_rewards(
         + weights.collision * failed
         + weights.separation * separation_violation
         + weights.clearance * clearance_violation
+        + weights.intrusion * intrusion
         + weights.control * effort
         + weights.time
         + weights.heading * turned

@@ -392,10 +392,17 @@ class RewardSpec(Spec):
     collision: Weight = -100.0
     """On a collision or leaving the bounds."""
     separation: Weight = -1.0
-    """Per step with a neighbor closer than safe_distance."""
+    """Per step with a neighbor closer than ``buffer`` (L_safe unless set)."""
     clearance: Weight = 0.0
-    """Per step with an obstacle closer than safe_distance (off by default; the training fields
-    of learned policies turn it on)."""
+    """Per step with an obstacle closer than ``buffer`` (L_safe unless set; off by default: the
+    training fields of learned policies turn it on)."""
+    buffer: Positive | None = None
+    """The distance, m, within which ``separation`` and ``clearance`` charge a step (None: the
+    UAV's ``safe_distance``, L_safe).  Wider than L_safe, it charges a policy before it breaks
+    the safety distance; scoring always keeps L_safe."""
+    intrusion: Weight = 0.0
+    """Per step with an obstacle or a neighbor closer than L_safe (``uav.safe_distance``), on top
+    of ``separation`` and ``clearance`` (off by default): with a ``buffer``, a dearer inner tier."""
     control: Weight = -0.01
     """Times the mean square of the normalised turn and climb commands."""
     time: Weight = 0.0

@@ -125,6 +125,8 @@ STAGE3 := ppo_mc5km_rays_geodesic_stage3_clearance10
 STAGE4 := ppo_mc5km_rays_geodesic_stage4_clearance30
 STAGE5_BUFFER := ppo_mc5km_rays_geodesic_stage5_buffer15
 STAGE6_BUFFER := ppo_mc5km_rays_geodesic_stage6_buffer20
+STAGE6_TIERS := ppo_mc5km_rays_geodesic_stage6_tiers
+STAGE6_MORE := ppo_mc5km_rays_geodesic_stage6_buffer15_more
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -252,6 +254,10 @@ rl-baselines: $(STAMP)
 		models_of,$(SWARM_COURSE)20_stage4_more,ppo),8,$(RL)/$(SWARM_COURSE)20_stage4_dev_n8,60)
 	@# the one its rule flew (the buffer) on the test fields
 	$(call swarm_test_eval,$(call models_of,$(SWARM_COURSE)20_stage4_buffer15,ppo),$(RL)/$(SWARM_COURSE)20_stage4_buffer15)
+	@# a fifth from the buffer stage with obstacles charged -10: on the first 60 development fields at N = 8 and 16
+	$(call side_by_side,$(REBUILD) $(RL)/$(SWARM_COURSE)20_stage5_clearance10_seed$$s)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)20_stage5_clearance10,ppo),8,$(RL)/$(SWARM_COURSE)20_stage5_clearance10_dev_n8,60)
+	$(call swarm_dev_eval,$(call models_of,$(SWARM_COURSE)20_stage5_clearance10,ppo),16,$(RL)/$(SWARM_COURSE)20_stage5_clearance10_dev_n16,60)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)
@@ -291,6 +297,12 @@ rl-baselines: $(STAMP)
 	@# 100 development fields (below its rule, so no test fields)
 	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE6_BUFFER)_seed$$s)
 	$(call dev_eval,$(call models_of,$(STAGE6_BUFFER),ppo),$(RL)/$(STAGE6_BUFFER)_dev,100)
+	@# two more sixth stages from the fifth's final weights, declared with one rule: the 15 m buffer
+	@# with a further charge inside L_safe, and its twin without it; both on the same 100 fields
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(STAGE6_TIERS)_seed$$s && $(REBUILD) $(RL)/$(STAGE6_MORE)_seed$$s; })
+	$(call dev_eval,$(call models_of,$(STAGE6_TIERS),ppo)$(comma)$(call models_of,$(STAGE6_MORE),ppo),$(RL)/ppo_mc5km_rays_geodesic_stage6_dev,100)
+	@# the rule flew the one with more safe successes there (the twin, 278 against 275; the fifth stage 274)
+	$(call test_eval,$(call models_of,$(STAGE6_MORE),ppo),$(RL)/$(STAGE6_MORE)_test)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

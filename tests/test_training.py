@@ -430,6 +430,13 @@ def test_init_from_starts_a_run_from_another_models_weights_and_records_them(tmp
     assert not all(torch.allclose(earlier[k], own[k], atol=1e-6) for k in earlier)
     record = json.loads((tmp_path / "b" / "init_from.json").read_text())
     assert record == {"init_from": str(first), "policy_sha256": policy_sha256(first), "its_agent_steps": 512}
+    # reset_log_std: the same weights, but exploring at log σ = log_std_init
+    quiet = train(stage.model_copy(update={"reset_log_std": True, "log_std_init": -3.0}), tmp_path / "q",
+                  progress=False, init_from=first)
+    hushed = weights(quiet)
+    assert torch.allclose(hushed["log_std"], torch.full_like(hushed["log_std"], -3.0), atol=1e-6)
+    assert not torch.allclose(earlier["log_std"], hushed["log_std"], atol=1e-3)
+    assert all(torch.allclose(earlier[k], hushed[k], atol=1e-6) for k in earlier if k != "log_std")
     # refused, and the folder left as it was: another network, a resume, a missing file
     with pytest.raises(TrainConfigError, match="net_arch"):
         train(TrainConfig(timesteps=256, net_arch=[16], **base), tmp_path / "d", progress=False, init_from=first)

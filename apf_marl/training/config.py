@@ -109,6 +109,10 @@ class TrainConfig(BaseModel):
     log_std_init: float = 0.0
     """Initial log σ of the Gaussian policy (a residual starts quieter with a negative value).
     With ``use_sde``, the log σ of gSDE's noise weights, one per latent feature and action."""
+    reset_log_std: bool = False
+    """With ``--init-from``: start from the other model's weights but with log σ set to
+    ``log_std_init`` (off: its log σ too).  A late stage that explores quietly sees in training
+    what its deterministic policy does in evaluation (docs/training.md, "Quiet exploration")."""
     use_sde: bool = False
     """Explore with generalised state-dependent noise (gSDE, Raffin, Kober & Stulp, CoRL 2021;
     SB3's ``use_sde``) instead of noise drawn afresh at every step: the noise is a linear map of the policy's

@@ -139,10 +139,14 @@ def policy_sha256(model_zip: str | Path) -> str:
         return hashlib.sha256(z.read("policy.pth")).hexdigest()
 
 
-def _start_from_weights(model: Any, source_model: Any, source: Path, out: Path) -> None:
+def _start_from_weights(model: Any, source_model: Any, source: Path, out: Path,
+                        log_std: float | None = None) -> None:
     """Give ``model`` the policy weights of ``source_model`` (loaded from ``source``; the optimiser
-    starts afresh) and record where they came from in ``out/init_from.json``."""
+    starts afresh), with every log σ set to ``log_std`` unless it is None, and record where they
+    came from in ``out/init_from.json``."""
     import json
+
+    import torch
 
     if (source_model.observation_space != model.observation_space
             or source_model.action_space != model.action_space):
@@ -153,6 +157,11 @@ def _start_from_weights(model: Any, source_model: Any, source: Path, out: Path) 
         model.policy.load_state_dict(source_model.policy.state_dict())
     except RuntimeError as e:  # another net_arch
         raise TrainConfigError(f"--init-from {source}: its network is not this run's net_arch ({e})") from None
+    if log_std is not None:
+        if not isinstance(getattr(model.policy, "log_std", None), torch.nn.Parameter):
+            raise TrainConfigError("reset_log_std: this policy has no log σ of its own to reset")
+        with torch.no_grad():
+            model.policy.log_std.fill_(log_std)
     record = {"init_from": str(source), "policy_sha256": policy_sha256(source),
               "its_agent_steps": int(source_model.num_timesteps)}
     (out / INIT_FROM).write_text(json.dumps(record, indent=1) + "\n")
@@ -252,7 +261,8 @@ def train(
         )
         if init_from is not None:
             try:
-                _start_from_weights(model, source_model, Path(init_from), out)
+                _start_from_weights(model, source_model, Path(init_from), out,
+                                    config.log_std_init if config.reset_log_std else None)
             except TrainConfigError:
                 saved.unlink()  # a refused start leaves the folder as it was
                 if not any(out.iterdir()):

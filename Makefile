@@ -127,6 +127,8 @@ STAGE5_BUFFER := ppo_mc5km_rays_geodesic_stage5_buffer15
 STAGE6_BUFFER := ppo_mc5km_rays_geodesic_stage6_buffer20
 STAGE6_TIERS := ppo_mc5km_rays_geodesic_stage6_tiers
 STAGE6_MORE := ppo_mc5km_rays_geodesic_stage6_buffer15_more
+STAGE7_QUIET := ppo_mc5km_rays_geodesic_stage7_quiet
+STAGE7_MORE := ppo_mc5km_rays_geodesic_stage7_more
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -303,6 +305,12 @@ rl-baselines: $(STAMP)
 	$(call dev_eval,$(call models_of,$(STAGE6_TIERS),ppo)$(comma)$(call models_of,$(STAGE6_MORE),ppo),$(RL)/ppo_mc5km_rays_geodesic_stage6_dev,100)
 	@# the rule flew the one with more safe successes there (the twin, 278 against 275; the fifth stage 274)
 	$(call test_eval,$(call models_of,$(STAGE6_MORE),ppo),$(RL)/$(STAGE6_MORE)_test)
+	@# two seventh stages from the twin's final weights, declared with one rule: quiet exploration
+	@# (log sigma reset to -3) and its twin at the sixth stage's own sigma; both on the same 100 fields
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(STAGE7_QUIET)_seed$$s && $(REBUILD) $(RL)/$(STAGE7_MORE)_seed$$s; })
+	$(call dev_eval,$(call models_of,$(STAGE7_QUIET),ppo)$(comma)$(call models_of,$(STAGE7_MORE),ppo),$(RL)/ppo_mc5km_rays_geodesic_stage7_dev,100)
+	@# the rule flew the twin (286 against the quiet stage's 272 and the sixth stage's 278)
+	$(call test_eval,$(call models_of,$(STAGE7_MORE),ppo),$(RL)/$(STAGE7_MORE)_test)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

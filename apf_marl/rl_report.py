@@ -29,7 +29,8 @@ from apf_marl.statistics import bootstrap_interval, mcnemar, paired_rows
 
 __all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
 
-METHODS = ("ppo_mc5km_rays_geodesic_stage6_buffer15_more", "ppo_mc5km_rays_geodesic_stage5_buffer15",
+METHODS = ("ppo_mc5km_rays_geodesic_stage7_more", "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
+           "ppo_mc5km_rays_geodesic_stage5_buffer15",
            "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
            "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
            "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", "ppo_mc5km_rays_geodesic_4m_devsel",
@@ -48,11 +49,13 @@ with the 2 M choice as its ablation; ``..._then_clearance3_lrdecay_devsel`` a se
 started from the 2 M weights, with the 2 M final models as its ablation;
 ``..._stage3_clearance10_devsel`` a third stage started from the second stage's kept weights,
 with those as its ablation, ``..._stage4_clearance30_devsel`` a fourth from the third's,
-``..._stage5_buffer15`` a fifth charging a 15 m buffer, from the fourth's, and
-``..._stage6_buffer15_more`` a sixth at the same charges, from the fifth's).  A method
+``..._stage5_buffer15`` a fifth charging a 15 m buffer, from the fourth's,
+``..._stage6_buffer15_more`` a sixth at the same charges, from the fifth's, and
+``..._stage7_more`` a seventh at the same charges, from the sixth's).  A method
 with no ``_test`` folder (not flown on the test fields) is left out."""
 
-ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage6_buffer15_more": "ppo_mc5km_rays_geodesic_stage5_buffer15",
+ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage7_more": "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
+               "ppo_mc5km_rays_geodesic_stage6_buffer15_more": "ppo_mc5km_rays_geodesic_stage5_buffer15",
                "ppo_mc5km_rays_geodesic_stage5_buffer15": "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
                "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel": "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
                "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel":

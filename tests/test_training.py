@@ -555,12 +555,24 @@ def test_every_committed_training_config_parses_and_its_scenario_patch_fits():
         TrainConfig.from_file(path).training_scenario()
 
 
+def step_charge(s, clearance: float, separation: float = np.inf) -> float:
+    """The compiled step reward in scenario ``s`` of one UAV that neither moved nor turned, with
+    its nearest obstacle surface ``clearance`` and its nearest neighbour ``separation`` away."""
+    from apf_marl.environment import compiled
+
+    zero, position = np.zeros((1, 3)), np.zeros((1, 3))
+    _, _, rewards = compiled.step_outcome(position + 100.0, position, np.array([separation]), np.array([[clearance]]),
+                                          np.array([np.sqrt(3e4)]), zero, np.zeros(1, bool), np.zeros(1, bool),
+                                          s.uav.speed[1] * s.dt, compiled.charge_zones(s),
+                                          compiled.reward_weights(s.rewards), np.zeros(1), np.zeros(1))
+    return float(rewards[0])
+
+
 def test_a_buffer_beyond_l_safe_widens_only_the_charged_zone():
     """``scenario_overrides: {uav: {safe_distance: 15}}`` (the buffer stages of baselines/rl): the
     training scenario charges a step 12 m from an obstacle or a neighbour, which the 10 m zone does
     not, while the scored scenario keeps L_safe = 10 m and the config keeps the geodesic margin."""
     from apf_marl import scenarios
-    from apf_marl.environment import compiled
     from apf_marl.training.config import TrainConfig
 
     config = TrainConfig.from_file(Path(__file__).parents[1] / "configs" / "ppo_mc5km_rays_geodesic_stage5_buffer15.yaml")
@@ -568,22 +580,12 @@ def test_a_buffer_beyond_l_safe_widens_only_the_charged_zone():
     assert (wide.uav.safe_distance, plain.uav.safe_distance) == (15.0, 10.0)
     assert scenarios.load("monte_carlo_5km").uav.safe_distance == 10.0 and config.geodesic_margin == 10.0
 
-    def charge(s, clearance: float, separation: float) -> float:
-        """The step reward of one UAV that neither moved nor turned, at these distances."""
-        zero, position = np.zeros((1, 3)), np.zeros((1, 3))
-        _, _, rewards = compiled.step_outcome(position + 100.0, position, np.array([separation]),
-                                              np.array([[clearance]]), np.array([np.sqrt(3e4)]), zero,
-                                              np.zeros(1, bool), np.zeros(1, bool), s.uav.speed[1] * s.dt,
-                                              compiled.charge_zones(s), compiled.reward_weights(s.rewards),
-                                              np.zeros(1), np.zeros(1))
-        return float(rewards[0])
-
-    clear = charge(wide, 16.0, np.inf)
-    assert charge(wide, 12.0, np.inf) == pytest.approx(clear - 30.0)  # the buffer is charged
-    assert charge(plain, 12.0, np.inf) == pytest.approx(charge(plain, 16.0, np.inf))  # 10 m: not
+    clear = step_charge(wide, 16.0)
+    assert step_charge(wide, 12.0) == pytest.approx(clear - 30.0)  # the buffer is charged
+    assert step_charge(plain, 12.0) == pytest.approx(step_charge(plain, 16.0))  # 10 m: not
     swarm = TrainConfig.from_file(Path(__file__).parents[1] / "configs"
                                   / "ppo_swarm_mc5km_rays_course20_stage4_buffer15.yaml").training_scenario()
-    assert charge(swarm, 100.0, 12.0) == pytest.approx(charge(swarm, 100.0, 16.0) - 10.0)
+    assert step_charge(swarm, 100.0, 12.0) == pytest.approx(step_charge(swarm, 100.0, 16.0) - 10.0)
 
 
 def test_rewards_buffer_and_intrusion_charge_two_tiers_and_leave_l_safe_alone():
@@ -599,21 +601,13 @@ def test_rewards_buffer_and_intrusion_charge_two_tiers_and_leave_l_safe_alone():
     assert tiers.uav.safe_distance == 10.0 and compiled.charge_zones(tiers) == (10.0, 15.0)
     assert compiled.charge_zones(s) == (10.0, 10.0)
 
-    def charge(clearance: float, scenario=tiers) -> float:
-        zero, position = np.zeros((1, 3)), np.zeros((1, 3))
-        _, _, rewards = compiled.step_outcome(position + 100.0, position, np.array([np.inf]), np.array([[clearance]]),
-                                              np.array([np.sqrt(3e4)]), zero, np.zeros(1, bool), np.zeros(1, bool),
-                                              scenario.uav.speed[1] * scenario.dt, compiled.charge_zones(scenario),
-                                              compiled.reward_weights(scenario.rewards), np.zeros(1), np.zeros(1))
-        return float(rewards[0])
-
-    assert charge(12.0) == pytest.approx(charge(16.0) - 30.0)
-    assert charge(8.0) == pytest.approx(charge(16.0) - 60.0)
+    assert step_charge(tiers, 12.0) == pytest.approx(step_charge(tiers, 16.0) - 30.0)
+    assert step_charge(tiers, 8.0) == pytest.approx(step_charge(tiers, 16.0) - 60.0)
     # without the inner tier, rewards.buffer charges the steps that uav.safe_distance did
     buffer = scenarios.load("train_fields_2km", rewards={"clearance": -30.0, "buffer": 15.0})
     moved = scenarios.load("train_fields_2km", uav={"safe_distance": 15.0}, rewards={"clearance": -30.0})
     for d in (5.0, 9.0, 12.0, 14.9, 15.1, 30.0):
-        assert charge(d, buffer) == charge(d, moved)
+        assert step_charge(buffer, d) == step_charge(moved, d)
 
 
 def test_the_rl_report_takes_the_interquartile_mean_across_seeds():

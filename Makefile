@@ -165,6 +165,14 @@ define dev_select_test
 		--development $(3) --out $(RL)/$(1)_devsel_seed$$s || exit 1; done
 	$(call test_eval,$(call models_of,$(1)_devsel,ppo),$(RL)/$(1)_devsel_test)
 endef
+# $(call twin_stages,run,twin,development folder,flown): two stages declared with one rule, their
+# seeds rebuilt side by side, both on the first 100 development fields, and the one the rule flew
+# (`flown`) on the test fields
+define twin_stages
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(1)_seed$$s && $(REBUILD) $(RL)/$(2)_seed$$s; })
+	$(call dev_eval,$(call models_of,$(1),ppo)$(comma)$(call models_of,$(2),ppo),$(3),100)
+	$(call test_eval,$(call models_of,$(4),ppo),$(RL)/$(4)_test)
+endef
 # $(call curriculum_stage,run,development folder): a stage that starts from an earlier one's weights
 # (init_from.json): its seeds rebuilt with their checkpoints, then dev_select_test at STAGE_STEPS
 define curriculum_stage
@@ -300,17 +308,13 @@ rl-baselines: $(STAMP)
 	$(call side_by_side,$(REBUILD) $(RL)/$(STAGE6_BUFFER)_seed$$s)
 	$(call dev_eval,$(call models_of,$(STAGE6_BUFFER),ppo),$(RL)/$(STAGE6_BUFFER)_dev,100)
 	@# two more sixth stages from the fifth's final weights, declared with one rule: the 15 m buffer
-	@# with a further charge inside L_safe, and its twin without it; both on the same 100 fields
-	$(call side_by_side,{ $(REBUILD) $(RL)/$(STAGE6_TIERS)_seed$$s && $(REBUILD) $(RL)/$(STAGE6_MORE)_seed$$s; })
-	$(call dev_eval,$(call models_of,$(STAGE6_TIERS),ppo)$(comma)$(call models_of,$(STAGE6_MORE),ppo),$(RL)/ppo_mc5km_rays_geodesic_stage6_dev,100)
-	@# the rule flew the one with more safe successes there (the twin, 278 against 275; the fifth stage 274)
-	$(call test_eval,$(call models_of,$(STAGE6_MORE),ppo),$(RL)/$(STAGE6_MORE)_test)
+	@# with a further charge inside L_safe, and its twin without it; the rule flew the twin (278
+	@# safe successes against 275; the fifth stage 274)
+	$(call twin_stages,$(STAGE6_TIERS),$(STAGE6_MORE),$(RL)/ppo_mc5km_rays_geodesic_stage6_dev,$(STAGE6_MORE))
 	@# two seventh stages from the twin's final weights, declared with one rule: quiet exploration
-	@# (log sigma reset to -3) and its twin at the sixth stage's own sigma; both on the same 100 fields
-	$(call side_by_side,{ $(REBUILD) $(RL)/$(STAGE7_QUIET)_seed$$s && $(REBUILD) $(RL)/$(STAGE7_MORE)_seed$$s; })
-	$(call dev_eval,$(call models_of,$(STAGE7_QUIET),ppo)$(comma)$(call models_of,$(STAGE7_MORE),ppo),$(RL)/ppo_mc5km_rays_geodesic_stage7_dev,100)
-	@# the rule flew the twin (286 against the quiet stage's 272 and the sixth stage's 278)
-	$(call test_eval,$(call models_of,$(STAGE7_MORE),ppo),$(RL)/$(STAGE7_MORE)_test)
+	@# (log sigma reset to -3) and its twin at the sixth stage's own sigma; the rule flew the twin
+	@# (286 against the quiet stage's 272 and the sixth stage's 278)
+	$(call twin_stages,$(STAGE7_QUIET),$(STAGE7_MORE),$(RL)/ppo_mc5km_rays_geodesic_stage7_dev,$(STAGE7_MORE))
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -27,7 +27,7 @@ from apf_marl.training.config import init_from_record
 from apf_marl.report import display_name, markdown_table, paired_table, rate_cell, results_table, swarm_table
 from apf_marl.statistics import bootstrap_interval, mcnemar, paired_rows
 
-__all__ = ["across_seeds", "base_controller", "main", "swarm_method_section", "write_readme"]
+__all__ = ["across_seeds", "base_controller", "fresh_fields_section", "main", "swarm_method_section", "write_readme"]
 
 METHODS = ("ppo_mc5km_rays_geodesic_stage7_more", "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
            "ppo_mc5km_rays_geodesic_stage5_buffer15",
@@ -78,6 +78,11 @@ CURVES_OF = ("ppo_mc5km_rays_geodesic", "ppo_mc5km_rays_lstm", "ppo_mc5km_rays",
 
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
+
+FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_chain_fresh3000",)
+"""Evaluation folders of ``monte_carlo_5km`` fields of a master seed that is neither split's,
+which no rule, selection or diagnosis read: methods whose recipes were chosen after earlier test
+rows, re-scored there beside T-APF and the negotiated APF (``apf-marl eval --seed S``)."""
 
 SWARM_METHODS = ("ppo_swarm_mc5km_rays_course20_stage4_buffer15", "ppo_swarm_mc5km_rays_course20_stage3_separation10",
                  "ppo_swarm_mc5km_rays_stage3_separation10",
@@ -298,6 +303,60 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     return "\n".join(out)
 
 
+def _method_of(controller: str) -> str:
+    """``<method>`` of ``ppo:…/<method>_seed1/model.zip``."""
+    return Path(controller.split(":", 1)[-1]).parent.name.rsplit("_seed", 1)[0]
+
+
+def fresh_fields_section(base: Path, folder: str) -> str:
+    """Learned methods re-scored on fields nobody looked at (:data:`FRESH_FIELDS`): their seeds
+    beside the APFs of the same run, the IQM there against the IQM on the test fields, McNemar
+    against the negotiated APF and, seed by seed, against the ablation row when it was flown too."""
+    rows = read_episodes(base / folder / "episodes.csv")
+    controllers = list(dict.fromkeys(r["controller"] for r in rows))
+    learned = [c for c in controllers if ":" in c]
+    methods = list(dict.fromkeys(_method_of(c) for c in learned))
+    summary = {s["controller"]: s for s in summarize(rows)}
+    fields = {r["episode"] for r in rows}
+    seed = rows[0]["seed"]
+    out = [f"### `{folder}`: {len(fields)} fields of master seed {seed}, which no rule, selection or diagnosis "
+           "read", "", results_table([summary[c] for c in learned + [a for a in APFS if a in summary]]), ""]
+    neg = summary.get("negotiated_apf")
+    for method in methods:
+        seeds = [c for c in learned if _method_of(c) == method]
+        iqm, lo, hi = across_seeds([summary[c]["safe_success_rate"] for c in seeds])
+        line = (f"- `{method}`: safe success IQM **{100 * iqm:.1f} %** [{100 * lo:.1f}, {100 * hi:.1f}] here, per "
+                "seed " + ", ".join(f"{100 * summary[c]['safe_success_rate']:.1f} %" for c in seeds))
+        test = base / f"{method}_test" / "episodes.csv"
+        if test.exists():
+            test_summary = {s["controller"]: s for s in summarize(read_episodes(test))}
+            if all(c in test_summary for c in seeds):
+                t_iqm, t_lo, t_hi = across_seeds([test_summary[c]["safe_success_rate"] for c in seeds])
+                line += (f"; on the test fields {100 * t_iqm:.1f} % [{100 * t_lo:.1f}, {100 * t_hi:.1f}], per seed "
+                         + ", ".join(f"{100 * test_summary[c]['safe_success_rate']:.1f} %" for c in seeds))
+        if neg is not None:
+            close = iqm >= neg["safe_success_rate"] - 0.05
+            line += (f". Within 5 points of the negotiated APF's {100 * neg['safe_success_rate']:.1f} % here: "
+                     f"**{'met' if close else 'not met'}**")
+        out.append(line + ".")
+    if neg is not None:
+        out += ["", "Paired with the negotiated APF on the same fields (exact McNemar on safe success):", "",
+                markdown_table(["learned", "APF", "fields", "only learned", "only APF", "p"],
+                               _mcnemar_rows(rows, [(c, "negotiated_apf") for c in learned]))]
+    pairs = []
+    for method in methods:
+        ablation = ABLATION_OF.get(method)
+        if ablation in methods:
+            its_rows = [r for r in rows if ":" in r["controller"] and _method_of(r["controller"]) == ablation]
+            pairs += _same_seed_pairs([c for c in learned if _method_of(c) == method], its_rows)
+    if pairs:
+        out += ["", "Each stage against the stage it started from, seed by seed on the same fields (exact McNemar "
+                "on safe success):", "",
+                markdown_table(["method", "ablation", "fields", "only the method", "only the ablation", "p"],
+                               _mcnemar_rows(rows, pairs))]
+    return "\n".join(out)
+
+
 def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Path) -> str:
     """One learned swarm method at every N of :data:`SWARM_SIZES`: its seeds beside the APFs on the
     same test fields (the swarm columns), across-seed IQMs, UAV–UAV collisions, paired tests."""
@@ -382,6 +441,11 @@ def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_car
     parts = [intro.strip(), ""]
     for method, runs in methods.items():
         parts += [method_section(base, method, runs, apf_rows), ""]
+    fresh = [f for f in FRESH_FIELDS if (base / f / "episodes.csv").exists()]
+    if fresh:
+        parts += ["## Re-scored on fields nobody looked at", ""]
+    for folder in fresh:
+        parts += [fresh_fields_section(base, folder), ""]
     if curves:
         plots.learning_curves(curves, base / "learning_curves.png")
         parts += ["![learning curves of every seed](learning_curves.png)", ""]

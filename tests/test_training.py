@@ -877,3 +877,32 @@ def test_state_dependent_exploration_holds_its_noise_between_draws_and_the_mean_
         TrainConfig.parse({"sde_sample_freq": 4})
     with pytest.raises(TrainConfigError, match="sde_sample_freq: Value error, must be a positive number"):
         TrainConfig.parse({"use_sde": True, "sde_sample_freq": 0})
+
+
+def test_the_rl_report_re_scores_methods_on_fresh_fields_beside_their_test_rows(tmp_path, monkeypatch):
+    """A ``FRESH_FIELDS`` folder groups its learned controllers by method, gives each method's IQM
+    there beside its IQM on the test fields, pairs every seed with the negotiated APF of the same
+    run and, seed by seed, a stage with the stage it started from when both were flown."""
+    pytest.importorskip("rliable")
+    from apf_marl import rl_report
+
+    apf = evaluation.evaluate(["t_apf", "negotiated_apf"], "monte_carlo_5km", 3, seed=7, max_steps=40)
+    neg = [r for r in apf if r["controller"] == "negotiated_apf"]
+    rl = tmp_path / "rl"
+    rows = list(apf)
+    for method, passed in (("new", 3), ("old", 1)):
+        for k in range(3):
+            rows += [{**r, "controller": f"ppo:{rl}/{method}_seed{k}/model.zip", "safe_success": e < passed}
+                     for e, r in enumerate(neg)]
+    (rl / "fresh").mkdir(parents=True)
+    evaluation.write_episodes(rl / "fresh" / "episodes.csv", rows)
+    test = [{**r, "controller": f"ppo:{rl}/new_seed{k}/model.zip", "safe_success": False} for k in range(3) for r in neg]
+    (rl / "new_test").mkdir()
+    evaluation.write_episodes(rl / "new_test" / "episodes.csv", test)
+    monkeypatch.setattr(rl_report, "ABLATION_OF", {"new": "old"})
+    text = rl_report.fresh_fields_section(rl, "fresh")
+    assert "3 fields of master seed 7" in text
+    assert "`new`: safe success IQM **100.0 %**" in text and "on the test fields 0.0 %" in text
+    assert "`old`: safe success IQM **33.3 %**" in text and "on the test fields" not in text.split("`old`")[1]
+    assert text.count("| ppo:new_seed") == 3 + 3 + 3  # the results table, the APF pairs, the stage pairs
+    assert "| ppo:new_seed2 | ppo:old_seed2 | 3 | 2 | 0 | 0.5 |" in text

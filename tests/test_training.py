@@ -906,3 +906,27 @@ def test_the_rl_report_re_scores_methods_on_fresh_fields_beside_their_test_rows(
     assert "`old`: safe success IQM **33.3 %**" in text and "on the test fields" not in text.split("`old`")[1]
     assert text.count("| ppo:new_seed") == 3 + 3 + 3  # the results table, the APF pairs, the stage pairs
     assert "| ppo:new_seed2 | ppo:old_seed2 | 3 | 2 | 0 | 0.5 |" in text
+
+
+def test_critic_warmup_trains_the_value_function_alone_until_its_agent_steps(tmp_path):
+    """With ``critic_warmup`` the updates before that many agent-steps leave the policy network,
+    the action head and log σ as they started while the value network learns; the updates after
+    it move the actor too."""
+    import torch
+    from stable_baselines3 import PPO
+
+    base = dict(scenario="single_uav_open", n_envs=1, n_steps=256, batch_size=128, n_epochs=1, checkpoint_every=512)
+    first = train(TrainConfig(timesteps=256, **base), tmp_path / "a", progress=False)
+    start = PPO.load(str(first)).policy.state_dict()
+    frozen = train(TrainConfig(timesteps=512, critic_warmup=10**6, **base), tmp_path / "b", progress=False,
+                   init_from=first)
+    warmed = train(TrainConfig(timesteps=512, critic_warmup=256, **base), tmp_path / "c", progress=False,
+                   init_from=first)
+    actor = ("mlp_extractor.policy_net", "action_net", "log_std")
+    for path, actor_moved in ((frozen, False), (warmed, True)):
+        after = PPO.load(str(path)).policy.state_dict()
+        same = {k: torch.equal(start[k], after[k]) for k in start}
+        assert all(same[k] != actor_moved for k in same if k.startswith(actor))
+        assert not any(same[k] for k in same if k.startswith(("mlp_extractor.value_net", "value_net")))
+    with pytest.raises(ValueError, match="(?s)critic_warmup.*applies to algo ppo only"):
+        TrainConfig(algo="recurrent_ppo", critic_warmup=1000)

@@ -113,6 +113,10 @@ class TrainConfig(BaseModel):
     """With ``--init-from``: start from the other model's weights but with log σ set to
     ``log_std_init`` (off: its log σ too).  A late stage that explores quietly sees in training
     what its deterministic policy does in evaluation (docs/training.md, "Quiet exploration")."""
+    critic_warmup: Annotated[int, Field(ge=0)] = 0
+    """Agent-steps at the start of the run during which only the value function learns: the
+    policy network, action head and log σ are frozen (a critic burn-in as in Residual Policy
+    Learning, :mod:`~apf_marl.training.critic_warmup`; a project option).  0: off.  PPO only."""
     use_sde: bool = False
     """Explore with generalised state-dependent noise (gSDE, Raffin, Kober & Stulp, CoRL 2021;
     SB3's ``use_sde``) instead of noise drawn afresh at every step: the noise is a linear map of the policy's
@@ -256,6 +260,14 @@ class TrainConfig(BaseModel):
         if len(gate) != 2 or not gate[0] < gate[1]:
             raise ValueError(f"must be [inner, outer] metres with inner < outer, got {gate}")
         return gate
+
+    @field_validator("critic_warmup")
+    @classmethod
+    def _warmup_with_ppo(cls, steps: int, info: ValidationInfo) -> int:
+        algo = info.data.get("algo", "ppo")
+        if steps and algo != "ppo":
+            raise ValueError(f"applies to algo ppo only, not {algo!r} (its LSTM would keep learning)")
+        return steps
 
     @field_validator("critic")
     @classmethod

@@ -277,6 +277,10 @@ def train(
                            save_path=str(out / "checkpoints"),
                            name_prefix="model"),
     ]
+    if config.critic_warmup:
+        from apf_marl.training.critic_warmup import critic_warmup_callback
+
+        callbacks.append(critic_warmup_callback(config.critic_warmup))
     if progress:
         callbacks.append(_progress_callback(config.timesteps, start))
     remaining = max(config.timesteps - start, 0)

@@ -1,9 +1,10 @@
 """A burn-in for the critic: the first agent-steps of a run train the value function only.
 
-Residual Policy Learning (Silver, Allen, Tenenbaum & Kaelbling 2018, sec. 4) starts its
-residual runs with such a burn-in: the residual begins as zero, so its base controller's
-behaviour is already good, and policy updates driven by an untrained critic's advantages only
-move it away from there.  ``TrainConfig.critic_warmup`` (a project option, off by default)
+Residual Policy Learning (Silver, Allen, Tenenbaum & Kaelbling 2018) starts its residual runs
+with such a burn-in, and Ma et al. 2026 ("What makes value learning efficient in residual RL?")
+name the problem it answers the critic's cold start: the residual begins as zero, so its base
+controller's behaviour is already good, and policy updates driven by an untrained critic's
+advantages only move it away from there.  ``TrainConfig.critic_warmup`` (a project option, off by default)
 freezes the action distribution's parameters — the policy network, the action head and log σ —
 until the run has seen that many agent-steps; the value network trains from the first update.
 """

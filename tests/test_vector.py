@@ -216,3 +216,49 @@ def test_the_sb3_vec_env_over_it_feeds_ppo_what_the_per_env_adapter_does(residua
             assert x.get("padding", False) == y.get("padding", False)
         dones_seen += int(d1.sum())
     assert dones_seen >= 20
+
+
+def test_mask_padding_leaves_the_padding_slots_out_of_both_losses():
+    """``mask_padding`` on a swarm rollout in which UAVs end before their world resets: the padding
+    samples (told by the step's ``info["padding"]``) get advantage 0 and return = value, the real
+    ones advantages normalised over the rollout; the numpy rule alone does the same."""
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    from apf_marl.training.padding_mask import mask_padding, padding_mask_callback
+    from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
+
+    adv, ret, val = np.arange(6.0).reshape(3, 2), np.ones((3, 2)), np.full((3, 2), 7.0)
+    pad = np.array([[False, True], [False, False], [True, False]])
+    mask_padding(adv, ret, val, pad)
+    assert adv[pad].tolist() == [0.0, 0.0] and ret[pad].tolist() == [7.0, 7.0] and ret[~pad].tolist() == [1.0] * 4
+    assert adv[~pad].mean() == pytest.approx(0.0) and adv[~pad].std() == pytest.approx(1.0, rel=1e-6)
+
+    seen = {}
+
+    class Look(BaseCallback):
+        def _on_step(self) -> bool:
+            return True
+
+        def _on_rollout_end(self) -> None:
+            buffer = self.model.rollout_buffer
+            pad = self.model_callback.padding
+            seen.update(fraction=pad.mean(), adv=buffer.advantages[pad].copy(), real=buffer.advantages[~pad].copy(),
+                        gap=(buffer.returns - buffer.values)[pad].copy())
+
+    agents = [{"start": [-200.0, 0.0, 100.0], "goal": [-160.0, 0.0, 100.0]},  # home within the limit
+              {"start": [0.0, -200.0, 100.0], "goal": [0.0, 200.0, 100.0]}]
+    vec = VectorSwarmVecEnv(lively(max_steps=60, agents=agents), num_envs=2, seed=3)
+    model = PPO("MlpPolicy", vec, n_steps=300, batch_size=300, n_epochs=1, normalize_advantage=False, seed=0,
+                device="cpu")
+    mask = padding_mask_callback()
+    look = Look()
+    look.model_callback = mask
+    model.learn(total_timesteps=300 * vec.num_envs, callback=[mask, look])
+    assert 0.0 < seen["fraction"] < 1.0  # padding happened, and not only padding
+    assert not seen["adv"].any() and not seen["gap"].any()
+    assert seen["real"].mean() == pytest.approx(0.0, abs=1e-5) and seen["real"].std() == pytest.approx(1.0, rel=1e-4)
+    from apf_marl.training.config import TrainConfig
+
+    with pytest.raises(ValueError, match="(?s)mask_padding.*applies to algo ppo only"):
+        TrainConfig(algo="recurrent_ppo", mask_padding=True)

@@ -117,6 +117,10 @@ class TrainConfig(BaseModel):
     """Agent-steps at the start of the run during which only the value function learns: the
     policy network, action head and log σ are frozen (a critic burn-in as in Residual Policy
     Learning, :mod:`~apf_marl.training.critic_warmup`; a project option).  0: off.  PPO only."""
+    mask_padding: bool = False
+    """Leave the padding slots of a swarm VecEnv (a UAV that has ended, until its world resets)
+    out of PPO's policy and value losses (:mod:`~apf_marl.training.padding_mask`; a project
+    option, off by default, so every earlier run trains as it did).  PPO only."""
     use_sde: bool = False
     """Explore with generalised state-dependent noise (gSDE, Raffin, Kober & Stulp, CoRL 2021;
     SB3's ``use_sde``) instead of noise drawn afresh at every step: the noise is a linear map of the policy's
@@ -268,6 +272,14 @@ class TrainConfig(BaseModel):
         if steps and algo != "ppo":
             raise ValueError(f"applies to algo ppo only, not {algo!r} (its LSTM would keep learning)")
         return steps
+
+    @field_validator("mask_padding")
+    @classmethod
+    def _mask_with_ppo(cls, on: bool, info: ValidationInfo) -> bool:
+        algo = info.data.get("algo", "ppo")
+        if on and algo != "ppo":
+            raise ValueError(f"applies to algo ppo only, not {algo!r} (its rollout buffer is another)")
+        return on
 
     @field_validator("critic")
     @classmethod

@@ -252,6 +252,7 @@ def train(
             gae_lambda=config.gae_lambda,
             clip_range=config.clip_range,
             ent_coef=config.ent_coef,
+            normalize_advantage=not config.mask_padding,  # the mask normalises the real samples itself
             use_sde=config.use_sde,
             sde_sample_freq=config.sde_sample_freq,
             policy_kwargs=policy_kwargs,
@@ -277,6 +278,10 @@ def train(
                            save_path=str(out / "checkpoints"),
                            name_prefix="model"),
     ]
+    if config.mask_padding:
+        from apf_marl.training.padding_mask import padding_mask_callback
+
+        callbacks.append(padding_mask_callback())
     if config.critic_warmup:
         from apf_marl.training.critic_warmup import critic_warmup_callback
 

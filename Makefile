@@ -134,6 +134,7 @@ SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
 SWARM_N16 := ppo_swarm_mc5km_rays_stage3_n16
 SWARM_COURSE := ppo_swarm_mc5km_rays_course
+SWARM_RESIDUAL := residual_swarm_mc5km_buffer15
 # $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
 side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
@@ -315,6 +316,20 @@ rl-baselines: $(STAMP)
 	@# (log sigma reset to -3) and its twin at the sixth stage's own sigma; the rule flew the twin
 	@# (286 against the quiet stage's 272 and the sixth stage's 278)
 	$(call twin_stages,$(STAGE7_QUIET),$(STAGE7_MORE),$(RL)/ppo_mc5km_rays_geodesic_stage7_dev,$(STAGE7_MORE))
+	@# the seventh stage re-scored once on 300 fields of master seed 3000, which no rule, selection
+	@# or diagnosis read (stages 6 and 7 were declared after earlier stages' test rows)
+	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,$(call models_of,$(STAGE7_MORE),ppo) \
+		--scenario monte_carlo_5km --seed 3000 --episodes 300 --workers 2 \
+		--out $(RL)/$(STAGE7_MORE)_fresh3000 --resume --no-plots
+	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
+	@# rule: both and their base on the first 60 swarm development fields at N = 8
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })
+	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL),residual)$(comma)$(call \
+		models_of,$(SWARM_RESIDUAL)_quiet,residual),8,$(RL)/$(SWARM_RESIDUAL)_dev,60)
+	@# two more, declared after the first ones trained: a critic warm-up, then padding masked
+	for v in warmup masked; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } || exit 1; \
+	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_$${v},residual),8,$(RL)/$(SWARM_RESIDUAL)_$${v}_dev,60) \
+		|| exit 1; done
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -79,7 +79,7 @@ CURVES_OF = ("ppo_mc5km_rays_geodesic", "ppo_mc5km_rays_lstm", "ppo_mc5km_rays",
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
-FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_chain_fresh3000",)
+FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_stage7_more_fresh3000",)
 """Evaluation folders of ``monte_carlo_5km`` fields of a master seed that is neither split's,
 which no rule, selection or diagnosis read: methods whose recipes were chosen after earlier test
 rows, re-scored there beside T-APF and the negotiated APF (``apf-marl eval --seed S``)."""

@@ -265,29 +265,17 @@ class TrainConfig(BaseModel):
             raise ValueError(f"must be [inner, outer] metres with inner < outer, got {gate}")
         return gate
 
-    @field_validator("critic_warmup")
+    @field_validator("critic_warmup", "mask_padding", "critic")
     @classmethod
-    def _warmup_with_ppo(cls, steps: int, info: ValidationInfo) -> int:
+    def _ppo_only(cls, value: Any, info: ValidationInfo) -> Any:
+        """Options that reach into SB3's PPO (its policy's parameters, its rollout buffer, its
+        critic): refused with RecurrentPPO, whose LSTM and buffer are others."""
         algo = info.data.get("algo", "ppo")
-        if steps and algo != "ppo":
-            raise ValueError(f"applies to algo ppo only, not {algo!r} (its LSTM would keep learning)")
-        return steps
-
-    @field_validator("mask_padding")
-    @classmethod
-    def _mask_with_ppo(cls, on: bool, info: ValidationInfo) -> bool:
-        algo = info.data.get("algo", "ppo")
+        on = value == "centralised" if info.field_name == "critic" else bool(value)
         if on and algo != "ppo":
-            raise ValueError(f"applies to algo ppo only, not {algo!r} (its rollout buffer is another)")
-        return on
-
-    @field_validator("critic")
-    @classmethod
-    def _centralised_with_ppo(cls, critic: str, info: ValidationInfo) -> str:
-        algo = info.data.get("algo", "ppo")
-        if critic == "centralised" and algo != "ppo":
-            raise ValueError(f"centralised applies to algo ppo only, not {algo!r}")
-        return critic
+            shown = "centralised " if info.field_name == "critic" else ""
+            raise ValueError(f"{shown}applies to algo ppo only, not {algo!r}")
+        return value
 
     @field_validator("geodesic_margin")
     @classmethod

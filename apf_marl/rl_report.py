@@ -336,8 +336,9 @@ def fresh_fields_section(base: Path, folder: str) -> str:
                          + ", ".join(f"{100 * test_summary[c]['safe_success_rate']:.1f} %" for c in seeds))
         if neg is not None:
             close = iqm >= neg["safe_success_rate"] - 0.05
-            line += (f". Within 5 points of the negotiated APF's {100 * neg['safe_success_rate']:.1f} % here: "
-                     f"**{'met' if close else 'not met'}**")
+            line += (f". The target's bar, 5 points below the negotiated APF's {100 * neg['safe_success_rate']:.1f} %, "
+                     f"read on these fields (the target itself is read on the test fields): "
+                     f"**{'inside' if close else 'outside'}**")
         out.append(line + ".")
     if neg is not None:
         out += ["", "Paired with the negotiated APF on the same fields (exact McNemar on safe success):", "",

@@ -889,7 +889,7 @@ def test_the_rl_report_re_scores_methods_on_fresh_fields_beside_their_test_rows(
     apf = evaluation.evaluate(["t_apf", "negotiated_apf"], "monte_carlo_5km", 3, seed=7, max_steps=40)
     neg = [r for r in apf if r["controller"] == "negotiated_apf"]
     rl = tmp_path / "rl"
-    rows = list(apf)
+    rows = [{**r, "safe_success": True} if r["controller"] == "negotiated_apf" else r for r in apf]  # bar: 95 %
     for method, passed in (("new", 3), ("old", 1)):
         for k in range(3):
             rows += [{**r, "controller": f"ppo:{rl}/{method}_seed{k}/model.zip", "safe_success": e < passed}
@@ -902,8 +902,9 @@ def test_the_rl_report_re_scores_methods_on_fresh_fields_beside_their_test_rows(
     monkeypatch.setattr(rl_report, "ABLATION_OF", {"new": "old"})
     text = rl_report.fresh_fields_section(rl, "fresh")
     assert "3 fields of master seed 7" in text
-    assert "`new`: safe success IQM **100.0 %**" in text and "on the test fields 0.0 %" in text
-    assert "`old`: safe success IQM **33.3 %**" in text and "on the test fields" not in text.split("`old`")[1]
+    assert "`new`: safe success IQM **100.0 %**" in text and "; on the test fields 0.0 %" in text
+    assert "**inside**" in text.split("`new`")[1] and "**outside**" in text.split("`old`")[1]
+    assert "`old`: safe success IQM **33.3 %**" in text and "; on the test fields" not in text.split("`old`")[1]
     assert text.count("| ppo:new_seed") == 3 + 3 + 3  # the results table, the APF pairs, the stage pairs
     assert "| ppo:new_seed2 | ppo:old_seed2 | 3 | 2 | 0 | 0.5 |" in text
 

@@ -272,6 +272,9 @@ rl-baselines: $(STAMP)
 	@# MAPPO: the surface-block swarm recipe with a centralised critic, on the 20 development fields
 	$(call side_by_side,$(REBUILD) $(RL)/mappo_swarm_mc5km_rays_seed$$s)
 	$(call swarm_dev_eval,$(call models_of,mappo_swarm_mc5km_rays,ppo),8,$(RL)/mappo_swarm_mc5km_rays_dev)
+	@# the surface-block swarm recipe with the padding slots masked, on the same 20 development fields
+	$(call side_by_side,$(REBUILD) $(RL)/ppo_swarm_mc5km_rays_masked_seed$$s)
+	$(call swarm_dev_eval,$(call models_of,ppo_swarm_mc5km_rays_masked,ppo),8,$(RL)/ppo_swarm_mc5km_rays_masked_dev)
 	@# residual PPO on the negotiated APF for swarms (N = 8)
 	$(call side_by_side,$(REBUILD) $(RL)/residual_swarm_mc5km_seed$$s)
 	$(BIN)/apf-marl eval --controllers $(call models_of,residual_swarm_mc5km,residual) \

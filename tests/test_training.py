@@ -210,6 +210,27 @@ def test_residual_command_bounds_and_message_slots():
         ResidualEnv(apf_marl.parallel_env("crossing_3uav"), "negotiated_apf", alpha=0.0)
 
 
+def test_residual_channels_leave_the_other_command_slots_to_the_base():
+    """``residual_channels``: the slots left out fly the base command whatever the residual says;
+    the named ones are corrected as before; bad names and non-residual runs are refused."""
+    from apf_marl.training.residual import channel_mask
+
+    rng = np.random.default_rng(0)
+    base = rng.uniform(-0.5, 0.5, (5, 7)).astype(np.float32)
+    r = rng.uniform(-1, 1, (5, 3)).astype(np.float32)
+    full = residual_command(base, r, 0.2)
+    some = residual_command(base, r, 0.2, mask=channel_mask(["speed", "turn"]))
+    assert np.array_equal(some[:, 2], base[:, 2]) and np.array_equal(some[:, :2], full[:, :2])
+    assert np.array_equal(some[:, 3:], base[:, 3:])
+    assert channel_mask(None) is None
+    with pytest.raises(ValueError, match="choose one or more of speed, turn, climb"):
+        channel_mask(["yaw"])
+    with pytest.raises(ValueError, match="(?s)residual_channels.*applies to residual RL only"):
+        TrainConfig(residual_channels=["speed"])
+    with pytest.raises(ValueError, match="(?s)residual_channels.*at most once"):
+        TrainConfig(residual="negotiated_apf", residual_channels=["speed", "speed"])
+
+
 def test_the_residual_gate_hands_the_uav_to_its_base_near_what_it_could_hit():
     """ResidualGate: no authority within ``inner`` of an obstacle surface, a wall or a neighbour,
     full authority beyond ``outer``; a ResidualEnv flies exactly the base command where g = 0."""

@@ -76,6 +76,11 @@ class TrainConfig(BaseModel):
     controller only: a config file never names a model to load (a checkpoint is code)."""
     alpha: Annotated[float, Field(gt=0, le=2)] = 0.5
     """Residual scale α of clip(base + α·r)."""
+    residual_channels: list[Literal["speed", "turn", "climb"]] | None = None
+    """The command slots the residual corrects (``speed`` v, ``turn`` ω, ``climb`` μ); the others
+    are flown as the base commands them (a project option; null: all three).  The policy still
+    outputs three numbers, and the ones left out are ignored in training and evaluation alike.
+    Only with ``residual``."""
     residual_gate: list[Annotated[float, Field(ge=0)]] | None = None
     """[inner, outer] metres: the residual's α fades linearly from full authority at ``outer``
     from the nearest obstacle surface, wall, floor, ceiling or neighbour to none at ``inner``
@@ -253,6 +258,17 @@ class TrainConfig(BaseModel):
         if "max_steps" in patch:
             raise ValueError("max_steps has its own setting (max_steps), not a scenario override")
         return patch
+
+    @field_validator("residual_channels")
+    @classmethod
+    def _channels_of_a_residual(cls, channels: list[str] | None, info: ValidationInfo) -> list[str] | None:
+        if channels is None:
+            return None
+        if info.data.get("residual") is None:
+            raise ValueError("applies to residual RL only (set residual to a base controller)")
+        if not channels or len(set(channels)) != len(channels):
+            raise ValueError(f"must name each of speed, turn, climb at most once and at least one, got {channels}")
+        return channels
 
     @field_validator("residual_gate")
     @classmethod

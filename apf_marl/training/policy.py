@@ -20,7 +20,7 @@ from apf_marl.controllers.base import Controller
 from apf_marl.controllers.params import ControllerError
 from apf_marl.training.config import TrainConfig, algorithm_class, is_recurrent
 from apf_marl.training.features import PolicyFeatures
-from apf_marl.training.residual import ResidualGate, residual_command
+from apf_marl.training.residual import ResidualGate, channel_mask, residual_command
 
 __all__ = ["LearnedPolicy", "LEARNED_KINDS", "run_config_path"]
 
@@ -149,7 +149,7 @@ class LearnedPolicy(Controller):
         action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
         if self.base is not None:
             gate = self.gate(observations) if self.gate is not None else None
-            return residual_command(base, action, self.config.alpha, gate)
+            return residual_command(base, action, self.config.alpha, gate, channel_mask(self.config.residual_channels))
         out = np.zeros((len(agents), self.action_size), dtype=np.float32)
         out[:, :3] = np.clip(action, -1.0, 1.0)
         return out

@@ -12,7 +12,7 @@ obstacles, the field's bounds and other UAVs, so that close in the base controll
 
 from __future__ import annotations
 
-from typing import Any
+from typing import Any, Sequence
 
 import numpy as np
 from gymnasium import spaces
@@ -22,15 +22,32 @@ from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.scenarios.spec import Scenario
 from apf_marl.training.surface import bounds_clearance
 
-__all__ = ["ResidualEnv", "ResidualGate", "residual_command"]
+__all__ = ["RESIDUAL_CHANNELS", "ResidualEnv", "ResidualGate", "channel_mask", "residual_command"]
+
+
+RESIDUAL_CHANNELS = ("speed", "turn", "climb")
+"""The command slots [v, ω, μ] a residual can correct, in order (``TrainConfig.residual_channels``)."""
+
+
+def channel_mask(channels: Sequence[str] | None) -> np.ndarray | None:
+    """The float32 mask over [v, ω, μ] of the named :data:`RESIDUAL_CHANNELS` (None: all of them)."""
+    if channels is None:
+        return None
+    unknown = sorted(set(channels) - set(RESIDUAL_CHANNELS))
+    if unknown or not channels:
+        raise ValueError(f"residual channels {list(channels)!r}: choose one or more of {', '.join(RESIDUAL_CHANNELS)}")
+    return np.array([c in channels for c in RESIDUAL_CHANNELS], dtype=np.float32)
 
 
 def residual_command(base: np.ndarray, residual: np.ndarray, alpha: float,
-                     gate: np.ndarray | None = None) -> np.ndarray:
+                     gate: np.ndarray | None = None, mask: np.ndarray | None = None) -> np.ndarray:
     """``(…, 3 + m)`` base actions and ``(…, 3)`` residuals → actions: clip(base + α·g·r) on
-    [v, ω, μ], with ``gate`` g ``(…)`` in [0, 1] (:class:`ResidualGate`; None: 1)."""
+    [v, ω, μ], with ``gate`` g ``(…)`` in [0, 1] (:class:`ResidualGate`; None: 1) and the slots
+    ``mask`` leaves out (:func:`channel_mask`; None: none) flown as the base commands them."""
     out = np.array(base, dtype=np.float32, copy=True)
     r = np.clip(np.asarray(residual, dtype=np.float32), -1.0, 1.0)
+    if mask is not None:
+        r = r * mask
     scale = np.float32(alpha) if gate is None else (np.float32(alpha) * np.asarray(gate, dtype=np.float32))[..., None]
     out[..., :3] = np.clip(out[..., :3] + scale * r, -1.0, 1.0)
     return out
@@ -82,13 +99,15 @@ class ResidualEnv(ParallelEnv):
     """``env`` driven by ``base`` (a controller name or instance) plus an ``alpha``-scaled residual."""
 
     def __init__(self, env: Any, base: Any = "negotiated_apf", alpha: float = 0.5,
-                 gate: tuple[float, float] | None = None, **base_params: Any) -> None:
+                 gate: tuple[float, float] | None = None, channels: Sequence[str] | None = None,
+                 **base_params: Any) -> None:
         from apf_marl import controllers
 
         if not (isinstance(alpha, (int, float)) and 0.0 < float(alpha) <= 2.0):
             raise ValueError(f"alpha must be a number in (0, 2], got {alpha!r}")
         self.env = env
         self.alpha = float(alpha)
+        self.mask = channel_mask(channels)
         self.base = controllers.make(base, env, **base_params) if isinstance(base, str) else base
         self.metadata = getattr(env, "metadata", {})
         self.possible_agents = list(env.possible_agents)
@@ -143,7 +162,7 @@ class ResidualEnv(ParallelEnv):
             r = np.asarray(r, dtype=np.float32)
             if r.shape != (3,) or not np.isfinite(r).all():
                 raise ValueError(f"residual for {a!r} must be 3 finite numbers in [-1, 1], got {r!r}")
-            commands[a] = residual_command(self._base_actions[a], r, self.alpha, self._gates.get(a))
+            commands[a] = residual_command(self._base_actions[a], r, self.alpha, self._gates.get(a), self.mask)
         obs, rew, term, trunc, infos = self.env.step(commands)
         for a, c in commands.items():
             if a in infos:

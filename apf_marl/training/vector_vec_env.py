@@ -27,7 +27,7 @@ from apf_marl.training.centralised import CriticView
 from apf_marl.training.closing import ClosingCharge
 from apf_marl.training.features import CLIP, PolicyFeatures
 from apf_marl.training.geodesic import PROGRESS_REWARDS, GeodesicProgress
-from apf_marl.training.residual import ResidualGate, residual_command
+from apf_marl.training.residual import ResidualGate, channel_mask, residual_command
 from apf_marl.training.splits import train_seed
 
 __all__ = ["VectorSwarmVecEnv"]
@@ -52,6 +52,7 @@ class VectorSwarmVecEnv(VecEnv):
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
                  residual: str | None = None, alpha: float = 0.5, gate: tuple[float, float] | None = None,
+                 residual_channels: Sequence[str] | None = None,
                  feature_switches: Mapping[str, Any] | None = None, progress: str = "euclidean",
                  progress_margin: float | None = None, centralised_critic: bool = False,
                  closing_weight: float = 0.0, closing_horizon: float = 5.0, closing_distance: float | None = None,
@@ -66,6 +67,7 @@ class VectorSwarmVecEnv(VecEnv):
             raise ValueError(f"alpha must be a number in (0, 2], got {alpha!r}")
         self.base = controllers.make_vector(residual, self.vec) if residual is not None else None
         self.alpha = float(alpha)
+        self.mask = channel_mask(residual_channels)
         self.gate = ResidualGate.of(self.vec.layout, self.vec.scenario, gate) if self.base is not None else None
         """:class:`ResidualGate` of residual RL's ``gate`` = (inner, outer) metres, or None."""
         self._gates: np.ndarray | None = None
@@ -174,7 +176,7 @@ class VectorSwarmVecEnv(VecEnv):
             bad = np.flatnonzero(~np.isfinite(residual.reshape(b * n, 3)).all(axis=1)).tolist()
             raise ValueError(f"non-finite actions in slots {bad}")
         if self.base is not None:
-            applied = residual_command(self._base_actions, residual, self.alpha, self._gates)
+            applied = residual_command(self._base_actions, residual, self.alpha, self._gates, self.mask)
         else:
             applied = np.zeros((b, n, self.action_width), dtype=np.float32)
             applied[..., :3] = residual

@@ -329,8 +329,8 @@ rl-baselines: $(STAMP)
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })
 	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL),residual)$(comma)$(call \
 		models_of,$(SWARM_RESIDUAL)_quiet,residual),8,$(RL)/$(SWARM_RESIDUAL)_dev,60)
-	@# two more, declared after the first ones trained: a critic warm-up, then padding masked
-	for v in warmup masked; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } || exit 1; \
+	@# three more, declared after the first ones trained: a critic warm-up, padding masked, the climb slot left to the base
+	for v in warmup masked speed_turn; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } || exit 1; \
 	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_$${v},residual),8,$(RL)/$(SWARM_RESIDUAL)_$${v}_dev,60) \
 		|| exit 1; done
 	$(BIN)/python -m apf_marl.rl_report $(RL)

@@ -259,27 +259,18 @@ class TrainConfig(BaseModel):
             raise ValueError("max_steps has its own setting (max_steps), not a scenario override")
         return patch
 
-    @field_validator("residual_channels")
+    @field_validator("residual_channels", "residual_gate")
     @classmethod
-    def _channels_of_a_residual(cls, channels: list[str] | None, info: ValidationInfo) -> list[str] | None:
-        if channels is None:
+    def _of_a_residual(cls, value: list[Any] | None, info: ValidationInfo) -> list[Any] | None:
+        if value is None:
             return None
         if info.data.get("residual") is None:
             raise ValueError("applies to residual RL only (set residual to a base controller)")
-        if not channels or len(set(channels)) != len(channels):
-            raise ValueError(f"must name each of speed, turn, climb at most once and at least one, got {channels}")
-        return channels
-
-    @field_validator("residual_gate")
-    @classmethod
-    def _gate_of_a_residual(cls, gate: list[float] | None, info: ValidationInfo) -> list[float] | None:
-        if gate is None:
-            return gate
-        if info.data.get("residual") is None:
-            raise ValueError("applies to residual RL only (set residual to a base controller)")
-        if len(gate) != 2 or not gate[0] < gate[1]:
-            raise ValueError(f"must be [inner, outer] metres with inner < outer, got {gate}")
-        return gate
+        if info.field_name == "residual_gate" and (len(value) != 2 or not value[0] < value[1]):
+            raise ValueError(f"must be [inner, outer] metres with inner < outer, got {value}")
+        if info.field_name == "residual_channels" and (not value or len(set(value)) != len(value)):
+            raise ValueError(f"must name each of speed, turn, climb at most once and at least one, got {value}")
+        return value
 
     @field_validator("critic_warmup", "mask_padding", "critic")
     @classmethod

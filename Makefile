@@ -319,6 +319,9 @@ rl-baselines: $(STAMP)
 	@# (log sigma reset to -3) and its twin at the sixth stage's own sigma; the rule flew the twin
 	@# (286 against the quiet stage's 272 and the sixth stage's 278)
 	$(call twin_stages,$(STAGE7_QUIET),$(STAGE7_MORE),$(RL)/ppo_mc5km_rays_geodesic_stage7_dev,$(STAGE7_MORE))
+	@# the heading residual with a critic warm-up, on the 40 development fields beside its base
+	$(call side_by_side,$(REBUILD) $(RL)/residual_mc5km_heading_warmup_seed$$s)
+	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_heading_warmup,residual),$(RL)/residual_mc5km_heading_warmup_dev)
 	@# the seventh stage re-scored once on 300 fields of master seed 3000, which no rule, selection
 	@# or diagnosis read (stages 6 and 7 were declared after earlier stages' test rows)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,$(call models_of,$(STAGE7_MORE),ppo) \

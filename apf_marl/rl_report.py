@@ -161,9 +161,14 @@ def _seed_of_run(run: Path) -> str:
     return run.name.rsplit("_seed", 1)[-1]
 
 
+def _run_of(controller: str) -> Path:
+    """The run folder ``…/<method>_seed1`` of ``ppo:…/<method>_seed1/model.zip``."""
+    return Path(controller.split(":", 1)[-1]).parent
+
+
 def _seed_of(controller: str) -> str:
     """``1`` of ``ppo:…/<method>_seed1/model.zip``."""
-    return _seed_of_run(Path(controller.split(":", 1)[-1]).parent)
+    return _seed_of_run(_run_of(controller))
 
 
 def _steps(run: Path) -> int:
@@ -305,7 +310,7 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
 
 def _method_of(controller: str) -> str:
     """``<method>`` of ``ppo:…/<method>_seed1/model.zip``."""
-    return Path(controller.split(":", 1)[-1]).parent.name.rsplit("_seed", 1)[0]
+    return _run_of(controller).name.rsplit("_seed", 1)[0]
 
 
 def fresh_fields_section(base: Path, folder: str) -> str:

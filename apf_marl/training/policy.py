@@ -79,6 +79,8 @@ class LearnedPolicy(Controller):
                                   f"{'residual' if self.config.residual else 'ppo'}:{path}")
         self.name = f"{kind}:{path}"
         self.gate: ResidualGate | None = None
+        self.mask = channel_mask(self.config.residual_channels)
+        """The residual's command slots (``residual_channels``), or None: all three."""
         if self.config.residual is not None:
             self.base = controllers.make(self.config.residual, scenario=self.scenario, layout=self.layout)
             self.gate = ResidualGate.of(self.layout, self.scenario, self.config.gate)
@@ -149,7 +151,7 @@ class LearnedPolicy(Controller):
         action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
         if self.base is not None:
             gate = self.gate(observations) if self.gate is not None else None
-            return residual_command(base, action, self.config.alpha, gate, channel_mask(self.config.residual_channels))
+            return residual_command(base, action, self.config.alpha, gate, self.mask)
         out = np.zeros((len(agents), self.action_size), dtype=np.float32)
         out[:, :3] = np.clip(action, -1.0, 1.0)
         return out

@@ -4,9 +4,11 @@
     >>> policies.make("negotiated_apf[safety_margin=0]", env)   # a scripted controller (apf_marl.controllers)
     >>> policies.make("ppo:runs/ppo_open/model.zip", env)        # a trained policy (apf_marl.training.policy)
     >>> policies.make("residual:runs/res/model.zip", env)        # its base controller plus the learned residual
+    >>> policies.make("residual:runs/res/model.zip[channels=speed+turn]", env)  # the residual on v, ω only
 
 A spec is a registered controller name, optionally with parameter overrides in brackets, or
-``KIND:PATH`` with KIND in :data:`LEARNED_KINDS` and PATH a ``model.zip`` from ``apf-marl train``.
+``KIND:PATH`` with KIND in :data:`LEARNED_KINDS` and PATH a ``model.zip`` from ``apf-marl train``;
+a residual may end in ``[channels=NAME+NAME]``, a subset of the slots it trained on.
 The layering runs one way: controllers know nothing of training, training flies controllers,
 and this module sits above both.
 """
@@ -19,8 +21,9 @@ from typing import Any
 from apf_marl import controllers
 from apf_marl.controllers import Controller, ControllerError
 from apf_marl.training.policy import LEARNED_KINDS, LearnedPolicy
+from apf_marl.training.residual import RESIDUAL_CHANNELS
 
-__all__ = ["LEARNED_KINDS", "is_learned", "make", "validate"]
+__all__ = ["LEARNED_KINDS", "is_learned", "make", "parse_learned", "validate"]
 
 
 def is_learned(spec: str) -> bool:
@@ -33,10 +36,32 @@ def _allowed() -> str:
     return f"{', '.join(controllers.names())}, or {kinds} to a model.zip from `apf-marl train`"
 
 
+def parse_learned(spec: str) -> tuple[str, str, dict[str, Any]]:
+    """``"residual:runs/r/model.zip[channels=speed+turn]"`` → ``("residual", "runs/r/model.zip",
+    {"channels": ("speed", "turn")})``: a trained policy's kind, model path and flight options."""
+    kind, _, rest = spec.partition(":")
+    path, options = controllers.split_options(rest)
+    params: dict[str, Any] = {}
+    for item in filter(None, (x.strip() for x in options[1:-1].split(","))):
+        key, eq, value = (x.strip() for x in item.partition("="))
+        if key != "channels" or not eq:
+            raise ControllerError(f"controller {spec!r}: {item!r}: a trained policy takes one option, "
+                                  f"channels=NAME+NAME with names of {', '.join(RESIDUAL_CHANNELS)}")
+        names = tuple(filter(None, (v.strip() for v in value.split("+"))))
+        unknown = [n for n in names if n not in RESIDUAL_CHANNELS]
+        if unknown or not names:
+            raise ControllerError(f"controller {spec!r}: channels={value!r}: choose one or more of "
+                                  f"{', '.join(RESIDUAL_CHANNELS)}, joined by '+'")
+        params["channels"] = names
+    if params and kind != "residual":
+        raise ControllerError(f"controller {spec!r}: channels= applies to residual:PATH only")
+    return kind, path, params
+
+
 def validate(spec: str) -> None:
     """Raise :class:`ControllerError` (a ValueError) unless ``spec`` names something to fly:
     a registered controller whose parameters are valid, or a trained policy whose model file exists."""
-    kind, sep, path = spec.partition(":")
+    kind, sep, _ = spec.partition(":")
     if not sep:
         if controllers.parse_spec(spec)[0] not in controllers.names():
             raise ControllerError(f"unknown controller {spec!r}; allowed: {_allowed()}")
@@ -44,6 +69,7 @@ def validate(spec: str) -> None:
         return
     if kind not in LEARNED_KINDS:
         raise ControllerError(f"unknown controller {spec!r}; allowed: {_allowed()}")
+    _, path, _ = parse_learned(spec)
     if not Path(path).is_file():
         raise ControllerError(f"controller {spec!r}: no model file {path!r}")
 
@@ -54,5 +80,5 @@ def make(spec: str, env: Any = None, **params: Any) -> Controller:
     validate(spec)
     if not is_learned(spec):
         return controllers.make(spec, env, **params)
-    kind, _, path = spec.partition(":")
-    return LearnedPolicy(env, path=path, kind=kind, **params)
+    kind, path, options = parse_learned(spec)
+    return LearnedPolicy(env, path=path, kind=kind, **options, **params)

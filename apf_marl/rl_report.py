@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from apf_marl import plots
+from apf_marl.controllers import split_options
 from apf_marl.evaluation import read_episodes, summarize
 from apf_marl.training.config import init_from_record
 from apf_marl.report import display_name, markdown_table, paired_table, rate_cell, results_table, swarm_table
@@ -162,8 +163,9 @@ def _seed_of_run(run: Path) -> str:
 
 
 def _run_of(controller: str) -> Path:
-    """The run folder ``…/<method>_seed1`` of ``ppo:…/<method>_seed1/model.zip``."""
-    return Path(controller.split(":", 1)[-1]).parent
+    """The run folder ``…/<method>_seed1`` of ``ppo:…/<method>_seed1/model.zip`` (its ``[...]``
+    flight options dropped)."""
+    return Path(split_options(controller.split(":", 1)[-1])[0]).parent
 
 
 def _seed_of(controller: str) -> str:
@@ -231,7 +233,7 @@ def base_controller(controller: str) -> str | None:
     beside its model (None for any other row, or when the file is missing)."""
     if not controller.startswith("residual:"):
         return None
-    config = Path(controller.split(":", 1)[1]).parent / "train_config.yaml"
+    config = _run_of(controller) / "train_config.yaml"
     if not config.exists():
         return None
     import yaml

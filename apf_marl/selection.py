@@ -72,8 +72,10 @@ def _rows(tables: list[Path]) -> Iterator[dict[str, Any]]:
 
 
 def _spec_path(controller: str) -> Path | None:
+    """The model file a row flew as trained (None for a scripted controller, or a trained one
+    flown with ``[...]`` options, which is not the candidate itself)."""
     kind, sep, path = controller.partition(":")
-    return Path(path).resolve() if sep and kind in LEARNED_KINDS else None
+    return Path(path).resolve() if sep and kind in LEARNED_KINDS and not path.endswith("]") else None
 
 
 def select_checkpoint(run: Path, development: Path | Sequence[Path], checkpoints_only: bool = False) -> Selection:

@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import json
-
 import csv
 import hashlib
+import json
+import shutil
 from pathlib import Path
 
 import numpy as np
@@ -952,3 +952,37 @@ def test_critic_warmup_trains_the_value_function_alone_until_its_agent_steps(tmp
         assert not any(same[k] for k in same if k.startswith(("mlp_extractor.value_net", "value_net")))
     with pytest.raises(ValueError, match="(?s)critic_warmup.*applies to algo ppo only"):
         TrainConfig(algo="recurrent_ppo", critic_warmup=1000)
+
+
+def test_a_residual_flies_on_a_subset_of_its_trained_channels_when_its_spec_says_so(tmp_path):
+    """``residual:PATH[channels=speed+turn]``: the climb slot is the base's, speed and turn are the
+    residual's as trained; the option's names and its kinds are checked, and a table keeps it apart."""
+    pytest.importorskip("stable_baselines3")
+    model = Path(__file__).resolve().parent.parent / "baselines" / "rl" / "residual_swarm_mc5km_seed0" / "model.zip"
+    env = apf_marl.parallel_env("monte_carlo_5km_swarm")
+    obs, _ = env.reset(seed=evaluation.SPLITS["development"])
+    agents = list(env.agents)
+    batch = np.stack([obs[a] for a in agents])
+    full = policies.make(f"residual:{model}", env)
+    two = policies.make(f"residual:{model}[channels=speed+turn]", env)
+    base = controllers.make("negotiated_apf", env)
+    assert two.name == f"residual:{model}[channels=speed+turn]"
+    want_full, want_two, want_base = (c.act_batch(batch, agents) for c in (full, two, base))
+    np.testing.assert_array_equal(want_two[:, 2], want_base[:, 2])
+    np.testing.assert_array_equal(want_two[:, :2], want_full[:, :2])
+    assert not np.array_equal(want_full[:, :2], want_base[:, :2])  # the residual does correct v, ω here
+    assert controllers.display_name(two.name) == "residual:residual_swarm_mc5km_seed0[channels=speed+turn]"
+    for spec, message in [(f"residual:{model}[channels=yaw]", "choose one or more of speed, turn, climb"),
+                          (f"residual:{model}[alpha=0.1]", "takes one option, channels=NAME"),
+                          (f"ppo:{model}[channels=speed]", r"channels= applies to residual:PATH only")]:
+        with pytest.raises(controllers.ControllerError, match=message):
+            policies.make(spec, env)
+    # a run trained on speed and turn only cannot be flown on climb
+    run = tmp_path / "res_seed0"
+    run.mkdir()
+    shutil.copy(model, run / "model.zip")
+    config = yaml.safe_load((model.parent / "train_config.yaml").read_text())
+    (run / "train_config.yaml").write_text(yaml.safe_dump({**config, "residual_channels": ["speed", "turn"]}))
+    with pytest.raises(controllers.ControllerError, match="never trained a residual on climb; allowed: a subset of speed, turn"):
+        policies.make(f"residual:{run / 'model.zip'}[channels=turn+climb]", env)
+    assert policies.make(f"residual:{run / 'model.zip'}[channels=turn]", env).mask.tolist() == [0.0, 1.0, 0.0]

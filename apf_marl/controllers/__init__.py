@@ -24,8 +24,7 @@ from apf_marl.controllers.t_apf import TraditionalApf
 from apf_marl.controllers.v_formation import VFormation
 
 __all__ = ["BASELINES", "FORMATION_ONLY", "Controller", "ControllerError", "display_name", "make", "make_vector",
-           "names",
-           "parse_spec", "split_list", "validate"]
+           "names", "parse_spec", "split_list", "split_options", "validate"]
 
 RE_IMPLEMENTED = ("a_apf", "b_apf")
 """Comparators re-implemented to docs/controllers/escape_apf.md (seed 000 does not describe them): starred in tables."""
@@ -53,14 +52,24 @@ def names() -> list[str]:
     return sorted(_REGISTRY)
 
 
+def split_options(spec: str) -> tuple[str, str]:
+    """A spec and its trailing ``[...]`` options: ``"residual:runs/r/model.zip[channels=speed+turn]"``
+    → ``("residual:runs/r/model.zip", "[channels=speed+turn]")``; ``(spec, "")`` without them."""
+    if spec.endswith("]") and "[" in spec:
+        head, _, rest = spec.rpartition("[")
+        return head, "[" + rest
+    return spec, ""
+
+
 def display_name(name: str) -> str:
     """Short table label: ``a_apf*`` for our re-implementations, ``residual:RUN`` for
-    ``residual:runs/RUN/model.zip``."""
+    ``residual:runs/RUN/model.zip`` (its ``[...]`` options kept)."""
     kind, sep, path = name.partition(":")
     if sep:
+        path, options = split_options(path)
         model = Path(path)
         run = model.parent.parent.name if model.parent.name == "checkpoints" else model.parent.name
-        return f"{kind}:{run or model.stem}"
+        return f"{kind}:{run or model.stem}{options}"
     base, bracket, rest = name.partition("[")
     return f"{base}*{bracket}{rest}" if base in RE_IMPLEMENTED else name
 

@@ -2,14 +2,17 @@
 
 ``policies.make("ppo:runs/NAME/model.zip", env)`` flies a plain PPO policy;
 ``policies.make("residual:runs/NAME/model.zip", env)`` flies its base controller plus the
-learned residual (apf_marl.training.residual). The run's ``train_config.yaml``, written beside
-the model by ``apf-marl train``, says which algorithm, base controller and α produced it; a
-RecurrentPPO policy (``algo: recurrent_ppo``) is flown with one LSTM state per UAV.
+learned residual (apf_marl.training.residual), and ``residual:runs/NAME/model.zip[channels=speed+turn]``
+flies it with the residual on those command slots only (a probe of a run trained on more of them).
+The run's ``train_config.yaml``, written beside the model by ``apf-marl train``, says which
+algorithm, base controller and α produced it; a RecurrentPPO policy (``algo: recurrent_ppo``) is
+flown with one LSTM state per UAV.
 """
 
 from __future__ import annotations
 
 import functools
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
@@ -20,7 +23,7 @@ from apf_marl.controllers.base import Controller
 from apf_marl.controllers.params import ControllerError
 from apf_marl.training.config import TrainConfig, algorithm_class, is_recurrent
 from apf_marl.training.features import PolicyFeatures
-from apf_marl.training.residual import ResidualGate, channel_mask, residual_command
+from apf_marl.training.residual import RESIDUAL_CHANNELS, ResidualGate, channel_mask, residual_command
 
 __all__ = ["LearnedPolicy", "LEARNED_KINDS", "run_config_path"]
 
@@ -54,7 +57,7 @@ class LearnedPolicy(Controller):
     name = "learned"
 
     def __init__(self, env: Any = None, *, path: str, kind: str = "ppo", scenario: Any = None,
-                 layout: Any = None) -> None:
+                 layout: Any = None, channels: Sequence[str] | None = None) -> None:
         if kind not in LEARNED_KINDS:
             raise ControllerError(f"unknown learned-policy kind {kind!r}; allowed: {', '.join(LEARNED_KINDS)}")
         model_path = Path(path)
@@ -77,10 +80,10 @@ class LearnedPolicy(Controller):
             trained = f"residual on {self.config.residual}" if self.config.residual else "plain ppo"
             raise ControllerError(f"{kind}:{path}: the model was trained as {trained}; use "
                                   f"{'residual' if self.config.residual else 'ppo'}:{path}")
-        self.name = f"{kind}:{path}"
+        self.name = f"{kind}:{path}" + (f"[channels={'+'.join(channels)}]" if channels is not None else "")
         self.gate: ResidualGate | None = None
-        self.mask = channel_mask(self.config.residual_channels)
-        """The residual's command slots (``residual_channels``), or None: all three."""
+        self.mask = channel_mask(self._flown_channels(channels))
+        """The residual's command slots (``residual_channels``, or the spec's ``channels``), or None: all three."""
         if self.config.residual is not None:
             self.base = controllers.make(self.config.residual, scenario=self.scenario, layout=self.layout)
             self.gate = ResidualGate.of(self.layout, self.scenario, self.config.gate)
@@ -99,6 +102,24 @@ class LearnedPolicy(Controller):
             raise ControllerError(f"{self.name}: the model expects observations of shape {expected}, this "
                                   f"scenario gives {self.features.space.shape} (neighbor/obstacle slot counts "
                                   "differ; a scenario may have fewer neighbor slots than the model, not more)")
+
+    def _flown_channels(self, channels: Sequence[str] | None) -> Sequence[str] | None:
+        """The slots the residual corrects in flight: those it trained on, or the subset of them a
+        ``residual:PATH[channels=speed+turn]`` spec names (a probe: the others fly as the base's)."""
+        if channels is None:
+            return self.config.residual_channels
+        if self.config.residual is None:
+            raise ControllerError(f"{self.name}: channels= applies to a residual policy only")
+        trained = tuple(self.config.residual_channels or RESIDUAL_CHANNELS)
+        untrained = [c for c in channels if c in RESIDUAL_CHANNELS and c not in trained]
+        if untrained:
+            raise ControllerError(f"{self.name}: the run never trained a residual on {', '.join(untrained)}; "
+                                  f"allowed: a subset of {', '.join(trained)}")
+        try:
+            channel_mask(channels)
+        except ValueError as e:
+            raise ControllerError(f"{self.name}: {e}") from None
+        return tuple(channels)
 
     def reset(self, seed: int | None = None) -> None:
         super().reset(seed)

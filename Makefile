@@ -140,6 +140,8 @@ side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
 # $(call models_of,run,kind): kind:baselines/rl/<run>_seedS/model.zip for every seed, comma-separated
 models_of = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(2):$(RL)/$(1)_seed$(s)/model.zip))
+# $(call flown_on,run,channels): every seed's residual flown on those command slots only (speed+turn)
+flown_on = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/$(1)_seed$(s)/model.zip[channels=$(2)]))
 # $(call checkpoints_at,run,steps): every seed's checkpoints at those agent-steps
 checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
 # $(call test_eval,controllers,out): the 300 test fields of monte_carlo_5km
@@ -152,7 +154,7 @@ swarm_test_eval = for n in 8 4 16; do $(BIN)/apf-marl eval --controllers $(1) \
 	--out $(2)_test_n$$n --resume --no-plots || exit 1; done
 # $(call swarm_dev_eval,controllers,N,out[,fields]): the first 20 (or `fields`) development fields of
 # monte_carlo_5km_swarm at N UAVs with the link of every swarm development comparison
-swarm_dev_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km_swarm \
+swarm_dev_eval = $(BIN)/apf-marl eval --controllers "$(1)" --scenario monte_carlo_5km_swarm \
 	--set generator.n_uavs=$(2) --set link.delay=0.1 --set link.drop=0.0 --episodes $(or $(4),20) --split development \
 	--workers 2 --out $(3) --resume --no-plots
 # $(call dev_eval,controllers,out[,fields]): the first 40 (or `fields`) development fields of monte_carlo_5km
@@ -336,6 +338,10 @@ rl-baselines: $(STAMP)
 	for v in warmup masked speed_turn; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } || exit 1; \
 	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_$${v},residual),8,$(RL)/$(SWARM_RESIDUAL)_$${v}_dev,60) \
 		|| exit 1; done
+	@# the four recipes trained on [v, ω, μ], flown with the climb residual ignored (a probe, declared with its rule)
+	$(call swarm_dev_eval,negotiated_apf$(comma)$(call flown_on,$(SWARM_RESIDUAL),speed+turn)$(comma)$(call \
+		flown_on,$(SWARM_RESIDUAL)_quiet,speed+turn)$(comma)$(call flown_on,$(SWARM_RESIDUAL)_warmup,speed+turn)$(comma)$(call \
+		flown_on,$(SWARM_RESIDUAL)_masked,speed+turn),8,$(RL)/$(SWARM_RESIDUAL)_flown_speed_turn_dev,60)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

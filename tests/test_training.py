@@ -231,6 +231,35 @@ def test_residual_channels_leave_the_other_command_slots_to_the_base():
         TrainConfig(residual="negotiated_apf", residual_channels=["speed", "speed"])
 
 
+def test_the_residual_charge_costs_the_correction_the_policy_outputs_even_where_the_bounds_cut_it():
+    """``residual_charge``: reward = the uncharged reward + charge·Σ|clip(r)| over the corrected
+    slots, the same flights; a speed correction the base's full speed saturates still costs."""
+    from apf_marl.training.residual import channel_mask, residual_cost
+
+    r = np.array([[0.5, -0.25, 2.0], [0.0, 0.0, 0.0]], dtype=np.float32)
+    np.testing.assert_allclose(residual_cost(r, -0.1), [-0.175, 0.0])
+    np.testing.assert_allclose(residual_cost(r, -0.1, channel_mask(["speed", "turn"])), [-0.075, 0.0])
+    plain, charged = (ResidualEnv(apf_marl.parallel_env("u_trap"), "negotiated_apf", alpha=0.2, charge=c)
+                      for c in (0.0, -0.1))
+    o1, _ = plain.reset(seed=4)
+    o2, _ = charged.reset(seed=4)
+    residual = np.array([1.0, 0.3, -0.2], dtype=np.float32)
+    saturated = 0
+    for _ in range(20):
+        saturated += o1["uav_0"][-3] == 1.0  # the base command's speed slot: full speed
+        o1, r1, *_ = plain.step({a: residual for a in plain.agents})
+        o2, r2, *_ = charged.step({a: residual for a in charged.agents})
+        np.testing.assert_array_equal(o1["uav_0"], o2["uav_0"])
+        assert r2["uav_0"] == pytest.approx(r1["uav_0"] - 0.15, abs=1e-6)
+    assert saturated > 0
+    with pytest.raises(ValueError, match="charge must be a number <= 0"):
+        ResidualEnv(apf_marl.parallel_env("u_trap"), "negotiated_apf", charge=0.1)
+    with pytest.raises(ValueError, match="(?s)residual_charge.*applies to residual RL only"):
+        TrainConfig(residual_charge=-0.1)
+    with pytest.raises(ValueError, match="residual_charge"):
+        TrainConfig(residual="negotiated_apf", residual_charge=0.1)
+
+
 def test_the_residual_gate_hands_the_uav_to_its_base_near_what_it_could_hit():
     """ResidualGate: no authority within ``inner`` of an obstacle surface, a wall or a neighbour,
     full authority beyond ``outer``; a ResidualEnv flies exactly the base command where g = 0."""

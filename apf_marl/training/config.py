@@ -86,6 +86,12 @@ class TrainConfig(BaseModel):
     from the nearest obstacle surface, wall, floor, ceiling or neighbour to none at ``inner``
     (:class:`~apf_marl.training.residual.ResidualGate`, a project addition); null: full
     authority everywhere.  Only with ``residual``."""
+    residual_charge: Annotated[float, Field(le=0)] = 0.0
+    """Per step: ``residual_charge · Σ|r|`` over the slots the residual corrects, r the policy's
+    output clipped to [−1, 1] (a project addition, :func:`~apf_marl.training.residual.residual_cost`):
+    the residual stays at 0 unless a correction pays for itself.  It charges the output, not its
+    effect, so a correction the command bounds cut off (v at its maximum) still costs.  0: off.
+    Training only.  Only with ``residual``."""
     timesteps: Annotated[int, Field(gt=0)] = 100_000
     """Agent-steps to train for (SB3's total_timesteps)."""
     seed: Annotated[int, Field(ge=0)] = 0
@@ -259,11 +265,11 @@ class TrainConfig(BaseModel):
             raise ValueError("max_steps has its own setting (max_steps), not a scenario override")
         return patch
 
-    @field_validator("residual_channels", "residual_gate")
+    @field_validator("residual_channels", "residual_gate", "residual_charge")
     @classmethod
-    def _of_a_residual(cls, value: list[Any] | None, info: ValidationInfo) -> list[Any] | None:
-        if value is None:
-            return None
+    def _of_a_residual(cls, value: Any, info: ValidationInfo) -> Any:
+        if value is None or (info.field_name == "residual_charge" and value == 0.0):
+            return value
         if info.data.get("residual") is None:
             raise ValueError("applies to residual RL only (set residual to a base controller)")
         if info.field_name == "residual_gate" and (len(value) != 2 or not value[0] < value[1]):

@@ -22,7 +22,7 @@ from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.scenarios.spec import Scenario
 from apf_marl.training.surface import bounds_clearance
 
-__all__ = ["RESIDUAL_CHANNELS", "ResidualEnv", "ResidualGate", "channel_mask", "residual_command"]
+__all__ = ["RESIDUAL_CHANNELS", "ResidualEnv", "ResidualGate", "channel_mask", "residual_command", "residual_cost"]
 
 
 RESIDUAL_CHANNELS = ("speed", "turn", "climb")
@@ -51,6 +51,20 @@ def residual_command(base: np.ndarray, residual: np.ndarray, alpha: float,
     scale = np.float32(alpha) if gate is None else (np.float32(alpha) * np.asarray(gate, dtype=np.float32))[..., None]
     out[..., :3] = np.clip(out[..., :3] + scale * r, -1.0, 1.0)
     return out
+
+
+def residual_cost(residual: np.ndarray, weight: float, mask: np.ndarray | None = None) -> np.ndarray:
+    """``(…, 3)`` residuals → ``(…)`` rewards ``weight · Σ|clip(r, −1, 1)|`` over the slots ``mask``
+    keeps (:func:`channel_mask`; None: all three); ``weight`` ≤ 0 (``TrainConfig.residual_charge``).
+
+    An L1 charge on the correction itself, the usual regulariser of residual policies: where the
+    base is right, the cheapest residual is 0. It reads the policy's output, not the command it
+    changes, so a slot the bounds saturate (the base at full speed, which a positive speed
+    correction cannot change) still pulls the output to 0 instead of leaving it free to drift."""
+    r = np.abs(np.clip(np.asarray(residual, dtype=np.float32), -1.0, 1.0))
+    if mask is not None:
+        r = r * mask
+    return (np.float32(weight) * r.sum(axis=-1)).astype(np.float32)
 
 
 class ResidualGate:
@@ -100,7 +114,7 @@ class ResidualEnv(ParallelEnv):
 
     def __init__(self, env: Any, base: Any = "negotiated_apf", alpha: float = 0.5,
                  gate: tuple[float, float] | None = None, channels: Sequence[str] | None = None,
-                 **base_params: Any) -> None:
+                 charge: float = 0.0, **base_params: Any) -> None:
         from apf_marl import controllers
 
         if not (isinstance(alpha, (int, float)) and 0.0 < float(alpha) <= 2.0):
@@ -108,6 +122,10 @@ class ResidualEnv(ParallelEnv):
         self.env = env
         self.alpha = float(alpha)
         self.mask = channel_mask(channels)
+        if not (isinstance(charge, (int, float)) and charge <= 0.0):
+            raise ValueError(f"charge must be a number <= 0, got {charge!r}")
+        self.charge = float(charge)
+        """Residual RL's ``residual_charge``: a reward of charge·Σ|r| per step (:func:`residual_cost`)."""
         self.base = controllers.make(base, env, **base_params) if isinstance(base, str) else base
         self.metadata = getattr(env, "metadata", {})
         self.possible_agents = list(env.possible_agents)
@@ -164,6 +182,10 @@ class ResidualEnv(ParallelEnv):
                 raise ValueError(f"residual for {a!r} must be 3 finite numbers in [-1, 1], got {r!r}")
             commands[a] = residual_command(self._base_actions[a], r, self.alpha, self._gates.get(a), self.mask)
         obs, rew, term, trunc, infos = self.env.step(commands)
+        if self.charge:
+            for a, r in actions.items():
+                if a in rew:
+                    rew[a] = rew[a] + float(residual_cost(np.asarray(r, dtype=np.float32), self.charge, self.mask))
         for a, c in commands.items():
             if a in infos:
                 infos[a]["base_action"] = self._base_actions[a]

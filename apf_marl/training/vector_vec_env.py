@@ -27,7 +27,7 @@ from apf_marl.training.centralised import CriticView
 from apf_marl.training.closing import ClosingCharge
 from apf_marl.training.features import CLIP, PolicyFeatures
 from apf_marl.training.geodesic import PROGRESS_REWARDS, GeodesicProgress
-from apf_marl.training.residual import ResidualGate, channel_mask, residual_command
+from apf_marl.training.residual import ResidualGate, channel_mask, residual_command, residual_cost
 from apf_marl.training.splits import train_seed
 
 __all__ = ["VectorSwarmVecEnv"]
@@ -47,12 +47,14 @@ class VectorSwarmVecEnv(VecEnv):
     (every other UAV, undelayed) to each slot's inputs, for a critic that reads it (``actor_size``
     values come first); ``closing_weight`` (< 0 turns it on), ``closing_horizon`` (s) and
     ``closing_distance`` (m; None: L_safe): add :class:`~apf_marl.training.closing.ClosingCharge`
-    for a predicted closest approach to another UAV; ``overrides`` patch the scenario.
+    for a predicted closest approach to another UAV; ``residual_charge`` (≤ 0; residual RL only):
+    a reward of ``residual_charge · Σ|r|`` per step (:func:`~apf_marl.training.residual.residual_cost`);
+    ``overrides`` patch the scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
                  residual: str | None = None, alpha: float = 0.5, gate: tuple[float, float] | None = None,
-                 residual_channels: Sequence[str] | None = None,
+                 residual_channels: Sequence[str] | None = None, residual_charge: float = 0.0,
                  feature_switches: Mapping[str, Any] | None = None, progress: str = "euclidean",
                  progress_margin: float | None = None, centralised_critic: bool = False,
                  closing_weight: float = 0.0, closing_horizon: float = 5.0, closing_distance: float | None = None,
@@ -68,6 +70,10 @@ class VectorSwarmVecEnv(VecEnv):
         self.base = controllers.make_vector(residual, self.vec) if residual is not None else None
         self.alpha = float(alpha)
         self.mask = channel_mask(residual_channels)
+        if not (isinstance(residual_charge, (int, float)) and residual_charge <= 0.0):
+            raise ValueError(f"residual_charge must be a number <= 0, got {residual_charge!r}")
+        self.residual_charge = float(residual_charge) if residual is not None else 0.0
+        """Residual RL's charge·Σ|r| per step (:func:`~apf_marl.training.residual.residual_cost`); 0: off."""
         self.gate = ResidualGate.of(self.vec.layout, self.vec.scenario, gate) if self.base is not None else None
         """:class:`ResidualGate` of residual RL's ``gate`` = (inner, outer) metres, or None."""
         self._gates: np.ndarray | None = None
@@ -191,6 +197,8 @@ class VectorSwarmVecEnv(VecEnv):
         flat_was = was_alive.reshape(-1)
         if self.progress is not None:
             rew = rew + self.progress.correction(was_alive & self._alive & ~reset_envs[:, None], reset_envs)
+        if self.residual_charge:
+            rew = rew + residual_cost(residual, self.residual_charge, self.mask)
         if self.closing is not None:
             # the UAVs of an episode that still fly after the step (an env that reset holds a new one)
             rew = rew + self.closing([e.world for e in self.vec.envs], self._alive & ~reset_envs[:, None])

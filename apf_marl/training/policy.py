@@ -154,7 +154,12 @@ class LearnedPolicy(Controller):
             action = policy.action_net(policy.mlp_extractor.forward_actor(features))
         return np.clip(action.numpy(), -1.0, 1.0)
 
-    def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
+    def outputs(self, observations: np.ndarray, agents: list[str]) -> tuple[np.ndarray | None, np.ndarray]:
+        """The base controller's actions (None for plain PPO) and the policy's ``(n, 3)`` outputs
+        for a batch of raw observations, before :func:`residual_command` combines them (a
+        diagnostic, ``examples/residual_outputs.py``; :meth:`act_batch` flies them). A call is a step:
+        it moves a recurrent policy's memory and a stateful base controller's, as :meth:`act_batch` does."""
+        base = None
         if self.base is not None:
             base = self.base.act_batch(observations, agents)
             x = np.concatenate([observations, base[:, :3]], axis=1)
@@ -169,8 +174,11 @@ class LearnedPolicy(Controller):
             action = self._deterministic_action(inputs)
         else:
             action, _ = self.model.predict(inputs, deterministic=False)
-        action = np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
-        if self.base is not None:
+        return base, np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
+
+    def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
+        base, action = self.outputs(observations, agents)
+        if base is not None:
             gate = self.gate(observations) if self.gate is not None else None
             return residual_command(base, action, self.config.alpha, gate, self.mask)
         out = np.zeros((len(agents), self.action_size), dtype=np.float32)

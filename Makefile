@@ -342,6 +342,10 @@ rl-baselines: $(STAMP)
 	$(call swarm_dev_eval,negotiated_apf$(comma)$(call flown_on,$(SWARM_RESIDUAL),speed+turn)$(comma)$(call \
 		flown_on,$(SWARM_RESIDUAL)_quiet,speed+turn)$(comma)$(call flown_on,$(SWARM_RESIDUAL)_warmup,speed+turn)$(comma)$(call \
 		flown_on,$(SWARM_RESIDUAL)_masked,speed+turn),8,$(RL)/$(SWARM_RESIDUAL)_flown_speed_turn_dev,60)
+	@# two recipes with an L1 charge on the residual's output (-0.1, -0.02), declared with one rule
+	for v in charge10 charge02; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } || exit 1; done
+	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_charge10,residual)$(comma)$(call \
+		models_of,$(SWARM_RESIDUAL)_charge02,residual),8,$(RL)/$(SWARM_RESIDUAL)_charge_dev,60)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -983,6 +983,23 @@ def test_critic_warmup_trains_the_value_function_alone_until_its_agent_steps(tmp
         TrainConfig(algo="recurrent_ppo", critic_warmup=1000)
 
 
+def test_normalize_advantage_false_trains_on_the_raw_advantages(tmp_path):
+    """``normalize_advantage: false`` reaches SB3's PPO (saved with the model), and with
+    ``mask_padding`` the mask leaves the real samples' advantages as GAE computed them."""
+    from stable_baselines3 import PPO
+
+    from apf_marl.training.padding_mask import mask_padding
+
+    base = dict(scenario="single_uav_open", n_envs=1, n_steps=128, batch_size=64, n_epochs=1, checkpoint_every=512)
+    raw = train(TrainConfig(timesteps=128, normalize_advantage=False, **base), tmp_path / "raw", progress=False)
+    usual = train(TrainConfig(timesteps=128, **base), tmp_path / "usual", progress=False)
+    assert PPO.load(str(raw)).normalize_advantage is False and PPO.load(str(usual)).normalize_advantage is True
+    adv, ret, val = np.arange(6.0).reshape(3, 2), np.ones((3, 2)), np.full((3, 2), 7.0)
+    pad = np.array([[False, True], [False, False], [True, False]])
+    mask_padding(adv, ret, val, pad, normalise=False)
+    assert adv[~pad].tolist() == [0.0, 2.0, 3.0, 5.0] and adv[pad].tolist() == [0.0, 0.0]
+
+
 def test_a_residual_flies_on_a_subset_of_its_trained_channels_when_its_spec_says_so(tmp_path):
     """``residual:PATH[channels=speed+turn]``: the climb slot is the base's, speed and turn are the
     residual's as trained; the option's names and its kinds are checked, and a table keeps it apart."""

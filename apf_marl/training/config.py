@@ -117,6 +117,12 @@ class TrainConfig(BaseModel):
     gae_lambda: Annotated[float, Field(gt=0, le=1)] = 0.95
     clip_range: Positive = 0.2
     ent_coef: Annotated[float, Field(ge=0)] = 0.0
+    normalize_advantage: bool = True
+    """PPO's advantage normalisation (SB3's ``normalize_advantage``: each minibatch's advantages
+    scaled to mean 0 and standard deviation 1; with ``mask_padding``, the rollout's real samples').
+    false: the raw GAE advantages, so an update is as large as the advantages themselves.  For a
+    residual on a base that is already good the advantages are small and mostly noise, which
+    normalisation scales up to the size of a real signal (a project option; SB3's default: true)."""
     log_std_init: float = 0.0
     """Initial log σ of the Gaussian policy (a residual starts quieter with a negative value).
     With ``use_sde``, the log σ of gSDE's noise weights, one per latent feature and action."""

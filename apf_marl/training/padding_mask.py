@@ -22,19 +22,20 @@ import numpy as np
 __all__ = ["mask_padding", "padding_mask_callback"]
 
 
-def mask_padding(advantages: np.ndarray, returns: np.ndarray, values: np.ndarray, padding: np.ndarray) -> None:
+def mask_padding(advantages: np.ndarray, returns: np.ndarray, values: np.ndarray, padding: np.ndarray,
+                 normalise: bool = True) -> None:
     """In place, on rollout-buffer arrays of shape (n_steps, n_envs): normalise the advantages of
-    the real samples (``~padding``) over the rollout, and give the padding samples advantage 0
-    and return = value."""
+    the real samples (``~padding``) over the rollout (unless ``normalise`` is False,
+    ``TrainConfig.normalize_advantage``), and give the padding samples advantage 0 and return = value."""
     real = ~padding
-    if real.sum() > 1:
+    if normalise and real.sum() > 1:
         a = advantages[real]
         advantages[real] = (a - a.mean()) / (a.std() + 1e-8)
     advantages[padding] = 0.0
     returns[padding] = values[padding]
 
 
-def padding_mask_callback() -> Any:
+def padding_mask_callback(normalise: bool = True) -> Any:
     """An SB3 callback that records which samples of each rollout are padding (from the step's
     ``infos``) and applies :func:`mask_padding` to the rollout buffer before the update."""
     from stable_baselines3.common.callbacks import BaseCallback
@@ -50,7 +51,7 @@ def padding_mask_callback() -> Any:
 
         def _on_rollout_end(self) -> None:  # after compute_returns_and_advantage
             buffer = self.model.rollout_buffer
-            mask_padding(buffer.advantages, buffer.returns, buffer.values, self.padding)
+            mask_padding(buffer.advantages, buffer.returns, buffer.values, self.padding, normalise)
             self.logger.record("train/padding_fraction", float(self.padding.mean()))
 
     return PaddingMask()

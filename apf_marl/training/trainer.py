@@ -254,7 +254,8 @@ def train(
             gae_lambda=config.gae_lambda,
             clip_range=config.clip_range,
             ent_coef=config.ent_coef,
-            normalize_advantage=not config.mask_padding,  # the mask normalises the real samples itself
+            # the mask normalises the real samples itself (or leaves them raw, as asked)
+            normalize_advantage=config.normalize_advantage and not config.mask_padding,
             use_sde=config.use_sde,
             sde_sample_freq=config.sde_sample_freq,
             policy_kwargs=policy_kwargs,
@@ -283,7 +284,7 @@ def train(
     if config.mask_padding:
         from apf_marl.training.padding_mask import padding_mask_callback
 
-        callbacks.append(padding_mask_callback())
+        callbacks.append(padding_mask_callback(normalise=config.normalize_advantage))
     if config.critic_warmup:
         from apf_marl.training.critic_warmup import critic_warmup_callback
 

@@ -346,6 +346,10 @@ rl-baselines: $(STAMP)
 	for v in charge10 charge02; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } || exit 1; done
 	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_charge10,residual)$(comma)$(call \
 		models_of,$(SWARM_RESIDUAL)_charge02,residual),8,$(RL)/$(SWARM_RESIDUAL)_charge_dev,60)
+	@# two recipes on PPO's raw advantages (sigma 0.22 and 0.05 at the start), declared with one rule
+	for v in raw quiet_raw; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } || exit 1; done
+	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_raw,residual)$(comma)$(call \
+		models_of,$(SWARM_RESIDUAL)_quiet_raw,residual),8,$(RL)/$(SWARM_RESIDUAL)_raw_dev,60)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

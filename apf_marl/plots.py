@@ -7,7 +7,8 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["learning_curves", "learning_curves_across_seeds", "summary_plots", "swarm_plot", "trajectory_plots"]
+__all__ = ["learning_curves", "learning_curves_across_seeds", "recipe_seeds_plot", "summary_plots", "swarm_plot",
+           "trajectory_plots"]
 
 
 def _plt():
@@ -121,6 +122,32 @@ def learning_curves(runs: dict[str, Path], out: Path, window: int = 5) -> Path:
         ax.set_xlabel("agent-steps")
         ax.grid(alpha=0.3)
         ax.legend()
+    fig.tight_layout()
+    out = Path(out)
+    fig.savefig(out, dpi=100)
+    plt.close(fig)
+    return out
+
+
+def recipe_seeds_plot(recipes: dict[str, list[int]], reference: int, bar: int, fields: int, out: Path,
+                      reference_label: str = "base controller") -> Path:
+    """``out`` (a PNG): one row per recipe, one dot per training seed at its safe successes of
+    ``fields`` missions, beside the reference controller's count (a solid line) and the count a
+    seed had to reach (a dashed line)."""
+    plt = _plt()
+    names = list(recipes)
+    fig, ax = plt.subplots(figsize=(8, 0.38 * len(names) + 1.4))
+    for row, name in enumerate(names):
+        seeds = recipes[name]
+        ax.scatter(seeds, [row] * len(seeds), color="tab:blue", zorder=3)
+    ax.axvline(reference, color="black", lw=1.2, label=f"{reference_label} ({reference})")
+    ax.axvline(bar, color="tab:red", lw=1.0, ls="--", label=f"a seed's bar ({bar})")
+    ax.set_yticks(range(len(names)), names, fontsize=8)
+    ax.invert_yaxis()
+    ax.set_xlim(0, fields)
+    ax.set_xlabel(f"safe successes of {fields} missions, one dot per training seed")
+    ax.grid(axis="x", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     out = Path(out)
     fig.savefig(out, dpi=100)

@@ -81,6 +81,16 @@ APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
 FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_stage7_more_fresh3000",)
+
+SWARM_RESIDUAL_RECIPES = ("residual_swarm_mc5km_buffer15_dev", "residual_swarm_mc5km_buffer15_warmup_dev",
+                          "residual_swarm_mc5km_buffer15_masked_dev", "residual_swarm_mc5km_buffer15_speed_turn_dev",
+                          "residual_swarm_mc5km_buffer15_flown_speed_turn_dev",
+                          "residual_swarm_mc5km_buffer15_charge_dev", "residual_swarm_mc5km_buffer15_raw_dev",
+                          "residual_swarm_mc5km_buffer15_collision2000_dev")
+"""Development folders of the swarm residual recipes declared with the buffer15 rule: the same
+first 60 fields of ``monte_carlo_5km_swarm`` at N = 8, each beside the negotiated APF."""
+SWARM_RESIDUAL_BAR = 56
+"""The safe successes of 60 every seed of a recipe had to reach (the buffer15 rule)."""
 """Evaluation folders of ``monte_carlo_5km`` fields of a master seed that is neither split's,
 which no rule, selection or diagnosis read: methods whose recipes were chosen after earlier test
 rows, re-scored there beside T-APF and the negotiated APF (``apf-marl eval --seed S``)."""
@@ -433,6 +443,35 @@ def swarm_method_section(base: Path, method: str, runs: list[Path], apf_base: Pa
     return "\n".join(out)
 
 
+def swarm_residual_recipes(base: Path, folders: tuple[str, ...] = SWARM_RESIDUAL_RECIPES
+                           ) -> tuple[dict[str, list[int]], int, int]:
+    """Per recipe (its display name, flight options kept), each seed's safe successes in the
+    folders that exist; the base controller's count on the same fields; the number of fields.
+    Raises ValueError when the folders were not flown on the same fields."""
+    recipes: dict[str, list[int]] = {}
+    reference, fields = None, None
+    for folder in folders:
+        path = base / folder / "episodes.csv"
+        if not path.exists():
+            continue
+        rows = read_episodes(path)
+        episodes = {r["episode"] for r in rows}
+        if fields is not None and len(episodes) != fields:
+            raise ValueError(f"{path}: {len(episodes)} fields, the other recipe folders {fields}")
+        fields = len(episodes)
+        for controller in dict.fromkeys(r["controller"] for r in rows):
+            safe = sum(bool(r["safe_success"]) for r in rows if r["controller"] == controller)
+            if ":" not in controller:
+                if reference is not None and safe != reference:
+                    raise ValueError(f"{path}: {controller} has {safe} safe successes here, {reference} elsewhere")
+                reference = safe
+                continue
+            recipe = display_name(controller).split(":", 1)[1]
+            method, _, rest = recipe.partition("_seed")
+            recipes.setdefault(method + rest.lstrip("0123456789"), []).append(safe)
+    return recipes, reference or 0, fields or 0
+
+
 def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_carlo_5km_test",
                  methods: dict[str, list[Path]] | None = None, intro: str = "",
                  curves_of: tuple[str, ...] | None = None,
@@ -466,6 +505,17 @@ def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_car
     if swarm_curves:
         plots.learning_curves(swarm_curves, base / "learning_curves_swarm.png")
         parts += ["![learning curves of every swarm seed](learning_curves_swarm.png)", ""]
+    recipes, reference, fields = swarm_residual_recipes(base) if swarm_methods else ({}, 0, 0)
+    if recipes:
+        plots.recipe_seeds_plot(recipes, reference, SWARM_RESIDUAL_BAR, fields, base / "swarm_residual_recipes.png",
+                                "the negotiated APF")
+        past = sum(all(k >= SWARM_RESIDUAL_BAR for k in seeds) for seeds in recipes.values())
+        parts += [f"The swarm residual recipes declared with one bar, on the same first {fields} swarm development "
+                  f"fields at N = 8: every seed's safe successes beside the negotiated APF's {reference}. "
+                  f"{past} of {len(recipes)} recipes have every seed at or past the dashed line (the rule also "
+                  "asks for 58 successes a seed and more than 170 safe successes together; the paragraphs "
+                  "above give each recipe's change and failure modes):", "",
+                  "![swarm residual recipes on their development fields](swarm_residual_recipes.png)", ""]
     spread = {m: runs for m, runs in {**methods, **swarm_methods}.items()
               if runs and (m in swarm_methods or curves_of is None or m in curves_of)}
     if spread:

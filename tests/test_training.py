@@ -1032,3 +1032,31 @@ def test_a_residual_flies_on_a_subset_of_its_trained_channels_when_its_spec_says
     with pytest.raises(controllers.ControllerError, match="never trained a residual on climb; allowed: a subset of speed, turn"):
         policies.make(f"residual:{run / 'model.zip'}[channels=turn+climb]", env)
     assert policies.make(f"residual:{run / 'model.zip'}[channels=turn]", env).mask.tolist() == [0.0, 1.0, 0.0]
+
+
+def test_the_rl_report_gathers_the_swarm_residual_recipes_seed_by_seed(tmp_path):
+    """``swarm_residual_recipes``: each recipe's seeds' safe successes (flight options kept apart),
+    the base controller's count; folders flown on other fields, or a base that differs, are refused."""
+    from apf_marl import rl_report
+
+    flown = evaluation.evaluate(["t_apf"], "monte_carlo_5km", 2, seed=1, max_steps=40)
+    rl = tmp_path / "rl"
+
+    def folder(name, specs, safe, fields=2):
+        rows = [{**r, "controller": c, "safe_success": bool(k < safe[c])} for c in specs
+                for k, r in enumerate(flown[:fields])]
+        (rl / name).mkdir(parents=True)
+        evaluation.write_episodes(rl / name / "episodes.csv", rows)
+
+    res = [f"residual:{rl}/res_seed{k}/model.zip" for k in range(2)]
+    folder("a_dev", ["negotiated_apf", *res], {"negotiated_apf": 1, res[0]: 2, res[1]: 0})
+    folder("b_dev", ["negotiated_apf", *(f"{c}[channels=speed+turn]" for c in res)],
+           {"negotiated_apf": 1, f"{res[0]}[channels=speed+turn]": 1, f"{res[1]}[channels=speed+turn]": 2})
+    recipes, reference, fields = rl_report.swarm_residual_recipes(rl, ("a_dev", "b_dev", "missing_dev"))
+    assert recipes == {"res": [2, 0], "res[channels=speed+turn]": [1, 2]} and reference == 1 and fields == 2
+    folder("c_dev", ["negotiated_apf"], {"negotiated_apf": 1}, fields=1)
+    with pytest.raises(ValueError, match="1 fields, the other recipe folders 2"):
+        rl_report.swarm_residual_recipes(rl, ("a_dev", "c_dev"))
+    folder("d_dev", ["negotiated_apf"], {"negotiated_apf": 2})
+    with pytest.raises(ValueError, match="negotiated_apf has 2 safe successes here, 1 elsewhere"):
+        rl_report.swarm_residual_recipes(rl, ("a_dev", "d_dev"))

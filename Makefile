@@ -327,6 +327,9 @@ rl-baselines: $(STAMP)
 	@# the heading residual on PPO's raw advantages, on the 40 development fields beside its base
 	$(call side_by_side,$(REBUILD) $(RL)/residual_mc5km_heading_raw_seed$$s)
 	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_heading_raw,residual),$(RL)/residual_mc5km_heading_raw_dev)
+	@# ... trained 1 M agent-steps more from its final weights, on the same development fields
+	$(call side_by_side,$(REBUILD) $(RL)/residual_mc5km_heading_raw_more_seed$$s)
+	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_heading_raw_more,residual),$(RL)/residual_mc5km_heading_raw_more_dev)
 	@# the seventh stage re-scored once on 300 fields of master seed 3000, which no rule, selection
 	@# or diagnosis read (stages 6 and 7 were declared after earlier stages' test rows)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,$(call models_of,$(STAGE7_MORE),ppo) \

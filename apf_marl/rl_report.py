@@ -455,10 +455,10 @@ def swarm_residual_recipes(base: Path, folders: tuple[str, ...] = SWARM_RESIDUAL
         if not path.exists():
             continue
         rows = read_episodes(path)
-        episodes = {r["episode"] for r in rows}
-        if fields is not None and len(episodes) != fields:
-            raise ValueError(f"{path}: {len(episodes)} fields, the other recipe folders {fields}")
-        fields = len(episodes)
+        flown = sorted({(r["seed"], r["episode"]) for r in rows})
+        if fields is not None and flown != fields:
+            raise ValueError(f"{path}: {len(flown)} fields, not the {len(fields)} fields of the other recipe folders")
+        fields = flown
         for controller in dict.fromkeys(r["controller"] for r in rows):
             safe = sum(bool(r["safe_success"]) for r in rows if r["controller"] == controller)
             if ":" not in controller:
@@ -469,7 +469,7 @@ def swarm_residual_recipes(base: Path, folders: tuple[str, ...] = SWARM_RESIDUAL
             recipe = display_name(controller).split(":", 1)[1]
             method, _, rest = recipe.partition("_seed")
             recipes.setdefault(method + rest.lstrip("0123456789"), []).append(safe)
-    return recipes, reference or 0, fields or 0
+    return recipes, reference or 0, len(fields or ())
 
 
 def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_carlo_5km_test",

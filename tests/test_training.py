@@ -1055,7 +1055,7 @@ def test_the_rl_report_gathers_the_swarm_residual_recipes_seed_by_seed(tmp_path)
     recipes, reference, fields = rl_report.swarm_residual_recipes(rl, ("a_dev", "b_dev", "missing_dev"))
     assert recipes == {"res": [2, 0], "res[channels=speed+turn]": [1, 2]} and reference == 1 and fields == 2
     folder("c_dev", ["negotiated_apf"], {"negotiated_apf": 1}, fields=1)
-    with pytest.raises(ValueError, match="1 fields, the other recipe folders 2"):
+    with pytest.raises(ValueError, match="1 fields, not the 2 fields of the other recipe folders"):
         rl_report.swarm_residual_recipes(rl, ("a_dev", "c_dev"))
     folder("d_dev", ["negotiated_apf"], {"negotiated_apf": 2})
     with pytest.raises(ValueError, match="negotiated_apf has 2 safe successes here, 1 elsewhere"):

@@ -88,10 +88,10 @@ class TrainConfig(BaseModel):
     authority everywhere.  Only with ``residual``."""
     residual_charge: Annotated[float, Field(le=0)] = 0.0
     """Per step: ``residual_charge · Σ|r|`` over the slots the residual corrects, r the policy's
-    output clipped to [−1, 1] (a project addition, :func:`~apf_marl.training.residual.residual_cost`):
-    the residual stays at 0 unless a correction pays for itself.  It charges the output, not its
-    effect, so a correction the command bounds cut off (v at its maximum) still costs.  0: off.
-    Training only.  Only with ``residual``."""
+    output clipped to [−1, 1] (a project addition, :func:`~apf_marl.training.residual.residual_cost`),
+    so that a correction has to pay for itself (what it did on the swarm residuals: docs/training.md,
+    "Residual charge").  It charges the output, not its effect, so a correction the command bounds
+    cut off (v at its maximum) still costs.  0: off.  Training only.  Only with ``residual``."""
     timesteps: Annotated[int, Field(gt=0)] = 100_000
     """Agent-steps to train for (SB3's total_timesteps)."""
     seed: Annotated[int, Field(ge=0)] = 0

@@ -59,8 +59,8 @@ def residual_cost(residual: np.ndarray, weight: float, mask: np.ndarray | None =
 
     An L1 charge on the correction itself, the usual regulariser of residual policies: where the
     base is right, the cheapest residual is 0. It reads the policy's output, not the command it
-    changes, so a slot the bounds saturate (the base at full speed, which a positive speed
-    correction cannot change) still pulls the output to 0 instead of leaving it free to drift."""
+    changes, so on a slot the bounds saturate (the base at full speed, which a positive speed
+    correction cannot change) a correction still costs what it would cost anywhere else."""
     r = np.abs(np.clip(np.asarray(residual, dtype=np.float32), -1.0, 1.0))
     if mask is not None:
         r = r * mask

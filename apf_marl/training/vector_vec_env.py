@@ -72,7 +72,9 @@ class VectorSwarmVecEnv(VecEnv):
         self.mask = channel_mask(residual_channels)
         if not (isinstance(residual_charge, (int, float)) and residual_charge <= 0.0):
             raise ValueError(f"residual_charge must be a number <= 0, got {residual_charge!r}")
-        self.residual_charge = float(residual_charge) if residual is not None else 0.0
+        if residual_charge and residual is None:
+            raise ValueError("residual_charge applies to residual RL only (set residual to a base controller)")
+        self.residual_charge = float(residual_charge)
         """Residual RL's charge·Σ|r| per step (:func:`~apf_marl.training.residual.residual_cost`); 0: off."""
         self.gate = ResidualGate.of(self.vec.layout, self.vec.scenario, gate) if self.base is not None else None
         """:class:`ResidualGate` of residual RL's ``gate`` = (inner, outer) metres, or None."""

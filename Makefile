@@ -330,6 +330,8 @@ rl-baselines: $(STAMP)
 	@# ... trained 1 M agent-steps more from its final weights, on the same development fields
 	$(call side_by_side,$(REBUILD) $(RL)/residual_mc5km_heading_raw_more_seed$$s)
 	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_heading_raw_more,residual),$(RL)/residual_mc5km_heading_raw_more_dev)
+	@# the 500 k-step raw heading models on the first 200 development fields (the rule counts fields 40-199)
+	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_heading_raw,residual),$(RL)/residual_mc5km_heading_raw_dev200,200)
 	@# the seventh stage re-scored once on 300 fields of master seed 3000, which no rule, selection
 	@# or diagnosis read (stages 6 and 7 were declared after earlier stages' test rows)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,$(call models_of,$(STAGE7_MORE),ppo) \

@@ -358,6 +358,9 @@ rl-baselines: $(STAMP)
 	for v in raw quiet_raw; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } || exit 1; done
 	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_raw,residual)$(comma)$(call \
 		models_of,$(SWARM_RESIDUAL)_quiet_raw,residual),8,$(RL)/$(SWARM_RESIDUAL)_raw_dev,60)
+	@# ... the quiet one trained 2 M agent-steps more from its final weights
+	$(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_raw_more_seed$$s)
+	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_quiet_raw_more,residual),8,$(RL)/$(SWARM_RESIDUAL)_quiet_raw_more_dev,60)
 	@# two recipes with a collision charged -2000, not -200 (sigma 0.22 and 0.05 at the start), declared with one rule
 	for v in collision2000 quiet_collision2000; do { $(call side_by_side,$(REBUILD) $(RL)/$(SWARM_RESIDUAL)_$${v}_seed$$s); } \
 		|| exit 1; done

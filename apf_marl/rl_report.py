@@ -86,6 +86,7 @@ SWARM_RESIDUAL_RECIPES = ("residual_swarm_mc5km_buffer15_dev", "residual_swarm_m
                           "residual_swarm_mc5km_buffer15_masked_dev", "residual_swarm_mc5km_buffer15_speed_turn_dev",
                           "residual_swarm_mc5km_buffer15_flown_speed_turn_dev",
                           "residual_swarm_mc5km_buffer15_charge_dev", "residual_swarm_mc5km_buffer15_raw_dev",
+                          "residual_swarm_mc5km_buffer15_quiet_raw_more_dev",
                           "residual_swarm_mc5km_buffer15_collision2000_dev")
 """Development folders of the swarm residual recipes declared with the buffer15 rule: the same
 first 60 fields of ``monte_carlo_5km_swarm`` at N = 8, each beside the negotiated APF."""

@@ -21,7 +21,7 @@ from typing import Any
 from apf_marl import controllers
 from apf_marl.controllers import Controller, ControllerError
 from apf_marl.training.policy import LEARNED_KINDS, LearnedPolicy
-from apf_marl.training.residual import RESIDUAL_CHANNELS
+from apf_marl.training.residual import RESIDUAL_CHANNELS, channel_mask
 
 __all__ = ["LEARNED_KINDS", "is_learned", "make", "parse_learned", "validate"]
 
@@ -48,10 +48,10 @@ def parse_learned(spec: str) -> tuple[str, str, dict[str, Any]]:
             raise ControllerError(f"controller {spec!r}: {item!r}: a trained policy takes one option, "
                                   f"channels=NAME+NAME with names of {', '.join(RESIDUAL_CHANNELS)}")
         names = tuple(filter(None, (v.strip() for v in value.split("+"))))
-        unknown = [n for n in names if n not in RESIDUAL_CHANNELS]
-        if unknown or not names:
-            raise ControllerError(f"controller {spec!r}: channels={value!r}: choose one or more of "
-                                  f"{', '.join(RESIDUAL_CHANNELS)}, joined by '+'")
+        try:
+            channel_mask(names)
+        except ValueError as e:
+            raise ControllerError(f"controller {spec!r}: {e}, joined by '+'") from None
         params["channels"] = names
     if params and kind != "residual":
         raise ControllerError(f"controller {spec!r}: channels= applies to residual:PATH only")

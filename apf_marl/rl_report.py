@@ -81,6 +81,9 @@ APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
 FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_stage7_more_fresh3000",)
+"""Evaluation folders of ``monte_carlo_5km`` fields of a master seed that is neither split's,
+which no rule, selection or diagnosis read: methods whose recipes were chosen after earlier test
+rows, re-scored there beside T-APF and the negotiated APF (``apf-marl eval --seed S``)."""
 
 SWARM_RESIDUAL_RECIPES = ("residual_swarm_mc5km_buffer15_dev", "residual_swarm_mc5km_buffer15_warmup_dev",
                           "residual_swarm_mc5km_buffer15_masked_dev", "residual_swarm_mc5km_buffer15_speed_turn_dev",
@@ -92,9 +95,6 @@ SWARM_RESIDUAL_RECIPES = ("residual_swarm_mc5km_buffer15_dev", "residual_swarm_m
 first 60 fields of ``monte_carlo_5km_swarm`` at N = 8, each beside the negotiated APF."""
 SWARM_RESIDUAL_BAR = 56
 """The safe successes of 60 every seed of a recipe had to reach (the buffer15 rule)."""
-"""Evaluation folders of ``monte_carlo_5km`` fields of a master seed that is neither split's,
-which no rule, selection or diagnosis read: methods whose recipes were chosen after earlier test
-rows, re-scored there beside T-APF and the negotiated APF (``apf-marl eval --seed S``)."""
 
 SWARM_METHODS = ("ppo_swarm_mc5km_rays_course20_stage4_buffer15", "ppo_swarm_mc5km_rays_course20_stage3_separation10",
                  "ppo_swarm_mc5km_rays_stage3_separation10",
@@ -467,9 +467,8 @@ def swarm_residual_recipes(base: Path, folders: tuple[str, ...] = SWARM_RESIDUAL
                     raise ValueError(f"{path}: {controller} has {safe} safe successes here, {reference} elsewhere")
                 reference = safe
                 continue
-            recipe = display_name(controller).split(":", 1)[1]
-            method, _, rest = recipe.partition("_seed")
-            recipes.setdefault(method + rest.lstrip("0123456789"), []).append(safe)
+            recipe = _method_of(controller) + split_options(controller)[1]
+            recipes.setdefault(recipe, []).append(safe)
     return recipes, reference or 0, len(fields or ())
 
 

@@ -22,6 +22,7 @@ from typing import Any
 
 import yaml
 
+from apf_marl.controllers import split_options
 from apf_marl.evaluation import SPLITS, read_episodes
 from apf_marl.training.config import INIT_FROM
 from apf_marl.training.policy import LEARNED_KINDS
@@ -75,7 +76,8 @@ def _spec_path(controller: str) -> Path | None:
     """The model file a row flew as trained (None for a scripted controller, or a trained one
     flown with ``[...]`` options, which is not the candidate itself)."""
     kind, sep, path = controller.partition(":")
-    return Path(path).resolve() if sep and kind in LEARNED_KINDS and not path.endswith("]") else None
+    path, options = split_options(path)
+    return Path(path).resolve() if sep and kind in LEARNED_KINDS and not options else None
 
 
 def select_checkpoint(run: Path, development: Path | Sequence[Path], checkpoints_only: bool = False) -> Selection:

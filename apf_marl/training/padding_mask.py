@@ -7,10 +7,10 @@ PPO's batch like any other.  Their advantages carry no information about the act
 ignored), but SB3 normalises the advantages of each minibatch, padding included, and the policy
 shares its weights across inputs, so each update also moves the policy's output on every real
 state by a gradient that is noise.  With the mask, after the rollout's returns and advantages
-are computed, the real samples' advantages are normalised over the rollout, the padding
-samples' are set to 0 and their returns to their own value estimates: they add nothing to the
-policy loss and nothing to the value loss, and PPO's per-minibatch normalisation is turned off
-(it would shift the zeros).  Each log line records ``train/padding_fraction``.
+are computed, the real samples' advantages are normalised over the rollout (left raw with
+``normalize_advantage: false``), the padding samples' are set to 0 and their returns to their
+own value estimates: they add nothing to the policy loss and nothing to the value loss, and
+PPO's per-minibatch normalisation is turned off (it would shift the zeros).  Each log line records ``train/padding_fraction``.
 """
 
 from __future__ import annotations

@@ -22,7 +22,8 @@ from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.scenarios.spec import Scenario
 from apf_marl.training.surface import bounds_clearance
 
-__all__ = ["RESIDUAL_CHANNELS", "ResidualEnv", "ResidualGate", "channel_mask", "residual_command", "residual_cost"]
+__all__ = ["RESIDUAL_CHANNELS", "ResidualEnv", "ResidualGate", "channel_mask", "checked_charge", "residual_command",
+           "residual_cost"]
 
 
 RESIDUAL_CHANNELS = ("speed", "turn", "climb")
@@ -39,15 +40,26 @@ def channel_mask(channels: Sequence[str] | None) -> np.ndarray | None:
     return np.array([c in channels for c in RESIDUAL_CHANNELS], dtype=np.float32)
 
 
+def _corrected(residual: np.ndarray, mask: np.ndarray | None) -> np.ndarray:
+    """The residual clipped to [−1, 1], 0 on the slots ``mask`` leaves out."""
+    r = np.clip(np.asarray(residual, dtype=np.float32), -1.0, 1.0)
+    return r if mask is None else r * mask
+
+
+def checked_charge(charge: Any, name: str = "charge") -> float:
+    """``charge`` as a float, or ValueError naming ``name`` unless it is a number ≤ 0."""
+    if isinstance(charge, bool) or not (isinstance(charge, (int, float)) and charge <= 0.0):
+        raise ValueError(f"{name} must be a number <= 0, got {charge!r}")
+    return float(charge)
+
+
 def residual_command(base: np.ndarray, residual: np.ndarray, alpha: float,
                      gate: np.ndarray | None = None, mask: np.ndarray | None = None) -> np.ndarray:
     """``(…, 3 + m)`` base actions and ``(…, 3)`` residuals → actions: clip(base + α·g·r) on
     [v, ω, μ], with ``gate`` g ``(…)`` in [0, 1] (:class:`ResidualGate`; None: 1) and the slots
     ``mask`` leaves out (:func:`channel_mask`; None: none) flown as the base commands them."""
     out = np.array(base, dtype=np.float32, copy=True)
-    r = np.clip(np.asarray(residual, dtype=np.float32), -1.0, 1.0)
-    if mask is not None:
-        r = r * mask
+    r = _corrected(residual, mask)
     scale = np.float32(alpha) if gate is None else (np.float32(alpha) * np.asarray(gate, dtype=np.float32))[..., None]
     out[..., :3] = np.clip(out[..., :3] + scale * r, -1.0, 1.0)
     return out
@@ -61,10 +73,7 @@ def residual_cost(residual: np.ndarray, weight: float, mask: np.ndarray | None =
     base is right, the cheapest residual is 0. It reads the policy's output, not the command it
     changes, so on a slot the bounds saturate (the base at full speed, which a positive speed
     correction cannot change) a correction still costs what it would cost anywhere else."""
-    r = np.abs(np.clip(np.asarray(residual, dtype=np.float32), -1.0, 1.0))
-    if mask is not None:
-        r = r * mask
-    return (np.float32(weight) * r.sum(axis=-1)).astype(np.float32)
+    return (np.float32(weight) * np.abs(_corrected(residual, mask)).sum(axis=-1)).astype(np.float32)
 
 
 class ResidualGate:
@@ -122,9 +131,7 @@ class ResidualEnv(ParallelEnv):
         self.env = env
         self.alpha = float(alpha)
         self.mask = channel_mask(channels)
-        if not (isinstance(charge, (int, float)) and charge <= 0.0):
-            raise ValueError(f"charge must be a number <= 0, got {charge!r}")
-        self.charge = float(charge)
+        self.charge = checked_charge(charge)
         """Residual RL's ``residual_charge``: a reward of charge·Σ|r| per step (:func:`residual_cost`)."""
         self.base = controllers.make(base, env, **base_params) if isinstance(base, str) else base
         self.metadata = getattr(env, "metadata", {})
@@ -175,17 +182,18 @@ class ResidualEnv(ParallelEnv):
         unknown = [a for a in actions if a not in self._base_actions]
         if unknown:
             raise ValueError(f"actions for unknown or finished agents {unknown}; live agents: {self.env.agents}")
-        commands = {}
+        commands, charges = {}, {}
         for a, r in actions.items():
             r = np.asarray(r, dtype=np.float32)
             if r.shape != (3,) or not np.isfinite(r).all():
                 raise ValueError(f"residual for {a!r} must be 3 finite numbers in [-1, 1], got {r!r}")
             commands[a] = residual_command(self._base_actions[a], r, self.alpha, self._gates.get(a), self.mask)
+            if self.charge:
+                charges[a] = float(residual_cost(r, self.charge, self.mask))
         obs, rew, term, trunc, infos = self.env.step(commands)
-        if self.charge:
-            for a, r in actions.items():
-                if a in rew:
-                    rew[a] = rew[a] + float(residual_cost(np.asarray(r, dtype=np.float32), self.charge, self.mask))
+        for a, c in charges.items():
+            if a in rew:
+                rew[a] = rew[a] + c
         for a, c in commands.items():
             if a in infos:
                 infos[a]["base_action"] = self._base_actions[a]

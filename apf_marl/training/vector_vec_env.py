@@ -27,7 +27,7 @@ from apf_marl.training.centralised import CriticView
 from apf_marl.training.closing import ClosingCharge
 from apf_marl.training.features import CLIP, PolicyFeatures
 from apf_marl.training.geodesic import PROGRESS_REWARDS, GeodesicProgress
-from apf_marl.training.residual import ResidualGate, channel_mask, residual_command, residual_cost
+from apf_marl.training.residual import ResidualGate, channel_mask, checked_charge, residual_command, residual_cost
 from apf_marl.training.splits import train_seed
 
 __all__ = ["VectorSwarmVecEnv"]
@@ -70,11 +70,9 @@ class VectorSwarmVecEnv(VecEnv):
         self.base = controllers.make_vector(residual, self.vec) if residual is not None else None
         self.alpha = float(alpha)
         self.mask = channel_mask(residual_channels)
-        if not (isinstance(residual_charge, (int, float)) and residual_charge <= 0.0):
-            raise ValueError(f"residual_charge must be a number <= 0, got {residual_charge!r}")
-        if residual_charge and residual is None:
+        self.residual_charge = checked_charge(residual_charge, "residual_charge")
+        if self.residual_charge and residual is None:
             raise ValueError("residual_charge applies to residual RL only (set residual to a base controller)")
-        self.residual_charge = float(residual_charge)
         """Residual RL's charge·Σ|r| per step (:func:`~apf_marl.training.residual.residual_cost`); 0: off."""
         self.gate = ResidualGate.of(self.vec.layout, self.vec.scenario, gate) if self.base is not None else None
         """:class:`ResidualGate` of residual RL's ``gate`` = (inner, outer) metres, or None."""

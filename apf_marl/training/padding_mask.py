@@ -10,7 +10,8 @@ state by a gradient that is noise.  With the mask, after the rollout's returns a
 are computed, the real samples' advantages are normalised over the rollout (left raw with
 ``normalize_advantage: false``), the padding samples' are set to 0 and their returns to their
 own value estimates: they add nothing to the policy loss and nothing to the value loss, and
-PPO's per-minibatch normalisation is turned off (it would shift the zeros).  Each log line records ``train/padding_fraction``.
+PPO's per-minibatch normalisation is turned off (it would shift the zeros).  Each log line
+records ``train/padding_fraction``.
 """
 
 from __future__ import annotations

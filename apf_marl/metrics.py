@@ -39,6 +39,7 @@ __all__ = [
     "lsafe_violation_time",
     "max_curvature",
     "path_length",
+    "propulsion_power",
     "rmse_to_line",
 ]
 
@@ -201,26 +202,34 @@ def formation_summary(ep: Episode) -> tuple[float, float, float]:
     return rms, final, float(np.flatnonzero(both)[first_in] * ep.dt)
 
 
-def energy(velocities: np.ndarray, dt: float, kind: str = "rotary", rotary: RotaryWing = RotaryWing(),
-           fixed: FixedWing = FixedWing()) -> float:
-    """E = ∫ P dt (seed 003 eq. 20), rectangle rule over the valid steps.
+def propulsion_power(v_before: np.ndarray, v_after: np.ndarray, dt: float, kind: str = "rotary",
+                     rotary: RotaryWing = RotaryWing(), fixed: FixedWing = FixedWing()) -> np.ndarray:
+    """Mean propulsion power, W, over each interval from velocity ``v_before (…, 3)`` to ``v_after``
+    ``dt`` seconds later — the integrand of :func:`energy` (seed 003 eq. 20), at the interval's
+    mean velocity and constant acceleration.
 
     Rotary wing: P(V_h) of Zeng et al. 2019 plus, since it ignores them (our addition), the
     positive parts of the kinetic-energy rate m·v·a and the climb power W·v_z.  Fixed wing: the
     Zeng & Zhang 2017 model, which includes acceleration.
     """
+    a = (v_after - v_before) / dt
+    v_mid = 0.5 * (v_after + v_before)
+    if kind == "fixed_wing":
+        return fixed.power(v_mid, a)
+    mass = rotary.weight / G
+    horizontal = np.linalg.norm(v_mid[..., :2], axis=-1)
+    return (rotary.power(horizontal) + np.maximum(mass * (v_mid * a).sum(axis=-1), 0.0)
+            + np.maximum(rotary.weight * v_mid[..., 2], 0.0))
+
+
+def energy(velocities: np.ndarray, dt: float, kind: str = "rotary", rotary: RotaryWing = RotaryWing(),
+           fixed: FixedWing = FixedWing()) -> float:
+    """E = ∫ P dt (seed 003 eq. 20), rectangle rule over the valid steps, P the
+    :func:`propulsion_power` of each step."""
     v = velocities[~np.isnan(velocities).any(axis=1)]
     if len(v) < 2:
         return 0.0
-    a = np.diff(v, axis=0) / dt
-    v_mid = 0.5 * (v[1:] + v[:-1])
-    if kind == "fixed_wing":
-        return float(fixed.power(v_mid, a).sum() * dt)
-    mass = rotary.weight / G
-    horizontal = np.linalg.norm(v_mid[:, :2], axis=1)
-    p = rotary.power(horizontal)
-    p = p + np.maximum(mass * (v_mid * a).sum(axis=1), 0.0) + np.maximum(rotary.weight * v_mid[:, 2], 0.0)
-    return float(p.sum() * dt)
+    return float(propulsion_power(v[:-1], v[1:], dt, kind, rotary, fixed).sum() * dt)
 
 
 def energy_seed003(velocities: np.ndarray, dt: float, rotary: RotaryWing = RotaryWing()) -> float:

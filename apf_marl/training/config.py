@@ -198,6 +198,11 @@ class TrainConfig(BaseModel):
     closing_distance: Positive | None = None
     """m: the predicted miss below which ``closing_reward`` charges; null: the scenario's L_safe.
     Only with ``closing_reward``."""
+    energy_reward: Annotated[float, Field(le=0)] = 0.0
+    """Per step: ``energy_reward`` per kJ of the step's propulsion energy, as the ``energy`` metric
+    counts it (a project addition, :mod:`apf_marl.training.energy`); 0: off.  Training only, like
+    ``progress_reward``.  :func:`~apf_marl.training.energy.range_weight` gives the weight at which
+    a policy that reads one step ahead flies at the speed of least energy per metre."""
 
     def learning_rate_value(self) -> Any:
         """The ``learning_rate`` argument of the SB3 algorithm: a number, or a schedule of SB3's

@@ -60,7 +60,8 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
                              progress_margin=config.geodesic_margin,
                              centralised_critic=config.critic == "centralised",
                              closing_weight=config.closing_reward, closing_horizon=config.closing_horizon,
-                             closing_distance=config.closing_distance, **config.scenario_arguments())
+                             closing_distance=config.closing_distance,
+                             energy_weight=config.energy_reward, **config.scenario_arguments())
 
 
 def latest_checkpoint(out: Path) -> Path | None:

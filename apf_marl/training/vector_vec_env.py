@@ -25,6 +25,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvStepRetu
 
 from apf_marl.training.centralised import CriticView
 from apf_marl.training.closing import ClosingCharge
+from apf_marl.training.energy import EnergyCharge
 from apf_marl.training.features import CLIP, PolicyFeatures
 from apf_marl.training.geodesic import PROGRESS_REWARDS, GeodesicProgress
 from apf_marl.training.residual import ResidualGate, channel_mask, checked_charge, residual_command, residual_cost
@@ -49,7 +50,8 @@ class VectorSwarmVecEnv(VecEnv):
     ``closing_distance`` (m; None: L_safe): add :class:`~apf_marl.training.closing.ClosingCharge`
     for a predicted closest approach to another UAV; ``residual_charge`` (≤ 0; residual RL only):
     a reward of ``residual_charge · Σ|r|`` per step (:func:`~apf_marl.training.residual.residual_cost`);
-    ``overrides`` patch the scenario.
+    ``energy_weight`` (≤ 0 per kJ; 0: off): add :class:`~apf_marl.training.energy.EnergyCharge` for
+    each step's propulsion energy; ``overrides`` patch the scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
@@ -58,7 +60,7 @@ class VectorSwarmVecEnv(VecEnv):
                  feature_switches: Mapping[str, Any] | None = None, progress: str = "euclidean",
                  progress_margin: float | None = None, centralised_critic: bool = False,
                  closing_weight: float = 0.0, closing_horizon: float = 5.0, closing_distance: float | None = None,
-                 **overrides: Any) -> None:
+                 energy_weight: float = 0.0, **overrides: Any) -> None:
         import apf_marl
         from apf_marl import controllers
 
@@ -100,6 +102,8 @@ class VectorSwarmVecEnv(VecEnv):
                                       u.safe_distance if closing_distance is None else closing_distance)
                         if closing_weight != 0.0 else None)
         """The charge for a predicted closest approach to another UAV (a reward term), or None."""
+        self.energy = (EnergyCharge(energy_weight, self.vec.scenario.dt, u.kind) if energy_weight != 0.0 else None)
+        """The charge for each step's propulsion energy (a reward term), or None."""
         if self.features is not None:
             self.actor_size = self.features.size
             """The values the actor reads: the first of each slot's inputs."""
@@ -187,6 +191,7 @@ class VectorSwarmVecEnv(VecEnv):
             applied = np.zeros((b, n, self.action_width), dtype=np.float32)
             applied[..., :3] = residual
         was_alive = self._alive
+        v_before = self.energy.velocities([e.world for e in self.vec.envs]) if self.energy is not None else None
         obs, rew, term, trunc, info = self.vec.step(applied)
         reset_envs = info["_final_obs"]
         if self.base is not None:
@@ -202,6 +207,10 @@ class VectorSwarmVecEnv(VecEnv):
         if self.closing is not None:
             # the UAVs of an episode that still fly after the step (an env that reset holds a new one)
             rew = rew + self.closing([e.world for e in self.vec.envs], self._alive & ~reset_envs[:, None])
+        if self.energy is not None:
+            # the steps of UAVs that fly before and after them (an env that reset holds a new episode)
+            v_after = self.energy.velocities([e.world for e in self.vec.envs])
+            rew = rew + self.energy(v_before, v_after, was_alive & self._alive & ~reset_envs[:, None])
         rewards = np.where(flat_was, rew.reshape(-1), 0.0).astype(np.float32)
         self._return += rewards
         self._length += flat_was

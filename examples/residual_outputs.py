@@ -51,7 +51,8 @@ def residual_outputs(spec: str, episodes: int) -> tuple[np.ndarray, np.ndarray, 
             batch = np.stack([obs[a] for a in agents])
             base, r = policy.outputs(batch, agents)
             gate = policy.gate(batch) if policy.gate is not None else None
-            command = residual_command(base, r, policy.config.alpha, gate, policy.mask)  # as act_batch flies it
+            command = residual_command(base, r, policy.config.alpha, gate, policy.mask,  # as act_batch flies it
+                                       policy.config.residual_speed)
             rows = [env.possible_agents.index(a) for a in agents]
             clear = env.world.clearance.min(axis=1)[rows] if env.world.obstacles.n else np.full(len(agents), np.inf)
             bases.append(base[:, :3])

@@ -231,6 +231,28 @@ def test_residual_channels_leave_the_other_command_slots_to_the_base():
         TrainConfig(residual="negotiated_apf", residual_channels=["speed", "speed"])
 
 
+def test_a_relative_speed_correction_scales_the_base_speed_and_never_stops_a_moving_uav():
+    """``residual_speed: relative``: v′ = v·(1 + α·g·r) on a [0, v_max] speed range (b + 1 ∝ v), the
+    other slots corrected as before; a base creeping at 1 m/s of 20 stays moving under the
+    strongest braking, where an additive correction stops it; bad names are refused."""
+    from apf_marl.training.residual import checked_speed
+
+    base = np.array([[-0.9, 0.1, 0.0, 0.5], [1.0, -0.2, 0.3, 0.0]], dtype=np.float32)  # 1 m/s and 20 m/s
+    r = np.array([[-1.0, 0.5, -0.5], [-0.5, 1.0, 1.0]], dtype=np.float32)
+    rel = residual_command(base, r, 0.2, speed="relative")
+    add = residual_command(base, r, 0.2)
+    np.testing.assert_allclose((rel[:, 0] + 1) / 2 * 20.0, [0.8, 18.0], atol=1e-5)
+    np.testing.assert_array_equal(rel[:, 1:], add[:, 1:])
+    assert add[0, 0] == -1.0  # additive: stopped
+    gated = residual_command(base, r, 0.2, gate=np.array([0.5, 0.0]), speed="relative")
+    np.testing.assert_allclose((gated[:, 0] + 1) / 2 * 20.0, [0.9, 20.0], atol=1e-5)
+    with pytest.raises(ValueError, match="allowed: additive, relative"):
+        checked_speed("multiplicative")
+    with pytest.raises(ValueError, match="(?s)residual_speed.*applies to residual RL only"):
+        TrainConfig(residual_speed="relative")
+    assert TrainConfig(residual="negotiated_apf", residual_speed="relative").residual_speed == "relative"
+
+
 def test_the_residual_charge_costs_the_correction_the_policy_outputs_even_where_the_bounds_cut_it():
     """``residual_charge``: reward = the uncharged reward + charge·Σ|clip(r)| over the corrected
     slots, the same flights; a speed correction the base's full speed saturates still costs."""

@@ -180,10 +180,10 @@ def test_finished_slots_are_padding_until_their_env_resets():
     assert trunc[0, 1] and info["_final_obs"][0] and info["alive"].all()
 
 
-@pytest.mark.parametrize("residual,gate,channels,charge", [(None, None, None, 0.0), ("negotiated_apf", None, None, 0.0),
-                                                           ("negotiated_apf", (20.0, 150.0), None, 0.0),
-                                                           ("negotiated_apf", None, ("speed", "turn"), -0.05)])
-def test_the_sb3_vec_env_over_it_feeds_ppo_what_the_per_env_adapter_does(residual, gate, channels, charge):
+@pytest.mark.parametrize("residual,gate,channels,charge,speed", [
+    (None, None, None, 0.0, "additive"), ("negotiated_apf", None, None, 0.0, "additive"),
+    ("negotiated_apf", (20.0, 150.0), None, 0.0, "relative"), ("negotiated_apf", None, ("speed", "turn"), -0.05, "additive")])
+def test_the_sb3_vec_env_over_it_feeds_ppo_what_the_per_env_adapter_does(residual, gate, channels, charge, speed):
     """VectorSwarmVecEnv against SwarmVecEnv over ParallelEnvs (ResidualEnv-wrapped for residual
     RL, with and without the gate): the same observations, rewards, dones and terminal
     observations, slot for slot."""
@@ -195,11 +195,11 @@ def test_the_sb3_vec_env_over_it_feeds_ppo_what_the_per_env_adapter_does(residua
 
     def make():
         env = apf_marl.parallel_env(spec)
-        return ResidualEnv(env, residual, gate=gate, channels=channels, charge=charge) if residual else env
+        return ResidualEnv(env, residual, gate=gate, channels=channels, charge=charge, speed=speed) if residual else env
 
     old = SwarmVecEnv([make] * 3, seed=5)
     new = VectorSwarmVecEnv(spec, num_envs=3, seed=5, residual=residual, gate=gate, residual_channels=channels,
-                            residual_charge=charge)
+                            residual_charge=charge, residual_speed=speed)
     assert new.observation_space == old.observation_space and new.num_envs == old.num_envs == 12
     o1, o2 = old.reset(), new.reset()
     assert np.array_equal(o1, o2)

@@ -86,6 +86,11 @@ class TrainConfig(BaseModel):
     from the nearest obstacle surface, wall, floor, ceiling or neighbour to none at ``inner``
     (:class:`~apf_marl.training.residual.ResidualGate`, a project addition); null: full
     authority everywhere.  Only with ``residual``."""
+    residual_speed: Literal["additive", "relative"] = "additive"
+    """How the residual corrects the speed slot: ``additive``, clip(b + α·r) as every slot, or
+    ``relative``, v′ = v·(1 + α·r), in proportion to the base's speed, so a correction can never
+    stop a UAV its base keeps moving (a project addition,
+    :func:`~apf_marl.training.residual.residual_command`).  Only with ``residual``."""
     residual_charge: Annotated[float, Field(le=0)] = 0.0
     """Per step: ``residual_charge · Σ|r|`` over the slots the residual corrects, r the policy's
     output clipped to [−1, 1] (a project addition, :func:`~apf_marl.training.residual.residual_cost`),
@@ -276,10 +281,10 @@ class TrainConfig(BaseModel):
             raise ValueError("max_steps has its own setting (max_steps), not a scenario override")
         return patch
 
-    @field_validator("residual_channels", "residual_gate", "residual_charge")
+    @field_validator("residual_channels", "residual_gate", "residual_charge", "residual_speed")
     @classmethod
     def _of_a_residual(cls, value: Any, info: ValidationInfo) -> Any:
-        if value is None or (info.field_name == "residual_charge" and value == 0.0):
+        if value is None or (info.field_name == "residual_charge" and value == 0.0) or value == "additive":
             return value
         if info.data.get("residual") is None:
             raise ValueError("applies to residual RL only (set residual to a base controller)")

@@ -180,7 +180,7 @@ class LearnedPolicy(Controller):
         base, action = self.outputs(observations, agents)
         if base is not None:
             gate = self.gate(observations) if self.gate is not None else None
-            return residual_command(base, action, self.config.alpha, gate, self.mask)
+            return residual_command(base, action, self.config.alpha, gate, self.mask, self.config.residual_speed)
         out = np.zeros((len(agents), self.action_size), dtype=np.float32)
         out[:, :3] = np.clip(action, -1.0, 1.0)
         return out

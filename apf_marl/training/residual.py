@@ -22,8 +22,8 @@ from apf_marl.environment.observation import ObservationLayout, decode
 from apf_marl.scenarios.spec import Scenario
 from apf_marl.training.surface import bounds_clearance
 
-__all__ = ["RESIDUAL_CHANNELS", "ResidualEnv", "ResidualGate", "channel_mask", "checked_charge", "residual_command",
-           "residual_cost"]
+__all__ = ["RESIDUAL_CHANNELS", "SPEED_CORRECTIONS", "ResidualEnv", "ResidualGate", "channel_mask", "checked_charge",
+           "checked_speed", "residual_command", "residual_cost"]
 
 
 RESIDUAL_CHANNELS = ("speed", "turn", "climb")
@@ -53,15 +53,40 @@ def checked_charge(charge: Any, name: str = "charge") -> float:
     return float(charge)
 
 
+SPEED_CORRECTIONS = ("additive", "relative")
+"""How a residual corrects the speed slot (``TrainConfig.residual_speed``): ``additive``, as every
+slot, or ``relative``, in proportion to the base's speed (:func:`residual_command`)."""
+
+
+def checked_speed(speed: Any, name: str = "speed correction") -> str:
+    """``speed`` if it is one of :data:`SPEED_CORRECTIONS`, else ValueError naming ``name`` and them."""
+    if speed not in SPEED_CORRECTIONS:
+        raise ValueError(f"{name} {speed!r}; allowed: {', '.join(SPEED_CORRECTIONS)}")
+    return speed
+
+
 def residual_command(base: np.ndarray, residual: np.ndarray, alpha: float,
-                     gate: np.ndarray | None = None, mask: np.ndarray | None = None) -> np.ndarray:
+                     gate: np.ndarray | None = None, mask: np.ndarray | None = None,
+                     speed: str = "additive") -> np.ndarray:
     """``(…, 3 + m)`` base actions and ``(…, 3)`` residuals → actions: clip(base + α·g·r) on
     [v, ω, μ], with ``gate`` g ``(…)`` in [0, 1] (:class:`ResidualGate`; None: 1) and the slots
-    ``mask`` leaves out (:func:`channel_mask`; None: none) flown as the base commands them."""
+    ``mask`` leaves out (:func:`channel_mask`; None: none) flown as the base commands them.
+
+    ``speed="relative"`` (a project addition) corrects the speed slot b in proportion to the
+    speed above the lower bound instead, (b′ + 1) = (b + 1)·(1 + α·g·r), clipped: on a speed
+    range [0, v_max], v′ = v·(1 + α·g·r). A base that slows to 1 m/s in a hard turn is then
+    corrected by at most α·1 m/s, so a residual can never hold still a UAV its base keeps moving
+    (an additive correction of −α·v_max/2 stops it, and a kinematic base commands the same again
+    from the same state)."""
+    checked_speed(speed)
     out = np.array(base, dtype=np.float32, copy=True)
     r = _corrected(residual, mask)
     scale = np.float32(alpha) if gate is None else (np.float32(alpha) * np.asarray(gate, dtype=np.float32))[..., None]
-    out[..., :3] = np.clip(out[..., :3] + scale * r, -1.0, 1.0)
+    step = scale * r
+    corrected = out[..., :3] + step
+    if speed == "relative":
+        corrected[..., 0] = (out[..., 0] + 1.0) * (1.0 + step[..., 0]) - 1.0
+    out[..., :3] = np.clip(corrected, -1.0, 1.0)
     return out
 
 
@@ -123,7 +148,7 @@ class ResidualEnv(ParallelEnv):
 
     def __init__(self, env: Any, base: Any = "negotiated_apf", alpha: float = 0.5,
                  gate: tuple[float, float] | None = None, channels: Sequence[str] | None = None,
-                 charge: float = 0.0, **base_params: Any) -> None:
+                 charge: float = 0.0, speed: str = "additive", **base_params: Any) -> None:
         from apf_marl import controllers
 
         if not (isinstance(alpha, (int, float)) and 0.0 < float(alpha) <= 2.0):
@@ -132,6 +157,8 @@ class ResidualEnv(ParallelEnv):
         self.alpha = float(alpha)
         self.mask = channel_mask(channels)
         self.charge = checked_charge(charge)
+        self.speed = checked_speed(speed)
+        """How the speed slot is corrected (:data:`SPEED_CORRECTIONS`, :func:`residual_command`)."""
         """Residual RL's ``residual_charge``: a reward of charge·Σ|r| per step (:func:`residual_cost`)."""
         self.base = controllers.make(base, env, **base_params) if isinstance(base, str) else base
         self.metadata = getattr(env, "metadata", {})
@@ -187,7 +214,8 @@ class ResidualEnv(ParallelEnv):
             r = np.asarray(r, dtype=np.float32)
             if r.shape != (3,) or not np.isfinite(r).all():
                 raise ValueError(f"residual for {a!r} must be 3 finite numbers in [-1, 1], got {r!r}")
-            commands[a] = residual_command(self._base_actions[a], r, self.alpha, self._gates.get(a), self.mask)
+            commands[a] = residual_command(self._base_actions[a], r, self.alpha, self._gates.get(a), self.mask,
+                                           self.speed)
             if self.charge:
                 charges[a] = float(residual_cost(r, self.charge, self.mask))
         obs, rew, term, trunc, infos = self.env.step(commands)

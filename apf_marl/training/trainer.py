@@ -45,7 +45,7 @@ def make_env(config: TrainConfig) -> Any:
     env = apf_marl.parallel_env(config.scenario, **config.scenario_arguments())
     if config.residual is not None:
         env = ResidualEnv(env, config.residual, alpha=config.alpha, gate=config.gate, channels=config.residual_channels,
-                          charge=config.residual_charge)
+                          charge=config.residual_charge, speed=config.residual_speed)
     return env
 
 
@@ -56,6 +56,7 @@ def make_vec_env(config: TrainConfig, seed: int | None = None) -> VectorSwarmVec
     return VectorSwarmVecEnv(config.scenario, config.n_envs, seed=config.seed if seed is None else seed,
                              residual=config.residual, alpha=config.alpha, gate=config.gate,
                              residual_channels=config.residual_channels, residual_charge=config.residual_charge,
+                             residual_speed=config.residual_speed,
                              feature_switches=config.feature_switches(), progress=config.progress_reward,
                              progress_margin=config.geodesic_margin,
                              centralised_critic=config.critic == "centralised",

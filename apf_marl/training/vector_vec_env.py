@@ -28,7 +28,9 @@ from apf_marl.training.closing import ClosingCharge
 from apf_marl.training.energy import EnergyCharge
 from apf_marl.training.features import CLIP, PolicyFeatures
 from apf_marl.training.geodesic import PROGRESS_REWARDS, GeodesicProgress
-from apf_marl.training.residual import ResidualGate, channel_mask, checked_charge, residual_command, residual_cost
+from apf_marl.training.residual import (
+    ResidualGate, channel_mask, checked_charge, checked_speed, residual_command, residual_cost,
+)
 from apf_marl.training.splits import train_seed
 
 __all__ = ["VectorSwarmVecEnv"]
@@ -50,8 +52,10 @@ class VectorSwarmVecEnv(VecEnv):
     ``closing_distance`` (m; None: L_safe): add :class:`~apf_marl.training.closing.ClosingCharge`
     for a predicted closest approach to another UAV; ``residual_charge`` (≤ 0; residual RL only):
     a reward of ``residual_charge · Σ|r|`` per step (:func:`~apf_marl.training.residual.residual_cost`);
-    ``energy_weight`` (≤ 0 per kJ; 0: off): add :class:`~apf_marl.training.energy.EnergyCharge` for
-    each step's propulsion energy; ``overrides`` patch the scenario.
+    ``residual_speed``: how residual RL corrects the speed slot (``additive`` or ``relative``,
+    :func:`~apf_marl.training.residual.residual_command`); ``energy_weight`` (≤ 0 per kJ; 0: off):
+    add :class:`~apf_marl.training.energy.EnergyCharge` for each step's propulsion energy;
+    ``overrides`` patch the scenario.
     """
 
     def __init__(self, scenario: Any, num_envs: int, seed: int | None = None, features: bool = True,
@@ -60,7 +64,7 @@ class VectorSwarmVecEnv(VecEnv):
                  feature_switches: Mapping[str, Any] | None = None, progress: str = "euclidean",
                  progress_margin: float | None = None, centralised_critic: bool = False,
                  closing_weight: float = 0.0, closing_horizon: float = 5.0, closing_distance: float | None = None,
-                 energy_weight: float = 0.0, **overrides: Any) -> None:
+                 energy_weight: float = 0.0, residual_speed: str = "additive", **overrides: Any) -> None:
         import apf_marl
         from apf_marl import controllers
 
@@ -72,6 +76,10 @@ class VectorSwarmVecEnv(VecEnv):
         self.base = controllers.make_vector(residual, self.vec) if residual is not None else None
         self.alpha = float(alpha)
         self.mask = channel_mask(residual_channels)
+        self.residual_speed = checked_speed(residual_speed, "residual_speed")
+        """How residual RL corrects the speed slot (:func:`~apf_marl.training.residual.residual_command`)."""
+        if residual_speed != "additive" and residual is None:
+            raise ValueError("residual_speed applies to residual RL only (set residual to a base controller)")
         self.residual_charge = checked_charge(residual_charge, "residual_charge")
         if self.residual_charge and residual is None:
             raise ValueError("residual_charge applies to residual RL only (set residual to a base controller)")
@@ -186,7 +194,8 @@ class VectorSwarmVecEnv(VecEnv):
             bad = np.flatnonzero(~np.isfinite(residual.reshape(b * n, 3)).all(axis=1)).tolist()
             raise ValueError(f"non-finite actions in slots {bad}")
         if self.base is not None:
-            applied = residual_command(self._base_actions, residual, self.alpha, self._gates, self.mask)
+            applied = residual_command(self._base_actions, residual, self.alpha, self._gates, self.mask,
+                                       self.residual_speed)
         else:
             applied = np.zeros((b, n, self.action_width), dtype=np.float32)
             applied[..., :3] = residual

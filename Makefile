@@ -366,6 +366,16 @@ rl-baselines: $(STAMP)
 		|| exit 1; done
 	$(call swarm_dev_eval,negotiated_apf$(comma)$(call models_of,$(SWARM_RESIDUAL)_collision2000,residual)$(comma)$(call \
 		models_of,$(SWARM_RESIDUAL)_quiet_collision2000,residual),8,$(RL)/$(SWARM_RESIDUAL)_collision2000_dev,60)
+	@# speed-only residuals on the negotiated APF charged for their energy (sigma 0.22, sigma 0.05, gSDE), each
+	@# declared with its rule, and their ablation without the charge: the first 160 development fields
+	for v in energy energy_quiet energy_sde energy_uncharged; do { $(call side_by_side,$(REBUILD) \
+		$(RL)/residual_mc5km_$${v}_seed$$s); } || exit 1; done
+	for v in energy energy_quiet energy_sde; do $(call dev_eval,negotiated_apf$(comma)$(call \
+		models_of,residual_mc5km_$${v},residual),$(RL)/residual_mc5km_$${v}_dev,160) || exit 1; done
+	$(call dev_eval,$(call models_of,residual_mc5km_energy_uncharged,residual),$(RL)/residual_mc5km_energy_uncharged_dev,160)
+	@# the scripted comparator: the negotiated APF with v_max at the range speed, on the same fields
+	$(BIN)/apf-marl eval --controllers negotiated_apf --scenario monte_carlo_5km --episodes 160 --split development \
+		--set 'uav.speed=[0,18.29]' --workers 1 --out $(RL)/residual_mc5km_energy_cap_dev --resume --no-plots
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -7,7 +7,7 @@
 # and 158 safe successes against the base's 159: seed 1 missed the rule by one mission. Every
 # seed times out on development field 40 and seed 1 also on field 28, each ending about 15 m
 # from an obstacle, where the base, having been braked on the way in, cannot turn out. A wider
-# gate leaves the approach to an obstacle to the base alone, where the heading change this
+# gate leaves the approach to an obstacle to the base alone, while the heading change this
 # residual removes accrues mostly in free flight (more than half of the base's farther than 80 m
 # from anything, residual_mc5km_heading's diagnosis).
 #   apf-marl train --config configs/<this>.yaml --seed S --out baselines/rl/<this>_seedS

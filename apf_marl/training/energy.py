@@ -3,7 +3,7 @@
 The env's rewards pay progress toward the goal and never see the battery, so a policy has no
 reason to fly at any speed but the fastest. This charge bills each UAV, per step, ``weight`` (≤ 0)
 per kJ of the energy the ``energy`` metric counts for that step
-(:func:`apf_marl.metrics.propulsion_power` · dt, the scenario's UAV kind): the metric and the
+(:func:`apf_marl.world.power.propulsion_power` · dt, the scenario's UAV kind): the metric and the
 reward are the same integral.
 
 How to read a weight: with a discount of 0.99 a mission is long against the horizon, so PPO
@@ -23,14 +23,14 @@ from typing import Any, Sequence
 
 import numpy as np
 
-from apf_marl.metrics import FixedWing, RotaryWing, propulsion_power
+from apf_marl.world.power import FixedWing, RotaryWing, propulsion_power
 
 __all__ = ["EnergyCharge", "range_speed", "range_weight"]
 
 
 def range_speed(v_max: float, kind: str = "rotary") -> tuple[float, float]:
     """(v*, e*): the level speed in (0, ``v_max``] with the least propulsion energy per metre, m/s,
-    and that energy, J/m (a 1 cm/s grid of :func:`~apf_marl.metrics.propulsion_power`)."""
+    and that energy, J/m (a 1 cm/s grid of :func:`~apf_marl.world.power.propulsion_power`)."""
     speeds = np.arange(1, int(round(v_max * 100)) + 1) / 100.0
     v = np.zeros((speeds.size, 3))
     v[:, 0] = speeds

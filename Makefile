@@ -376,6 +376,12 @@ rl-baselines: $(STAMP)
 	@# the scripted comparator: the negotiated APF with v_max at the range speed, on the same fields
 	$(BIN)/apf-marl eval --controllers negotiated_apf --scenario monte_carlo_5km --episodes 160 --split development \
 		--set 'uav.speed=[0,18.29]' --workers 1 --out $(RL)/residual_mc5km_energy_cap_dev --resume --no-plots
+	@# the uncharged speed residual with a relative speed correction, on the same 160 development fields
+	@# (and the same with its gate at [40, 120] m)
+	for v in speed_relative speed_relative_gate40; do { $(call side_by_side,$(REBUILD) \
+		$(RL)/residual_mc5km_$${v}_seed$$s); } || exit 1; done
+	for v in speed_relative speed_relative_gate40; do $(call dev_eval,negotiated_apf$(comma)$(call \
+		models_of,residual_mc5km_$${v},residual),$(RL)/residual_mc5km_$${v}_dev,160) || exit 1; done
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -157,9 +157,9 @@ class ResidualEnv(ParallelEnv):
         self.alpha = float(alpha)
         self.mask = channel_mask(channels)
         self.charge = checked_charge(charge)
+        """Residual RL's ``residual_charge``: a reward of charge·Σ|r| per step (:func:`residual_cost`)."""
         self.speed = checked_speed(speed)
         """How the speed slot is corrected (:data:`SPEED_CORRECTIONS`, :func:`residual_command`)."""
-        """Residual RL's ``residual_charge``: a reward of charge·Σ|r| per step (:func:`residual_cost`)."""
         self.base = controllers.make(base, env, **base_params) if isinstance(base, str) else base
         self.metadata = getattr(env, "metadata", {})
         self.possible_agents = list(env.possible_agents)

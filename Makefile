@@ -382,6 +382,10 @@ rl-baselines: $(STAMP)
 		$(RL)/residual_mc5km_$${v}_seed$$s); } || exit 1; done
 	for v in speed_relative speed_relative_gate40; do $(call dev_eval,negotiated_apf$(comma)$(call \
 		models_of,residual_mc5km_$${v},residual),$(RL)/residual_mc5km_$${v}_dev,160) || exit 1; done
+	@# the wider-gate recipe again with training seeds 3, 4 and 5, under a rule that names energy
+	pids=; for s in 3 4 5; do $(REBUILD) $(RL)/residual_mc5km_speed_relative_gate40_energy_seed$$s & pids="$$pids $$!"; done; \
+		ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
+	$(call dev_eval,negotiated_apf$(comma)$(subst $(space),$(comma),$(foreach s,3 4 5,residual:$(RL)/residual_mc5km_speed_relative_gate40_energy_seed$(s)/model.zip)),$(RL)/residual_mc5km_speed_relative_gate40_energy_dev,160)
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

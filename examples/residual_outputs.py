@@ -33,7 +33,6 @@ def residual_outputs(spec: str, episodes: int) -> tuple[np.ndarray, np.ndarray, 
     from apf_marl import policies, scenarios
     from apf_marl.cli import parse_overrides
     from apf_marl.evaluation import SPLITS, episode_seed
-    from apf_marl.training.residual import residual_command
 
     scenario = scenarios.load("monte_carlo_5km_swarm",
                               **parse_overrides(["generator.n_uavs=8", "link.delay=0.1", "link.drop=0.0"]))
@@ -50,9 +49,7 @@ def residual_outputs(spec: str, episodes: int) -> tuple[np.ndarray, np.ndarray, 
             agents = list(env.agents)
             batch = np.stack([obs[a] for a in agents])
             base, r = policy.outputs(batch, agents)
-            gate = policy.gate(batch) if policy.gate is not None else None
-            command = residual_command(base, r, policy.config.alpha, gate, policy.mask,  # as act_batch flies it
-                                       policy.config.residual_speed)
+            command = policy.combine(batch, base, r)  # as act_batch flies it
             rows = [env.possible_agents.index(a) for a in agents]
             clear = env.world.clearance.min(axis=1)[rows] if env.world.obstacles.n else np.full(len(agents), np.inf)
             bases.append(base[:, :3])

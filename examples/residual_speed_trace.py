@@ -27,7 +27,6 @@ def speed_trace(spec: str, episode: int) -> np.ndarray:
     import apf_marl
     from apf_marl import policies, scenarios
     from apf_marl.evaluation import SPLITS, episode_seed
-    from apf_marl.training.residual import residual_command
 
     env = apf_marl.parallel_env(scenarios.load("monte_carlo_5km"))
     policy = policies.make(spec, env)
@@ -42,8 +41,7 @@ def speed_trace(spec: str, episode: int) -> np.ndarray:
         batch = np.stack([obs[a] for a in agents])
         base, r = policy.outputs(batch, agents)
         gate = policy.gate(batch) if policy.gate is not None else np.ones(len(agents))
-        command = residual_command(base, r, policy.config.alpha, gate if policy.gate is not None else None,
-                                   policy.mask, policy.config.residual_speed)  # as act_batch flies it
+        command = policy.combine(batch, base, r)  # as act_batch flies it
         clearance = env.world.clearance.min(axis=1)[0] if env.world.obstacles.n else np.inf
         rows.append((step, env.world.speed[0], base[0, 0], r[0, 0], gate[0], command[0, 0], clearance, base[0, 1]))
         obs, *_ = env.step(dict(zip(agents, command)))

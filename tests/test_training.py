@@ -1039,6 +1039,8 @@ def test_a_residual_flies_on_a_subset_of_its_trained_channels_when_its_spec_says
     np.testing.assert_array_equal(want_two[:, 2], want_base[:, 2])
     np.testing.assert_array_equal(want_two[:, :2], want_full[:, :2])
     assert not np.array_equal(want_full[:, :2], want_base[:, :2])  # the residual does correct v, ω here
+    again = policies.make(f"residual:{model}[channels=speed+turn]", env)  # outputs + combine = act_batch
+    np.testing.assert_array_equal(again.combine(batch, *again.outputs(batch, agents))[:, :3], want_two[:, :3])
     assert controllers.display_name(two.name) == "residual:residual_swarm_mc5km_seed0[channels=speed+turn]"
     for spec, message in [(f"residual:{model}[channels=yaw]", "choose one or more of speed, turn, climb"),
                           (f"residual:{model}[alpha=0.1]", "takes one option, channels=NAME"),

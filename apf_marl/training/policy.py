@@ -156,7 +156,7 @@ class LearnedPolicy(Controller):
 
     def outputs(self, observations: np.ndarray, agents: list[str]) -> tuple[np.ndarray | None, np.ndarray]:
         """The base controller's actions (None for plain PPO) and the policy's ``(n, 3)`` outputs
-        for a batch of raw observations, before :func:`residual_command` combines them (a
+        for a batch of raw observations, before :meth:`combine` makes them the command (a
         diagnostic, ``examples/residual_outputs.py``; :meth:`act_batch` flies them). A call is a step:
         it moves a recurrent policy's memory and a stateful base controller's, as :meth:`act_batch` does."""
         base = None
@@ -176,11 +176,17 @@ class LearnedPolicy(Controller):
             action, _ = self.model.predict(inputs, deterministic=False)
         return base, np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
 
-    def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
-        base, action = self.outputs(observations, agents)
+    def combine(self, observations: np.ndarray, base: np.ndarray | None, action: np.ndarray) -> np.ndarray:
+        """The actions flown from :meth:`outputs`' ``base`` and ``action`` for ``observations``: the
+        residual command of the run's α, gate, channels and speed rule (:func:`residual_command`),
+        or the policy's action clipped to [−1, 1] for plain PPO.  No state moves."""
         if base is not None:
             gate = self.gate(observations) if self.gate is not None else None
             return residual_command(base, action, self.config.alpha, gate, self.mask, self.config.residual_speed)
-        out = np.zeros((len(agents), self.action_size), dtype=np.float32)
+        out = np.zeros((len(action), self.action_size), dtype=np.float32)
         out[:, :3] = np.clip(action, -1.0, 1.0)
         return out
+
+    def act_batch(self, observations: np.ndarray, agents: list[str]) -> np.ndarray:
+        base, action = self.outputs(observations, agents)
+        return self.combine(observations, base, action)

@@ -64,6 +64,8 @@ def _parser() -> argparse.ArgumentParser:
                          "NAME[key=value,...] overrides parameters (ablations)")
     ev.add_argument("--scenario", required=True, help="a bundled scenario name or a scenario file")
     ev.add_argument("--episodes", type=_positive_int, default=20)
+    ev.add_argument("--first-episode", type=_non_negative_int, default=0,
+                    help="fly episodes K … K+episodes−1 (the same fields as in a longer run; default 0)")
     seed = ev.add_mutually_exclusive_group()
     seed.add_argument("--seed", type=_non_negative_int, default=None, help="master seed of the fields (default 0)")
     seed.add_argument("--split", choices=["development", "test"], default=None,
@@ -228,7 +230,7 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     try:
         rows = evaluation.evaluate(names, source, args.episodes, seed=args.seed, workers=args.workers, out=out,
                                    resume=args.resume, max_steps=args.max_steps, progress=progress,
-                                   executor=args.executor)
+                                   executor=args.executor, first_episode=args.first_episode)
     except ValueError as e:
         if bar is not None:
             bar.close()
@@ -253,10 +255,11 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
     if bar is not None:
         bar.close()
     if args.resume:  # the folder's summary covers every controller it holds, not only this call's
-        rows = _folder_rows(out, args.seed, args.episodes, rows)
+        rows = _folder_rows(out, args.seed, range(args.first_episode, args.first_episode + args.episodes), rows)
     summary = evaluation.summarize(rows)
     _write_summary(out, summary)
-    (out / "summary.md").write_text(report.summary_markdown(summary, scenario.name, args.episodes, args.seed))
+    (out / "summary.md").write_text(report.summary_markdown(summary, scenario.name, args.episodes, args.seed,
+                                                                   args.first_episode))
     print(terminal_table(summary))
     wall = time.perf_counter() - t0
     print(f"wall time {wall:.1f} s on {args.workers} worker(s); results in {out}/")
@@ -266,20 +269,21 @@ def _eval(args: argparse.Namespace, parser: argparse.ArgumentParser) -> int:
             from apf_marl import plots
 
             plots.summary_plots(summary, out)
-            plots.trajectory_plots(names, source, args.seed, args.trajectories, out, args.max_steps)
+            plots.trajectory_plots(names, source, args.seed, args.trajectories, out, args.max_steps,
+                                   args.first_episode)
         except ImportError:
             print("plots skipped: matplotlib is not installed (pip install 'apf-marl[viz]')", file=sys.stderr)
     return 0
 
 
-def _folder_rows(out: Path, seed: int, episodes: int, rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
-    """Every row of ``out/episodes.csv`` on this run's fields (same seed, episodes 0 … n−1): the
+def _folder_rows(out: Path, seed: int, fields: range, rows: list[dict[str, Any]]) -> list[dict[str, Any]]:
+    """Every row of ``out/episodes.csv`` on this run's fields (same seed, episodes in ``fields``): the
     controllers an earlier call put in the folder first, in the order they appear there."""
     from apf_marl import evaluation
 
     mine = {r["controller"] for r in rows}
     earlier = [r for r in evaluation.read_episodes(out / "episodes.csv")
-               if r["controller"] not in mine and int(r["seed"]) == seed and int(r["episode"]) < episodes]
+               if r["controller"] not in mine and int(r["seed"]) == seed and int(r["episode"]) in fields]
     return earlier + rows
 
 
@@ -304,7 +308,8 @@ def _write_run(out: Path, args: argparse.Namespace, wall: float) -> None:
             pass  # an unreadable run.json: this invocation's time only
     path.write_text(json.dumps({"command": command, "wall_time_s": round(wall, 3),
                                               "workers": args.workers, "episodes": args.episodes,
-                                              "seed": args.seed, "resumed": bool(args.resume)}, indent=1) + "\n")
+                                              "first_episode": args.first_episode, "seed": args.seed,
+                                              "resumed": bool(args.resume)}, indent=1) + "\n")
 
 
 def _write_summary(out: Path, summary: list[dict[str, Any]]) -> None:

@@ -123,8 +123,11 @@ def evaluate(
     max_steps: int | None = None,
     progress: Callable[[int, int], None] | None = None,
     executor: str = "local",
+    first_episode: int = 0,
 ) -> list[dict[str, Any]]:
-    """Run every controller on ``episodes`` fields of ``scenario``; return the rows (sorted).
+    """Run every controller on ``episodes`` fields of ``scenario``, episodes ``first_episode`` …
+    ``first_episode + episodes − 1``; return the rows (sorted). Episode k is the same field in every
+    run of a seed, so ``first_episode=200, episodes=160`` flies fields 200–359 of a 360-field run.
 
     ``out``: a folder for ``episodes.csv`` (streamed, resumable).  ``progress(done, total)`` is
     called after each finished episode.  ``executor``: ``"local"`` (processes on this machine)
@@ -139,9 +142,12 @@ def evaluate(
         policies.validate(c)  # ControllerError is a ValueError naming the allowed forms
     if isinstance(episodes, bool) or not isinstance(episodes, int) or episodes <= 0:
         raise ValueError(f"episodes must be a positive integer, got {episodes!r}")
+    if isinstance(first_episode, bool) or not isinstance(first_episode, int) or first_episode < 0:
+        raise ValueError(f"first_episode must be a non-negative integer, got {first_episode!r}")
     _check_executor(executor)  # before any file is touched
     # episode-major, so that a partial run holds comparable episodes of every controller
-    jobs = [Job(c, scenario, k, seed, max_steps) for k in range(episodes) for c in names]
+    fields = range(first_episode, first_episode + episodes)
+    jobs = [Job(c, scenario, k, seed, max_steps) for k in fields for c in names]
     path = Path(out) / "episodes.csv" if out is not None else None
     done: dict[tuple[str, int], dict[str, Any]] = {}
     others: list[dict[str, Any]] = []  # rows of the folder that are not this run's: kept as they are
@@ -152,7 +158,7 @@ def evaluate(
         if resume:
             kept = _read_rows(path)
             for r in kept:
-                if int(r["seed"]) == seed and r["controller"] in names:
+                if int(r["seed"]) == seed and r["controller"] in names and int(r["episode"]) in fields:
                     done[(r["controller"], int(r["episode"]))] = r
                 else:
                     others.append(r)

@@ -196,8 +196,9 @@ def learning_curves_across_seeds(methods: dict[str, list[Path]], out: Path, poin
 
 
 def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes: int, out: Path,
-                     max_steps: int | None = None) -> None:
-    """``trajectories_top.png`` and ``trajectories_3d.png``: the first episodes of each controller."""
+                     max_steps: int | None = None, first_episode: int = 0) -> None:
+    """``trajectories_top.png`` and ``trajectories_3d.png``: the first episodes of each controller
+    (from ``first_episode`` on)."""
     if episodes <= 0:
         return
     import apf_marl
@@ -216,7 +217,7 @@ def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes:
         ax3 = fig_3d.add_subplot(1, episodes, k + 1, projection="3d")
         for c, name in enumerate(controllers):
             env = apf_marl.parallel_env(scenario, **({} if max_steps is None else {"max_steps": max_steps}))
-            ep = run_episode(env, policies.make(name, env), seed=episode_seed(seed, k))
+            ep = run_episode(env, policies.make(name, env), seed=episode_seed(seed, first_episode + k))
             if c == 0:
                 _draw_obstacles_top(ax, env.field_obstacles)
                 ax.plot(*ep.starts[:, :2].T, "ko", ms=4)
@@ -226,8 +227,8 @@ def trajectory_plots(controllers: list[str], scenario: Any, seed: int, episodes:
                 ax.plot(p[:, 0], p[:, 1], color=colors[c], lw=1.2, label=display_name(name) if i == 0 else None)
                 ax3.plot(p[:, 0], p[:, 1], p[:, 2], color=colors[c], lw=1.0)
         ax.set_aspect("equal")
-        ax.set_title(f"episode {k} (from above)")
-        ax3.set_title(f"episode {k}")
+        ax.set_title(f"episode {first_episode + k} (from above)")
+        ax3.set_title(f"episode {first_episode + k}")
         if k == 0:
             ax.legend(fontsize=8)
     fig_top.tight_layout()

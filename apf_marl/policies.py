@@ -5,10 +5,12 @@
     >>> policies.make("ppo:runs/ppo_open/model.zip", env)        # a trained policy (apf_marl.training.policy)
     >>> policies.make("residual:runs/res/model.zip", env)        # its base controller plus the learned residual
     >>> policies.make("residual:runs/res/model.zip[channels=speed+turn]", env)  # the residual on v, ω only
+    >>> policies.make("residual:runs/a/model.zip[ensemble=runs/b/model.zip+runs/c/model.zip]", env)  # mean of 3 seeds
 
 A spec is a registered controller name, optionally with parameter overrides in brackets, or
 ``KIND:PATH`` with KIND in :data:`LEARNED_KINDS` and PATH a ``model.zip`` from ``apf-marl train``;
-a residual may end in ``[channels=NAME+NAME]``, a subset of the slots it trained on.
+a residual may end in ``[channels=NAME+NAME]``, a subset of the slots it trained on, and either kind
+in ``[ensemble=PATH+PATH]``, more runs of the same recipe whose mean action it flies (options joined by ',').
 The layering runs one way: controllers know nothing of training, training flies controllers,
 and this module sits above both.
 """
@@ -23,7 +25,10 @@ from apf_marl.controllers import Controller, ControllerError
 from apf_marl.training.policy import LEARNED_KINDS, LearnedPolicy
 from apf_marl.training.residual import RESIDUAL_CHANNELS, channel_mask
 
-__all__ = ["LEARNED_KINDS", "is_learned", "make", "parse_learned", "validate"]
+__all__ = ["LEARNED_KINDS", "LEARNED_OPTIONS", "is_learned", "make", "parse_learned", "validate"]
+
+LEARNED_OPTIONS = ("channels", "ensemble")
+"""The ``[key=...]`` options of a ``KIND:PATH`` spec."""
 
 
 def is_learned(spec: str) -> bool:
@@ -38,22 +43,29 @@ def _allowed() -> str:
 
 def parse_learned(spec: str) -> tuple[str, str, dict[str, Any]]:
     """``"residual:runs/r/model.zip[channels=speed+turn]"`` → ``("residual", "runs/r/model.zip",
-    {"channels": ("speed", "turn")})``: a trained policy's kind, model path and flight options."""
+    {"channels": ("speed", "turn")})``: a trained policy's kind, model path and flight options
+    (``channels``, and ``ensemble``: the other members' model paths)."""
     kind, _, rest = spec.partition(":")
     path, options = controllers.split_options(rest)
     params: dict[str, Any] = {}
     for item in filter(None, (x.strip() for x in options[1:-1].split(","))):
         key, eq, value = (x.strip() for x in item.partition("="))
-        if key != "channels" or not eq:
-            raise ControllerError(f"controller {spec!r}: {item!r}: a trained policy takes one option, "
-                                  f"channels=NAME+NAME with names of {', '.join(RESIDUAL_CHANNELS)}")
+        if key not in LEARNED_OPTIONS or not eq:
+            raise ControllerError(f"controller {spec!r}: {item!r}: a trained policy takes the options "
+                                  f"channels=NAME+NAME with names of {', '.join(RESIDUAL_CHANNELS)}, "
+                                  "and ensemble=PATH+PATH of model.zip files")
         names = tuple(filter(None, (v.strip() for v in value.split("+"))))
+        if key == "ensemble":
+            if not names:
+                raise ControllerError(f"controller {spec!r}: ensemble= needs model.zip paths joined by '+'")
+            params["ensemble"] = names
+            continue
         try:
             channel_mask(names)
         except ValueError as e:
             raise ControllerError(f"controller {spec!r}: {e}, joined by '+'") from None
         params["channels"] = names
-    if params and kind != "residual":
+    if "channels" in params and kind != "residual":
         raise ControllerError(f"controller {spec!r}: channels= applies to residual:PATH only")
     return kind, path, params
 
@@ -69,9 +81,10 @@ def validate(spec: str) -> None:
         return
     if kind not in LEARNED_KINDS:
         raise ControllerError(f"unknown controller {spec!r}; allowed: {_allowed()}")
-    _, path, _ = parse_learned(spec)
-    if not Path(path).is_file():
-        raise ControllerError(f"controller {spec!r}: no model file {path!r}")
+    _, path, options = parse_learned(spec)
+    for model in (path, *options.get("ensemble", ())):
+        if not Path(model).is_file():
+            raise ControllerError(f"controller {spec!r}: no model file {model!r}")
 
 
 def make(spec: str, env: Any = None, **params: Any) -> Controller:

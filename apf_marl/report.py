@@ -116,10 +116,12 @@ def paired_table(rows: list[dict[str, Any]], reference: str, others: list[str]) 
     return markdown_table(head, lines)
 
 
-def summary_markdown(summary: list[dict[str, Any]], scenario: str, episodes: int, seed: int) -> str:
+def summary_markdown(summary: list[dict[str, Any]], scenario: str, episodes: int, seed: int,
+                     first_episode: int = 0) -> str:
     """The ``summary.md`` of one evaluation: the results table and the failure modes."""
+    fields = f" (fields {first_episode}–{first_episode + episodes - 1})" if first_episode else ""
     note = ("\n\\* our re-implementations (seed 000 does not describe A-APF and B-APF; "
             "docs/controllers/escape_apf.md)\n"
             if any(s["controller"].partition("[")[0] in RE_IMPLEMENTED for s in summary) else "\n")
-    return (f"# {scenario}: {episodes} episodes, seed {seed}\n\n" + results_table(summary) + "\n" + note
+    return (f"# {scenario}: {episodes} episodes{fields}, seed {seed}\n\n" + results_table(summary) + "\n" + note
             + "\n## Failure modes (docs/metrics.md)\n\n" + failure_table(summary) + "\n")

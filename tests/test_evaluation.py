@@ -164,6 +164,31 @@ def test_resume_ignores_a_row_cut_short_by_a_kill(tmp_path, scenario_file):
     assert len(ref) == 3
 
 
+def test_first_episode_flies_the_same_fields_as_the_longer_run_and_resumes_within_them(tmp_path, scenario_file):
+    """``first_episode=k``: episodes k … k+n−1 are the rows a run from 0 gives them; a resume into a
+    folder of fields 0 … 3 flies only the missing ones of its range and keeps the others; the CLI
+    names the range in summary.md and run.json; a negative start is refused by name."""
+    evaluation.evaluate(["t_apf"], scenario_file, 4, seed=2, out=tmp_path / "whole")
+    whole = rows_without_timing(tmp_path / "whole" / "episodes.csv")
+    rows = evaluation.evaluate(["t_apf"], scenario_file, 3, seed=2, out=tmp_path / "late", first_episode=2)
+    assert [r["episode"] for r in rows] == [2, 3, 4]
+    assert rows_without_timing(tmp_path / "late" / "episodes.csv")[:2] == whole[2:]
+    done = []
+    again = evaluation.evaluate(["t_apf"], scenario_file, 3, seed=2, out=tmp_path / "whole", resume=True,
+                                first_episode=2, progress=lambda k, n: done.append((k, n)))
+    assert [r["episode"] for r in again] == [2, 3, 4] and done[0] == (2, 3)  # two rows were there already
+    assert [int(r["episode"]) for r in rows_without_timing(tmp_path / "whole" / "episodes.csv")] == [0, 1, 2, 3, 4]
+    with pytest.raises(ValueError, match="first_episode must be a non-negative integer, got -1"):
+        evaluation.evaluate(["t_apf"], scenario_file, 1, first_episode=-1)
+    out = tmp_path / "cli"
+    assert main(["eval", "--controllers", "t_apf", "--scenario", scenario_file, "--episodes", "2", "--seed", "2",
+                 "--first-episode", "3", "--out", str(out), "--no-plots"]) == 0
+    assert rows_without_timing(out / "episodes.csv") == whole[3:] + rows_without_timing(tmp_path / "late" /
+                                                                                     "episodes.csv")[2:]
+    assert "2 episodes (fields 3–4), seed 2" in (out / "summary.md").read_text()
+    assert '"first_episode": 3' in (out / "run.json").read_text()
+
+
 def test_a_resume_with_another_controller_keeps_the_folders_other_rows(tmp_path, scenario_file):
     """Adding a controller to a folder (``--resume --controllers other``) loses none of the rows
     already there: the folder then holds both, each as a run of its own would have written it."""

@@ -1043,7 +1043,7 @@ def test_a_residual_flies_on_a_subset_of_its_trained_channels_when_its_spec_says
     np.testing.assert_array_equal(again.combine(batch, *again.outputs(batch, agents))[:, :3], want_two[:, :3])
     assert controllers.display_name(two.name) == "residual:residual_swarm_mc5km_seed0[channels=speed+turn]"
     for spec, message in [(f"residual:{model}[channels=yaw]", "choose one or more of speed, turn, climb"),
-                          (f"residual:{model}[alpha=0.1]", "takes one option, channels=NAME"),
+                          (f"residual:{model}[alpha=0.1]", "takes the options channels=NAME"),
                           (f"ppo:{model}[channels=speed]", r"channels= applies to residual:PATH only")]:
         with pytest.raises(controllers.ControllerError, match=message):
             policies.make(spec, env)
@@ -1056,6 +1056,58 @@ def test_a_residual_flies_on_a_subset_of_its_trained_channels_when_its_spec_says
     with pytest.raises(controllers.ControllerError, match="never trained a residual on climb; allowed: a subset of speed, turn"):
         policies.make(f"residual:{run / 'model.zip'}[channels=turn+climb]", env)
     assert policies.make(f"residual:{run / 'model.zip'}[channels=turn]", env).mask.tolist() == [0.0, 1.0, 0.0]
+
+
+def test_an_ensemble_flies_the_mean_of_its_members_clipped_actions(tmp_path):
+    """``residual:A[ensemble=B+C]``: the residual output is the mean of the members' clipped mean
+    actions, combined with the base as one run's; with itself as the only other member it is that
+    run; a member trained otherwise, a missing file and a sampled flight are refused by name."""
+    pytest.importorskip("stable_baselines3")
+    import torch
+    from stable_baselines3 import PPO
+
+    model = Path(__file__).resolve().parent.parent / "baselines" / "rl" / "residual_swarm_mc5km_seed0" / "model.zip"
+    config = yaml.safe_load((model.parent / "train_config.yaml").read_text())
+    env = apf_marl.parallel_env("monte_carlo_5km_swarm")
+    obs, _ = env.reset(seed=evaluation.SPLITS["development"])
+    agents = list(env.agents)
+    batch = np.stack([obs[a] for a in agents])
+
+    def member(name, shift, **changes):
+        run = tmp_path / name
+        run.mkdir()
+        ppo = PPO.load(str(model), device="cpu")
+        with torch.no_grad():
+            ppo.policy.action_net.bias += shift  # another seed's weights, as far as the ensemble can tell
+        ppo.save(str(run / "model.zip"))
+        (run / "train_config.yaml").write_text(yaml.safe_dump({**config, "seed": 7, **changes}))
+        return run / "model.zip"
+
+    other = member("other_seed7", 0.8)
+    single = policies.make(f"residual:{model}", env)
+    itself = policies.make(f"residual:{model}[ensemble={model}]", env)
+    pair = policies.make(f"residual:{model}[ensemble={other}]", env)
+    np.testing.assert_array_equal(itself.act_batch(batch, agents)[:, :3], single.act_batch(batch, agents)[:, :3])
+    base, mine = policies.make(f"residual:{model}", env).outputs(batch, agents)  # each a first step
+    _, theirs = policies.make(f"residual:{other}", env).outputs(batch, agents)
+    _, mean = pair.outputs(batch, agents)
+    assert (theirs == 1.0).any() and not np.array_equal(mine, theirs)  # the shift clips some slots
+    np.testing.assert_allclose(mean, (mine + theirs) / 2, rtol=0, atol=1e-6)
+    fresh = policies.make(f"residual:{model}[ensemble={other}]", env)  # its first step, as base's
+    np.testing.assert_allclose(fresh.act_batch(batch, agents)[:, :3], single.combine(batch, base, mean)[:, :3],
+                               rtol=0, atol=1e-6)  # the command slots (the others carry the base's messages)
+    assert pair.name == f"residual:{model}[ensemble={other}]" and len(pair.members) == 2
+    assert controllers.display_name(f"residual:{model}[channels=speed,ensemble={other}]").startswith(
+        "residual:residual_swarm_mc5km_seed0[channels=speed,ensemble=")
+    bolder = member("bolder_seed8", 0.0, alpha=0.5)
+    for spec, message in [(f"residual:{model}[ensemble={bolder}]", "differs in alpha; an ensemble's runs differ in their seed only"),
+                          (f"residual:{model}[ensemble={tmp_path / 'none.zip'}]", "no model file"),
+                          (f"residual:{model}[ensemble=]", "ensemble= needs model.zip paths")]:
+        with pytest.raises(controllers.ControllerError, match=message):
+            policies.make(spec, env)
+    pair.deterministic = False
+    with pytest.raises(controllers.ControllerError, match="mean action only"):
+        pair.act_batch(batch, agents)
 
 
 def test_the_rl_report_gathers_the_swarm_residual_recipes_seed_by_seed(tmp_path):

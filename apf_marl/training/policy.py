@@ -3,7 +3,9 @@
 ``policies.make("ppo:runs/NAME/model.zip", env)`` flies a plain PPO policy;
 ``policies.make("residual:runs/NAME/model.zip", env)`` flies its base controller plus the
 learned residual (apf_marl.training.residual), and ``residual:runs/NAME/model.zip[channels=speed+turn]``
-flies it with the residual on those command slots only (a probe of a run trained on more of them).
+flies it with the residual on those command slots only (a probe of a run trained on more of them),
+and ``[ensemble=runs/B/model.zip+runs/C/model.zip]`` flies the mean action of those runs and this one
+(seeds of one recipe; the members must agree on everything but their seed that decides the flight).
 The run's ``train_config.yaml``, written beside the model by ``apf-marl train``, says which
 algorithm, base controller and α produced it; a RecurrentPPO policy (``algo: recurrent_ppo``) is
 flown with one LSTM state per UAV.
@@ -29,6 +31,13 @@ __all__ = ["LearnedPolicy", "LEARNED_KINDS", "run_config_path"]
 
 LEARNED_KINDS = ("ppo", "residual")
 """The ``KIND:PATH`` prefixes of trained policies (``apf_marl.policies.make``)."""
+
+
+def _flight_settings(config: TrainConfig) -> dict[str, Any]:
+    """What decides a run's inputs and how its outputs become a command: an ensemble's members agree on it."""
+    return {"algo": config.algo, "residual": config.residual, "alpha": config.alpha,
+            "residual_channels": config.residual_channels, "residual_speed": config.residual_speed,
+            "residual_gate": config.gate, **config.feature_switches()}
 
 
 def run_config_path(model_path: Path) -> Path | None:
@@ -57,7 +66,8 @@ class LearnedPolicy(Controller):
     name = "learned"
 
     def __init__(self, env: Any = None, *, path: str, kind: str = "ppo", scenario: Any = None,
-                 layout: Any = None, channels: Sequence[str] | None = None) -> None:
+                 layout: Any = None, channels: Sequence[str] | None = None,
+                 ensemble: Sequence[str] | None = None) -> None:
         if kind not in LEARNED_KINDS:
             raise ControllerError(f"unknown learned-policy kind {kind!r}; allowed: {', '.join(LEARNED_KINDS)}")
         model_path = Path(path)
@@ -80,7 +90,11 @@ class LearnedPolicy(Controller):
             trained = f"residual on {self.config.residual}" if self.config.residual else "plain ppo"
             raise ControllerError(f"{kind}:{path}: the model was trained as {trained}; use "
                                   f"{'residual' if self.config.residual else 'ppo'}:{path}")
-        self.name = f"{kind}:{path}" + (f"[channels={'+'.join(channels)}]" if channels is not None else "")
+        options = ([f"channels={'+'.join(channels)}"] if channels is not None else []) + \
+            ([f"ensemble={'+'.join(ensemble)}"] if ensemble else [])
+        self.name = f"{kind}:{path}" + (f"[{','.join(options)}]" if options else "")
+        self.members = [self.model, *self._ensemble(ensemble or ())]
+        """The models whose mean action is flown: this run's, then the ``ensemble`` members'."""
         self.gate: ResidualGate | None = None
         self.mask = channel_mask(self._flown_channels(channels))
         """The residual's command slots (``residual_channels``, or the spec's ``channels``), or None: all three."""
@@ -102,6 +116,27 @@ class LearnedPolicy(Controller):
             raise ControllerError(f"{self.name}: the model expects observations of shape {expected}, this "
                                   f"scenario gives {self.features.space.shape} (neighbor/obstacle slot counts "
                                   "differ; a scenario may have fewer neighbor slots than the model, not more)")
+
+    def _ensemble(self, paths: Sequence[str]) -> list[Any]:
+        """The models of ``paths``, each checked to fly as this run does (:func:`_flight_settings`)."""
+        if paths and is_recurrent(self.config.algo):
+            raise ControllerError(f"{self.name}: ensemble= applies to feed-forward policies, not {self.config.algo}")
+        ours, members = _flight_settings(self.config), []
+        for member in paths:
+            member_path = Path(member)
+            if not member_path.is_file():
+                raise ControllerError(f"{self.name}: no ensemble model file {member!r}")
+            model, config = _load(str(member_path.resolve()), member_path.stat().st_mtime)
+            theirs = _flight_settings(config)
+            differ = [k for k in ours if ours[k] != theirs[k]]
+            if model.observation_space.shape != self.model.observation_space.shape:
+                differ.append("observation shape")
+            if differ:
+                raise ControllerError(f"{self.name}: ensemble member {member} differs in {', '.join(differ)}; "
+                                      "an ensemble's runs differ in their seed only")
+            model.policy.set_training_mode(False)
+            members.append(model)
+        return members
 
     def _flown_channels(self, channels: Sequence[str] | None) -> Sequence[str] | None:
         """The slots the residual corrects in flight: those it trained on, or the subset of them a
@@ -145,14 +180,17 @@ class LearnedPolicy(Controller):
         ``predict(deterministic=True)`` returns (the mode of its Gaussian, with or without gSDE, is
         the action net's output), computed by the same layers without building the distribution,
         checking the input and switching to evaluation mode at every call
-        (``benchmarks/learned_policy_step.py``)."""
+        (``benchmarks/learned_policy_step.py``). An ensemble's is the mean of its members' clipped actions."""
         import torch
 
-        policy = self.model.policy
+        x = torch.as_tensor(inputs)
+        actions = []
         with torch.no_grad():
-            features = policy.extract_features(torch.as_tensor(inputs), policy.pi_features_extractor)
-            action = policy.action_net(policy.mlp_extractor.forward_actor(features))
-        return np.clip(action.numpy(), -1.0, 1.0)
+            for model in self.members:
+                policy = model.policy
+                features = policy.extract_features(x, policy.pi_features_extractor)
+                actions.append(np.clip(policy.action_net(policy.mlp_extractor.forward_actor(features)).numpy(), -1, 1))
+        return actions[0] if len(actions) == 1 else np.mean(actions, axis=0, dtype=np.float32)
 
     def outputs(self, observations: np.ndarray, agents: list[str]) -> tuple[np.ndarray | None, np.ndarray]:
         """The base controller's actions (None for plain PPO) and the policy's ``(n, 3)`` outputs
@@ -172,6 +210,8 @@ class LearnedPolicy(Controller):
             action = self._predict_recurrent(inputs, agents)
         elif self.deterministic:
             action = self._deterministic_action(inputs)
+        elif len(self.members) > 1:
+            raise ControllerError(f"{self.name}: an ensemble flies its members' mean action only (deterministic)")
         else:
             action, _ = self.model.predict(inputs, deterministic=False)
         return base, np.asarray(action, dtype=np.float32).reshape(len(agents), -1)

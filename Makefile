@@ -142,6 +142,15 @@ side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
 models_of = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(2):$(RL)/$(1)_seed$(s)/model.zip))
 # $(call flown_on,run,channels): every seed's residual flown on those command slots only (speed+turn)
 flown_on = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/$(1)_seed$(s)/model.zip[channels=$(2)]))
+# the wider-gate relative speed residual's nine seeds (three runs of one recipe) and its three ensembles
+GATE40 := $(RL)/residual_mc5km_speed_relative_gate40
+ENSEMBLE_RUNS := $(GATE40)_seed0 $(GATE40)_seed1 $(GATE40)_seed2 $(GATE40)_energy_seed3 $(GATE40)_energy_seed4 \
+	$(GATE40)_energy_seed5 $(GATE40)_ensemble_seed6 $(GATE40)_ensemble_seed7 $(GATE40)_ensemble_seed8
+ENSEMBLE_SEEDS = $(subst $(space),$(comma),$(foreach r,$(ENSEMBLE_RUNS),residual:$(r)/model.zip))
+ensemble_of = residual:$(1)/model.zip[ensemble=$(2)/model.zip+$(3)/model.zip]
+ENSEMBLES = $(call ensemble_of,$(GATE40)_seed0,$(GATE40)_seed1,$(GATE40)_seed2)$(comma)$(call \
+	ensemble_of,$(GATE40)_energy_seed3,$(GATE40)_energy_seed4,$(GATE40)_energy_seed5)$(comma)$(call \
+	ensemble_of,$(GATE40)_ensemble_seed6,$(GATE40)_ensemble_seed7,$(GATE40)_ensemble_seed8)
 # $(call checkpoints_at,run,steps): every seed's checkpoints at those agent-steps
 checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
 # $(call test_eval,controllers,out): the 300 test fields of monte_carlo_5km
@@ -386,6 +395,20 @@ rl-baselines: $(STAMP)
 	pids=; for s in 3 4 5; do $(REBUILD) $(RL)/residual_mc5km_speed_relative_gate40_energy_seed$$s & pids="$$pids $$!"; done; \
 		ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
 	$(call dev_eval,negotiated_apf$(comma)$(subst $(space),$(comma),$(foreach s,3 4 5,residual:$(RL)/residual_mc5km_speed_relative_gate40_energy_seed$(s)/model.zip)),$(RL)/residual_mc5km_speed_relative_gate40_energy_dev,160)
+	@# the base's own sensitivity to its speed limit (2 % and 5 % either way), the first 160 development fields
+	for v in 19.0 19.6 20.4 21.0; do $(BIN)/apf-marl eval --controllers negotiated_apf --scenario monte_carlo_5km \
+		--episodes 160 --split development --set "uav.speed=[0,$$v]" --workers 2 \
+		--out $(RL)/negotiated_apf_vmax_scan_dev/vmax$$v --resume --no-plots || exit 1; done
+	@# the wider-gate recipe trained on monte_carlo_5km's own generator: development fields 0-359 (its rule reads 200-359)
+	$(call side_by_side,$(REBUILD) $(RL)/residual_mc5km_speed_relative_gate40_fields5km_seed$$s)
+	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_speed_relative_gate40_fields5km,residual),$(RL)/residual_mc5km_speed_relative_gate40_fields5km_dev,360)
+	@# the wider-gate recipe as three ensembles of three seeds (0-2, 3-5, 6-8), and each seed alone,
+	@# on development fields 360-519
+	pids=; for s in 6 7 8; do $(REBUILD) $(RL)/residual_mc5km_speed_relative_gate40_ensemble_seed$$s & pids="$$pids $$!"; done; \
+		ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
+	$(BIN)/apf-marl eval --controllers "negotiated_apf,$(ENSEMBLES),$(ENSEMBLE_SEEDS)" --scenario monte_carlo_5km \
+		--split development --first-episode 360 --episodes 160 --workers 2 \
+		--out $(RL)/residual_mc5km_speed_relative_gate40_ensemble_dev --resume --no-plots
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 
 # The speed comparisons (README: "Many worlds, or one world"); VMAS comes with the bench extra.

@@ -58,3 +58,23 @@ def test_a_shipped_swarm_policy_flies_its_first_test_field_as_committed(run, see
     assert row["agents_succeeded"] == int(want["agents_succeeded"]) and row["collisions_uav"] == int(want["collisions_uav"])
     assert row["steps"] == int(want["steps"])
     assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)
+
+
+def test_the_shipped_residual_ensemble_flies_its_first_test_fields_as_committed():
+    """The shipped speed-residual ensemble (seeds 3, 4, 5 of the wider-gate relative recipe, the
+    three models committed) on the first two test fields: the same outcome, step count, path
+    length and energy as its rows in ``residual_mc5km_speed_relative_gate40_ensemble_test``."""
+    run = "residual_mc5km_speed_relative_gate40_energy"
+    spec = (f"residual:baselines/rl/{run}_seed3/model.zip"
+            f"[ensemble=baselines/rl/{run}_seed4/model.zip+baselines/rl/{run}_seed5/model.zip]")
+    with (RL / "residual_mc5km_speed_relative_gate40_ensemble_test" / "episodes.csv").open(newline="") as f:
+        committed = {int(r["episode"]): r for r in csv.DictReader(f) if r["controller"] == spec}
+    assert len(committed) == 300
+    local = spec.replace("baselines/rl/", f"{RL}/")
+    rows = evaluation.evaluate([local], "monte_carlo_5km", 2, seed=evaluation.SPLITS["test"])
+    for row in rows:
+        want = committed[row["episode"]]
+        assert str(row["success"]) == want["success"] and str(row["safe_success"]) == want["safe_success"]
+        assert row["steps"] == int(want["steps"])
+        assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)
+        assert row["energy"] == pytest.approx(float(want["energy"]), rel=1e-9)

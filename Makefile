@@ -409,8 +409,8 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers "negotiated_apf,$(ENSEMBLES),$(ENSEMBLE_SEEDS)" --scenario monte_carlo_5km \
 		--split development --first-episode 360 --episodes 160 --workers 2 \
 		--out $(RL)/residual_mc5km_speed_relative_gate40_ensemble_dev --resume --no-plots
-	@# the rule passed: the three ensembles on the 300 test fields
-	$(BIN)/apf-marl eval --controllers "negotiated_apf,$(ENSEMBLES)" --scenario monte_carlo_5km --split test \
+	@# the rule passed: the three ensembles on the 300 test fields, and the nine seeds alone (the ablation)
+	$(BIN)/apf-marl eval --controllers "negotiated_apf,$(ENSEMBLES),$(ENSEMBLE_SEEDS)" --scenario monte_carlo_5km --split test \
 		--episodes 300 --workers 2 --out $(RL)/residual_mc5km_speed_relative_gate40_ensemble_test --resume --no-plots
 	$(BIN)/python -m apf_marl.rl_report $(RL)
 

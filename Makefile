@@ -151,6 +151,9 @@ ensemble_of = residual:$(1)/model.zip[ensemble=$(2)/model.zip+$(3)/model.zip]
 ENSEMBLES = $(call ensemble_of,$(GATE40)_seed0,$(GATE40)_seed1,$(GATE40)_seed2)$(comma)$(call \
 	ensemble_of,$(GATE40)_energy_seed3,$(GATE40)_energy_seed4,$(GATE40)_energy_seed5)$(comma)$(call \
 	ensemble_of,$(GATE40)_ensemble_seed6,$(GATE40)_ensemble_seed7,$(GATE40)_ensemble_seed8)
+# PPO from scratch as snapshot ensembles: each seed's fifth, sixth (twin) and seventh (twin) stages' final models
+snapshots_of = ppo:$(RL)/$(STAGE7_MORE)_seed$(1)/model.zip[ensemble=$(RL)/$(STAGE6_MORE)_seed$(1)/model.zip+$(RL)/$(STAGE5_BUFFER)_seed$(1)/model.zip]
+SNAPSHOTS = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(call snapshots_of,$(s))))
 # $(call checkpoints_at,run,steps): every seed's checkpoints at those agent-steps
 checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
 # $(call test_eval,controllers,out): the 300 test fields of monte_carlo_5km
@@ -346,6 +349,12 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,$(call models_of,$(STAGE7_MORE),ppo) \
 		--scenario monte_carlo_5km --seed 3000 --episodes 300 --workers 2 \
 		--out $(RL)/$(STAGE7_MORE)_fresh3000 --resume --no-plots
+	@# the three stages at one reward flown as one snapshot ensemble a seed, and each snapshot alone,
+	@# on development fields 520-679 (below its rule: no test fields)
+	$(BIN)/apf-marl eval --controllers "negotiated_apf,$(SNAPSHOTS),$(call models_of,$(STAGE7_MORE),ppo),$(call \
+		models_of,$(STAGE6_MORE),ppo),$(call models_of,$(STAGE5_BUFFER),ppo)" --scenario monte_carlo_5km \
+		--split development --first-episode 520 --episodes 160 --workers 2 \
+		--out $(RL)/ppo_mc5km_rays_geodesic_snapshots_dev --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

@@ -1100,7 +1100,7 @@ def test_an_ensemble_flies_the_mean_of_its_members_clipped_actions(tmp_path):
     assert controllers.display_name(f"residual:{model}[channels=speed,ensemble={other}]").startswith(
         "residual:residual_swarm_mc5km_seed0[channels=speed,ensemble=")
     bolder = member("bolder_seed8", 0.0, alpha=0.5)
-    for spec, message in [(f"residual:{model}[ensemble={bolder}]", "differs in alpha; an ensemble's runs differ in their seed only"),
+    for spec, message in [(f"residual:{model}[ensemble={bolder}]", "differs in alpha; an ensemble's members may differ in seed and training, not in how they fly"),
                           (f"residual:{model}[ensemble={tmp_path / 'none.zip'}]", "no model file"),
                           (f"residual:{model}[ensemble=]", "ensemble= needs model.zip paths")]:
         with pytest.raises(controllers.ControllerError, match=message):

@@ -133,7 +133,7 @@ class LearnedPolicy(Controller):
                 differ.append("observation shape")
             if differ:
                 raise ControllerError(f"{self.name}: ensemble member {member} differs in {', '.join(differ)}; "
-                                      "an ensemble's runs differ in their seed only")
+                                      "an ensemble's members may differ in seed and training, not in how they fly")
             model.policy.set_training_mode(False)
             members.append(model)
         return members

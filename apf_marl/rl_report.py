@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -125,8 +126,10 @@ def across_seeds(rates: list[float], reps: int = 5000, seed: int = 0) -> tuple[f
     from rliable import metrics
 
     scores = {"runs": np.asarray(rates, dtype=float)[:, None]}
-    point, ci = rly.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=reps,
-                                           random_state=np.random.RandomState(seed))  # rliable takes this type
+    with warnings.catch_warnings():  # rliable hands arch the RandomState below, a keyword arch now deprecates
+        warnings.filterwarnings("ignore", message="random_state is deprecated", category=FutureWarning)
+        point, ci = rly.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=reps,
+                                               random_state=np.random.RandomState(seed))  # rliable takes this type
     return float(point["runs"][0]), float(ci["runs"][0, 0]), float(ci["runs"][1, 0])
 
 

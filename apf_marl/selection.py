@@ -24,7 +24,7 @@ import yaml
 
 from apf_marl.controllers import split_options
 from apf_marl.evaluation import SPLITS, read_episodes
-from apf_marl.training.config import INIT_FROM
+from apf_marl.training.config import INIT_FROM, POLICY_INPUTS
 from apf_marl.training.policy import LEARNED_KINDS
 
 __all__ = ["Selection", "candidates", "select_checkpoint", "write_selection"]
@@ -134,8 +134,9 @@ def write_selection(selection: Selection, out: Path, command: str = "") -> Path:
     shutil.copyfile(selection.run / "train_config.yaml", out / "train_config.yaml")
     if (selection.run / "logs").is_dir():
         shutil.copytree(selection.run / "logs", out / "logs", dirs_exist_ok=True)
-    if (selection.run / INIT_FROM).is_file():  # a curriculum's later stage: where it started
-        shutil.copyfile(selection.run / INIT_FROM, out / INIT_FROM)
+    for record_file in (INIT_FROM, POLICY_INPUTS):  # where a later stage started; what the policy reads
+        if (selection.run / record_file).is_file():
+            shutil.copyfile(selection.run / record_file, out / record_file)
     record = {
         "run": str(selection.run),
         "chosen": str(selection.chosen),

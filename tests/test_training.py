@@ -396,7 +396,7 @@ def test_smoke_ppo_and_residual_train_save_reload_evaluate(tmp_path):
     assert len(rows) == 4 and all(np.isfinite(r["path_length"]) for r in rows)
     with pytest.raises(controllers.ControllerError, match="trained as residual"):
         policies.make(f"ppo:{res}", apf_marl.parallel_env(crossing))
-    with pytest.raises(controllers.ControllerError, match="expects observations of shape"):
+    with pytest.raises(controllers.ControllerError, match="trained with 0 obstacle slots, this scenario observes 8"):
         policies.make(f"ppo:{ppo}", apf_marl.parallel_env("u_trap"))
     # flown as residual:PATH it flies what the training env flies with the model's actions, gate included
     from stable_baselines3 import PPO
@@ -1136,3 +1136,32 @@ def test_the_rl_report_gathers_the_swarm_residual_recipes_seed_by_seed(tmp_path)
     folder("d_dev", ["negotiated_apf"], {"negotiated_apf": 2})
     with pytest.raises(ValueError, match="negotiated_apf has 2 safe successes here, 1 elsewhere"):
         rl_report.swarm_residual_recipes(rl, ("a_dev", "d_dev"))
+
+
+def test_a_run_records_its_policy_inputs_and_a_flight_is_checked_against_them(tmp_path):
+    """``train`` writes ``policy_inputs.json``; a flight with fewer neighbor slots pads them as
+    empty ones (the features the run trained on), one with other obstacle slots or more neighbor
+    slots is refused by name, and a run without the file still flies (its slots inferred)."""
+    spec = scenario(name="three_crossing", max_steps=60,
+                    agents=[{"start": [-100.0, 0.0, 100.0], "goal": [100.0, 0.0, 100.0]},
+                            {"start": [0.0, -100.0, 100.0], "goal": [0.0, 100.0, 100.0]},
+                            {"start": [0.0, 100.0, 100.0], "goal": [0.0, -100.0, 100.0]}],
+                    observation={"neighbors": 4})
+    path = write_scenario(tmp_path, spec)
+    model = train(TrainConfig(scenario=path, timesteps=256, n_envs=1, n_steps=128, batch_size=128, n_epochs=1,
+                              bounds_features=True), tmp_path / "run", progress=False)
+    record = json.loads((tmp_path / "run" / "policy_inputs.json").read_text())
+    env = apf_marl.parallel_env(path)
+    assert record["neighbor_slots"] == 4 and record["obstacle_slots"] == env.layout.n_obstacles
+    narrow = apf_marl.parallel_env(path, observation={"neighbors": 2})
+    policy = policies.make(f"ppo:{model}", narrow)
+    assert policy.features.n_neighbors == 4 and policy.features.size == record["size"]
+    obs, _ = narrow.reset(seed=1)
+    assert set(policy.act(obs)) == set(narrow.agents)
+    with pytest.raises(controllers.ControllerError, match="trained with 4 neighbor slots, this scenario observes 5"):
+        policies.make(f"ppo:{model}", apf_marl.parallel_env(path, observation={"neighbors": 5}))
+    (tmp_path / "run" / "policy_inputs.json").write_text(json.dumps({**record, "obstacle_slots": 99}))
+    with pytest.raises(controllers.ControllerError, match="trained with 99 obstacle slots"):
+        policies.make(f"ppo:{model}", narrow)
+    (tmp_path / "run" / "policy_inputs.json").unlink()  # a run trained before the file: inferred
+    assert policies.make(f"ppo:{model}", narrow).features.n_neighbors == 4

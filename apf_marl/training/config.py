@@ -8,8 +8,13 @@ from typing import Annotated, Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, ValidationInfo, field_validator
 
-__all__ = ["ALGORITHMS", "INIT_FROM", "TrainConfig", "TrainConfigError", "algorithm_class", "init_from_record",
-           "is_recurrent"]
+__all__ = ["ALGORITHMS", "INIT_FROM", "POLICY_INPUTS", "TrainConfig", "TrainConfigError", "algorithm_class",
+           "init_from_record", "is_recurrent"]
+
+POLICY_INPUTS = "policy_inputs.json"
+"""What a run's policy reads, written by ``apf-marl train`` beside ``train_config.yaml``:
+``neighbor_slots``, ``obstacle_slots`` and ``size`` of its input vector (the actor's), so that a
+flight on another scenario is checked against them rather than inferred from the input size."""
 
 INIT_FROM = "init_from.json"
 """The record a run started from another model's weights keeps (``apf-marl train --init-from``):

@@ -111,6 +111,11 @@ class PolicyFeatures:
     def space(self) -> spaces.Box:
         return spaces.Box(-CLIP, CLIP, (self.size,), dtype=np.float32)
 
+    def record(self) -> dict[str, int]:
+        """What these features feed a policy (a run's ``policy_inputs.json``): its neighbor and
+        obstacle slots and the size of its input vector."""
+        return {"neighbor_slots": self.n_neighbors, "obstacle_slots": self.layout.n_obstacles, "size": self.size}
+
     def __call__(self, obs: np.ndarray) -> np.ndarray:
         obs = np.asarray(obs, dtype=np.float64)
         single = obs.ndim == 1

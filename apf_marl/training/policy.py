@@ -5,7 +5,7 @@
 learned residual (apf_marl.training.residual), and ``residual:runs/NAME/model.zip[channels=speed+turn]``
 flies it with the residual on those command slots only (a probe of a run trained on more of them),
 and ``[ensemble=runs/B/model.zip+runs/C/model.zip]`` flies the mean action of those runs and this one
-(seeds of one recipe; the members must agree on everything but their seed that decides the flight).
+(seeds of one recipe or snapshots of one run; the members must agree on everything that decides the flight).
 The run's ``train_config.yaml``, written beside the model by ``apf-marl train``, says which
 algorithm, base controller and α produced it; a RecurrentPPO policy (``algo: recurrent_ppo``) is
 flown with one LSTM state per UAV.
@@ -14,6 +14,7 @@ flown with one LSTM state per UAV.
 from __future__ import annotations
 
 import functools
+import json
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -23,7 +24,7 @@ import numpy as np
 from apf_marl import controllers
 from apf_marl.controllers.base import Controller
 from apf_marl.controllers.params import ControllerError
-from apf_marl.training.config import TrainConfig, algorithm_class, is_recurrent
+from apf_marl.training.config import POLICY_INPUTS, TrainConfig, algorithm_class, is_recurrent
 from apf_marl.training.features import PolicyFeatures
 from apf_marl.training.residual import RESIDUAL_CHANNELS, ResidualGate, channel_mask, residual_command
 
@@ -108,14 +109,34 @@ class LearnedPolicy(Controller):
         # a centralised critic's block follows the actor's inputs; the actor never reads it (zeros here)
         expected = (getattr(self.model.policy, "actor_inputs", inputs[0]),) if len(inputs) == 1 else inputs
         self.critic_padding = inputs[0] - expected[0] if len(inputs) == 1 else 0
-        more = (expected[0] - self.features.size) / self.features.per_neighbor if len(expected) == 1 else -1
-        if more > 0 and more == int(more):  # trained with more neighbor slots: those are empty here
+        neighbor_slots = self._trained_neighbor_slots(model_path, expected)
+        if neighbor_slots is not None:  # trained with more neighbor slots: those are empty here
             self.features = PolicyFeatures(self.layout, self.scenario, extra=extra, **switches,
-                                           n_neighbors=self.layout.n_neighbors + int(more))
+                                           n_neighbors=neighbor_slots)
         if expected != self.features.space.shape:
             raise ControllerError(f"{self.name}: the model expects observations of shape {expected}, this "
                                   f"scenario gives {self.features.space.shape} (neighbor/obstacle slot counts "
                                   "differ; a scenario may have fewer neighbor slots than the model, not more)")
+
+    def _trained_neighbor_slots(self, model_path: Path, expected: tuple[int, ...]) -> int | None:
+        """The neighbor slots the policy trained with, when they differ from this scenario's: read
+        from the run's ``policy_inputs.json`` (which also names its obstacle slots, checked here),
+        or, for a run trained before that file, inferred from how much longer its input is."""
+        folder = run_config_path(model_path)
+        record = folder.parent / POLICY_INPUTS if folder is not None else None
+        if record is not None and record.is_file():
+            trained = json.loads(record.read_text())
+            if trained["obstacle_slots"] != self.layout.n_obstacles:
+                raise ControllerError(f"{self.name}: the policy trained with {trained['obstacle_slots']} obstacle "
+                                      f"slots, this scenario observes {self.layout.n_obstacles} (scenario "
+                                      "observation.obstacles must match the training scenario's)")
+            if trained["neighbor_slots"] < self.layout.n_neighbors:
+                raise ControllerError(f"{self.name}: the policy trained with {trained['neighbor_slots']} neighbor "
+                                      f"slots, this scenario observes {self.layout.n_neighbors}; a scenario may "
+                                      "have fewer neighbor slots than the model, not more")
+            return trained["neighbor_slots"] if trained["neighbor_slots"] != self.layout.n_neighbors else None
+        more = (expected[0] - self.features.size) / self.features.per_neighbor if len(expected) == 1 else -1
+        return self.layout.n_neighbors + int(more) if more > 0 and more == int(more) else None
 
     def _ensemble(self, paths: Sequence[str]) -> list[Any]:
         """The models of ``paths``, each checked to fly as this run does (:func:`_flight_settings`)."""

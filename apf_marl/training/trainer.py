@@ -12,6 +12,7 @@ training resets draw fields from the training seed range (apf_marl.training.spli
 
 from __future__ import annotations
 
+import json
 import re
 import warnings
 from pathlib import Path
@@ -19,7 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from apf_marl.training.config import INIT_FROM, TrainConfig, TrainConfigError, algorithm_class, is_recurrent
+from apf_marl.training.config import (INIT_FROM, POLICY_INPUTS, TrainConfig, TrainConfigError, algorithm_class,
+                                     is_recurrent)
 from apf_marl.training.residual import ResidualEnv
 from apf_marl.training.vector_vec_env import VectorSwarmVecEnv
 
@@ -274,6 +276,8 @@ def train(
                 if not any(out.iterdir()):
                     out.rmdir()
                 raise
+    if slots.features is not None:  # once the run has started: a refused start leaves the folder as it was
+        (out / POLICY_INPUTS).write_text(json.dumps(slots.features.record(), indent=1) + "\n")
     # the log up to the checkpoint resumed from (a killed run may have logged past it)
     earlier = [r for r in _earlier_progress(out / "logs") if checkpoint is not None
                and float(r.get("time/total_timesteps") or 0) <= start]

@@ -122,8 +122,8 @@ class LearnedPolicy(Controller):
         """The neighbor slots the policy trained with, when they differ from this scenario's: read
         from the run's ``policy_inputs.json`` (which also names its obstacle slots, checked here),
         or, for a run trained before that file, inferred from how much longer its input is."""
-        folder = run_config_path(model_path)
-        record = folder.parent / POLICY_INPUTS if folder is not None else None
+        config_path = run_config_path(model_path)
+        record = config_path.parent / POLICY_INPUTS if config_path is not None else None
         if record is not None and record.is_file():
             trained = json.loads(record.read_text())
             if trained["obstacle_slots"] != self.layout.n_obstacles:

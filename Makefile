@@ -154,6 +154,11 @@ ENSEMBLES = $(call ensemble_of,$(GATE40)_seed0,$(GATE40)_seed1,$(GATE40)_seed2)$
 # PPO from scratch as snapshot ensembles: each seed's fifth, sixth (twin) and seventh (twin) stages' final models
 snapshots_of = ppo:$(RL)/$(STAGE7_MORE)_seed$(1)/model.zip[ensemble=$(RL)/$(STAGE6_MORE)_seed$(1)/model.zip+$(RL)/$(STAGE5_BUFFER)_seed$(1)/model.zip]
 SNAPSHOTS = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(call snapshots_of,$(s))))
+# the PPO-from-scratch recipe replicated with training seeds 3-5: its stages in training order
+REPLICATION := $(RL)/replication
+REPLICATED := ppo_mc5km_rays_geodesic ppo_mc5km_rays_geodesic_then_clearance3_lrdecay \
+	ppo_mc5km_rays_geodesic_stage3_clearance10 ppo_mc5km_rays_geodesic_stage4_clearance30 \
+	ppo_mc5km_rays_geodesic_stage5_buffer15 $(STAGE6_MORE) $(STAGE7_MORE)
 # $(call checkpoints_at,run,steps): every seed's checkpoints at those agent-steps
 checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
 # $(call test_eval,controllers,out): the 300 test fields of monte_carlo_5km
@@ -349,6 +354,15 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,$(call models_of,$(STAGE7_MORE),ppo) \
 		--scenario monte_carlo_5km --seed 3000 --episodes 300 --workers 2 \
 		--out $(RL)/$(STAGE7_MORE)_fresh3000 --resume --no-plots
+	@# the whole recipe again with training seeds 3-5, each stage from the weights its init_from.json
+	@# names (stages 2-4: the checkpoint apf-marl select kept); the seventh stage on the test fields
+	for run in $(REPLICATED); do { pids=; for s in 3 4 5; do $(REBUILD) $(REPLICATION)/$${run}_seed$$s --checkpoints & \
+		pids="$$pids $$!"; done; ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0; } || exit 1; done
+	for run in $(wordlist 2,4,$(REPLICATED)); do $(BIN)/apf-marl eval --controllers $(subst $(space),$(comma),$(foreach \
+		s,3 4 5,$(foreach k,$(STAGE_STEPS),ppo:$(REPLICATION)/$${run}_seed$(s)/checkpoints/model_$(k)_steps.zip))) \
+		--scenario monte_carlo_5km --episodes 40 --split development --workers 2 \
+		--out $(REPLICATION)/$${run}_dev/checkpoints --resume --no-plots || exit 1; done
+	$(call test_eval,$(subst $(space),$(comma),$(foreach s,3 4 5,ppo:$(REPLICATION)/$(STAGE7_MORE)_seed$(s)/model.zip)),$(RL)/$(STAGE7_MORE)_replication_test)
 	@# the three stages at one reward flown as one snapshot ensemble a seed, and each snapshot alone,
 	@# on development fields 520-679 (below its rule: no test fields)
 	$(BIN)/apf-marl eval --controllers "negotiated_apf,$(SNAPSHOTS),$(call models_of,$(STAGE7_MORE),ppo),$(call \

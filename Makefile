@@ -135,11 +135,12 @@ SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
 SWARM_N16 := ppo_swarm_mc5km_rays_stage3_n16
 SWARM_COURSE := ppo_swarm_mc5km_rays_course
 SWARM_RESIDUAL := residual_swarm_mc5km_buffer15
-# $(call side_by_side,command using $$s): the command for every seed at once; fails if any fails
-side_by_side = pids=; for s in $(RL_SEEDS); do $(1) & pids="$$pids $$!"; done; \
+# $(call side_by_side,command using $$s[,seeds]): the command for every seed (RL_SEEDS unless
+# given) at once; fails if any fails
+side_by_side = pids=; for s in $(or $(2),$(RL_SEEDS)); do $(1) & pids="$$pids $$!"; done; \
 	ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
-# $(call models_of,run,kind): kind:baselines/rl/<run>_seedS/model.zip for every seed, comma-separated
-models_of = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(2):$(RL)/$(1)_seed$(s)/model.zip))
+# $(call models_of,run,kind[,seeds]): kind:baselines/rl/<run>_seedS/model.zip for every seed, comma-separated
+models_of = $(subst $(space),$(comma),$(foreach s,$(or $(3),$(RL_SEEDS)),$(2):$(RL)/$(1)_seed$(s)/model.zip))
 # $(call flown_on,run,channels): every seed's residual flown on those command slots only (speed+turn)
 flown_on = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),residual:$(RL)/$(1)_seed$(s)/model.zip[channels=$(2)]))
 # the wider-gate relative speed residual's nine seeds (three runs of one recipe) and its three ensembles
@@ -159,8 +160,9 @@ REPLICATION := $(RL)/replication
 REPLICATED := ppo_mc5km_rays_geodesic ppo_mc5km_rays_geodesic_then_clearance3_lrdecay \
 	ppo_mc5km_rays_geodesic_stage3_clearance10 ppo_mc5km_rays_geodesic_stage4_clearance30 \
 	ppo_mc5km_rays_geodesic_stage5_buffer15 $(STAGE6_MORE) $(STAGE7_MORE)
-# $(call checkpoints_at,run,steps): every seed's checkpoints at those agent-steps
-checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(RL_SEEDS),$(foreach k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
+# $(call checkpoints_at,run,steps[,seeds]): every seed's checkpoints at those agent-steps
+checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(or $(3),$(RL_SEEDS)),$(foreach \
+	k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
 # $(call test_eval,controllers,out): the 300 test fields of monte_carlo_5km
 test_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km --episodes 300 --split test \
 	--workers 2 --out $(2) --resume --no-plots
@@ -356,13 +358,13 @@ rl-baselines: $(STAMP)
 		--out $(RL)/$(STAGE7_MORE)_fresh3000 --resume --no-plots
 	@# the whole recipe again with training seeds 3-5, each stage from the weights its init_from.json
 	@# names (stages 2-4: the checkpoint apf-marl select kept); the seventh stage on the test fields
-	for run in $(REPLICATED); do { pids=; for s in 3 4 5; do $(REBUILD) $(REPLICATION)/$${run}_seed$$s --checkpoints & \
-		pids="$$pids $$!"; done; ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0; } || exit 1; done
-	for run in $(wordlist 2,4,$(REPLICATED)); do $(BIN)/apf-marl eval --controllers $(subst $(space),$(comma),$(foreach \
-		s,3 4 5,$(foreach k,$(STAGE_STEPS),ppo:$(REPLICATION)/$${run}_seed$(s)/checkpoints/model_$(k)_steps.zip))) \
+	for run in $(REPLICATED); do { $(call side_by_side,$(REBUILD) $(REPLICATION)/$${run}_seed$$s --checkpoints,3 4 5); } \
+		|| exit 1; done
+	for run in $(wordlist 2,4,$(REPLICATED)); do $(BIN)/apf-marl eval --controllers $(call \
+		checkpoints_at,replication/$${run},$(STAGE_STEPS),3 4 5) \
 		--scenario monte_carlo_5km --episodes 40 --split development --workers 2 \
 		--out $(REPLICATION)/$${run}_dev/checkpoints --resume --no-plots || exit 1; done
-	$(call test_eval,$(subst $(space),$(comma),$(foreach s,3 4 5,ppo:$(REPLICATION)/$(STAGE7_MORE)_seed$(s)/model.zip)),$(RL)/$(STAGE7_MORE)_replication_test)
+	$(call test_eval,$(call models_of,replication/$(STAGE7_MORE),ppo,3 4 5),$(RL)/$(STAGE7_MORE)_replication_test)
 	@# the three stages at one reward flown as one snapshot ensemble a seed, and each snapshot alone,
 	@# on development fields 520-679 (below its rule: no test fields)
 	$(BIN)/apf-marl eval --controllers "negotiated_apf,$(SNAPSHOTS),$(call models_of,$(STAGE7_MORE),ppo),$(call \
@@ -415,9 +417,8 @@ rl-baselines: $(STAMP)
 	for v in speed_relative speed_relative_gate40; do $(call dev_eval,negotiated_apf$(comma)$(call \
 		models_of,residual_mc5km_$${v},residual),$(RL)/residual_mc5km_$${v}_dev,160) || exit 1; done
 	@# the wider-gate recipe again with training seeds 3, 4 and 5, under a rule that names energy
-	pids=; for s in 3 4 5; do $(REBUILD) $(RL)/residual_mc5km_speed_relative_gate40_energy_seed$$s & pids="$$pids $$!"; done; \
-		ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
-	$(call dev_eval,negotiated_apf$(comma)$(subst $(space),$(comma),$(foreach s,3 4 5,residual:$(RL)/residual_mc5km_speed_relative_gate40_energy_seed$(s)/model.zip)),$(RL)/residual_mc5km_speed_relative_gate40_energy_dev,160)
+	$(call side_by_side,$(REBUILD) $(RL)/residual_mc5km_speed_relative_gate40_energy_seed$$s,3 4 5)
+	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_speed_relative_gate40_energy,residual,3 4 5),$(RL)/residual_mc5km_speed_relative_gate40_energy_dev,160)
 	@# the base's own sensitivity to its speed limit (2 % and 5 % either way), the first 160 development fields
 	for v in 19.0 19.6 20.4 21.0; do $(BIN)/apf-marl eval --controllers negotiated_apf --scenario monte_carlo_5km \
 		--episodes 160 --split development --set "uav.speed=[0,$$v]" --workers 2 \
@@ -427,8 +428,7 @@ rl-baselines: $(STAMP)
 	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_speed_relative_gate40_fields5km,residual),$(RL)/residual_mc5km_speed_relative_gate40_fields5km_dev,360)
 	@# the wider-gate recipe as three ensembles of three seeds (0-2, 3-5, 6-8), and each seed alone,
 	@# on development fields 360-519
-	pids=; for s in 6 7 8; do $(REBUILD) $(RL)/residual_mc5km_speed_relative_gate40_ensemble_seed$$s & pids="$$pids $$!"; done; \
-		ok=0; for p in $$pids; do wait $$p || ok=1; done; test $$ok = 0
+	$(call side_by_side,$(REBUILD) $(RL)/residual_mc5km_speed_relative_gate40_ensemble_seed$$s,6 7 8)
 	$(BIN)/apf-marl eval --controllers "negotiated_apf,$(ENSEMBLES),$(ENSEMBLE_SEEDS)" --scenario monte_carlo_5km \
 		--split development --first-episode 360 --episodes 160 --workers 2 \
 		--out $(RL)/residual_mc5km_speed_relative_gate40_ensemble_dev --resume --no-plots

@@ -129,6 +129,8 @@ STAGE6_TIERS := ppo_mc5km_rays_geodesic_stage6_tiers
 STAGE6_MORE := ppo_mc5km_rays_geodesic_stage6_buffer15_more
 STAGE7_QUIET := ppo_mc5km_rays_geodesic_stage7_quiet
 STAGE7_MORE := ppo_mc5km_rays_geodesic_stage7_more
+STAGE8_FIELDS := ppo_mc5km_rays_geodesic_stage8_fields5km
+STAGE8_MORE := ppo_mc5km_rays_geodesic_stage8_more
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -160,6 +162,8 @@ REPLICATION := $(RL)/replication
 REPLICATED := ppo_mc5km_rays_geodesic ppo_mc5km_rays_geodesic_then_clearance3_lrdecay \
 	ppo_mc5km_rays_geodesic_stage3_clearance10 ppo_mc5km_rays_geodesic_stage4_clearance30 \
 	ppo_mc5km_rays_geodesic_stage5_buffer15 $(STAGE6_MORE) $(STAGE7_MORE)
+# $(call six_seeds,run): a PPO-from-scratch stage's seeds 0-2 and its replication's seeds 3-5
+six_seeds = $(call models_of,$(1),ppo)$(comma)$(call models_of,replication/$(1),ppo,3 4 5)
 # $(call checkpoints_at,run,steps[,seeds]): every seed's checkpoints at those agent-steps
 checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(or $(3),$(RL_SEEDS)),$(foreach \
 	k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
@@ -371,6 +375,18 @@ rl-baselines: $(STAMP)
 		models_of,$(STAGE6_MORE),ppo),$(call models_of,$(STAGE5_BUFFER),ppo)" --scenario monte_carlo_5km \
 		--split development --first-episode 520 --episodes 160 --workers 2 \
 		--out $(RL)/ppo_mc5km_rays_geodesic_snapshots_dev --resume --no-plots
+	@# the six seeds' seventh stages on development fields 680-839 (where seed 5's bounds exits were traced)
+	$(BIN)/apf-marl eval --controllers $(call six_seeds,$(STAGE7_MORE)) --scenario monte_carlo_5km \
+		--split development --first-episode 680 --episodes 160 --workers 2 \
+		--out $(RL)/$(STAGE7_MORE)_six_seeds_dev --resume --no-plots
+	@# an eighth stage on monte_carlo_5km's own training fields and its twin on the 2 km fields, for
+	@# the six seeds, declared with one rule; both and the seventh stage on development fields 840-999
+	$(call side_by_side,{ $(REBUILD) $(RL)/$(STAGE8_FIELDS)_seed$$s && $(REBUILD) $(RL)/$(STAGE8_MORE)_seed$$s; })
+	$(call side_by_side,{ $(REBUILD) $(REPLICATION)/$(STAGE8_FIELDS)_seed$$s && \
+		$(REBUILD) $(REPLICATION)/$(STAGE8_MORE)_seed$$s; },3 4 5)
+	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(STAGE7_MORE)),$(call six_seeds,$(STAGE8_FIELDS)),$(call \
+		six_seeds,$(STAGE8_MORE))" --scenario monte_carlo_5km --split development --first-episode 840 \
+		--episodes 160 --workers 2 --out $(RL)/ppo_mc5km_rays_geodesic_stage8_dev --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

@@ -31,7 +31,8 @@ from apf_marl.statistics import bootstrap_interval, mcnemar, paired_rows
 
 __all__ = ["across_seeds", "base_controller", "fresh_fields_section", "main", "swarm_method_section", "write_readme"]
 
-METHODS = ("ppo_mc5km_rays_geodesic_stage7_more", "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
+METHODS = ("ppo_mc5km_rays_geodesic_stage8_fields5km", "ppo_mc5km_rays_geodesic_stage7_more",
+           "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
            "ppo_mc5km_rays_geodesic_stage5_buffer15",
            "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
            "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
@@ -53,10 +54,14 @@ started from the 2 M weights, with the 2 M final models as its ablation;
 with those as its ablation, ``..._stage4_clearance30_devsel`` a fourth from the third's,
 ``..._stage5_buffer15`` a fifth charging a 15 m buffer, from the fourth's,
 ``..._stage6_buffer15_more`` a sixth at the same charges, from the fifth's, and
-``..._stage7_more`` a seventh at the same charges, from the sixth's).  A method
-with no ``_test`` folder (not flown on the test fields) is left out."""
+``..._stage7_more`` a seventh at the same charges, from the sixth's, and
+``..._stage8_fields5km`` an eighth on ``monte_carlo_5km``'s own training fields, from the
+seventh's, for training seeds 0-5: seeds 3-5 are the replication's, under
+``<base>/replication/``).  A method with no ``_test`` folder (not flown on the test fields) is
+left out."""
 
-ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage7_more": "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
+ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage8_fields5km": "ppo_mc5km_rays_geodesic_stage7_more",
+               "ppo_mc5km_rays_geodesic_stage7_more": "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
                "ppo_mc5km_rays_geodesic_stage6_buffer15_more": "ppo_mc5km_rays_geodesic_stage5_buffer15",
                "ppo_mc5km_rays_geodesic_stage5_buffer15": "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
                "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel": "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
@@ -72,7 +77,9 @@ ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage7_more": "ppo_mc5km_rays_geodesic_s
 the test fields: the last checkpoint for the dev-chosen one, the raw slots at the same 2 M
 agent-steps for the surface block, the MLP policy for the LSTM one, the straight-line progress
 reward for the geodesic one (and its last checkpoint for its dev-chosen one; for the 4 M budget,
-the choice among the 2 M run's checkpoints; for a second stage, the weights it started from)."""
+the choice among the 2 M run's checkpoints; for a second stage, the weights it started from).
+The ablation's rows are its ``_test`` folder's and, when there is one, its
+``_replication_test`` folder's (the same recipe's other training seeds)."""
 
 CURVES_OF = ("ppo_mc5km_rays_geodesic", "ppo_mc5km_rays_lstm", "ppo_mc5km_rays", "ppo_mc5km")
 """The methods whose learning curves are drawn (the 2 M-step runs are the first part of the
@@ -81,7 +88,8 @@ CURVES_OF = ("ppo_mc5km_rays_geodesic", "ppo_mc5km_rays_lstm", "ppo_mc5km_rays",
 APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
-FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_stage7_more_fresh3000",)
+FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_stage7_more_fresh3000",
+                "ppo_mc5km_rays_geodesic_stage8_fields5km_fresh4000")
 """Evaluation folders of ``monte_carlo_5km`` fields of a master seed that is neither split's,
 which no rule, selection or diagnosis read: methods whose recipes were chosen after earlier test
 rows, re-scored there beside T-APF and the negotiated APF (``apf-marl eval --seed S``)."""
@@ -285,6 +293,8 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
         out.append(f"- {key.replace('_', ' ')} across seeds: {_iqm_cell(summary, learned, key)} (rliable, "
                    f"stratified bootstrap over the {len(learned)} seeds); per seed "
                    + ", ".join(f"{100 * summary[c][f'{key}_rate']:.1f} %" for c in learned) + ".")
+    flown = {_seed_of(c) for c in learned}
+    runs = [r for r in runs if _seed_of_run(r) in flown]
     walls = [_wall_time(r) for r in runs]
     out.append(f"- Budget: {', '.join(f'{_steps(r):,}' for r in runs)} agent-steps, "
                f"{', '.join(f'{w / 60:.0f}' for w in walls)} min of wall-clock per seed on 2 cores "
@@ -304,7 +314,8 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     out += _against_base(rows + apfs, learned, summary)
     ablation = ABLATION_OF.get(method)
     if ablation is not None and (base / f"{ablation}_test" / "episodes.csv").exists():
-        other = read_episodes(base / f"{ablation}_test" / "episodes.csv")
+        other = [r for folder in (f"{ablation}_test", f"{ablation}_replication_test")
+                 if (base / folder / "episodes.csv").exists() for r in read_episodes(base / folder / "episodes.csv")]
         pairs = _same_seed_pairs(learned, other)
         if pairs:
             out += [f"Against its ablation `{ablation}`, seed by seed on the same fields (exact McNemar on "
@@ -538,7 +549,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     base = Path(args.base)
     def seeds(m: str) -> list[Path]:
-        return sorted(p for p in base.glob(f"{m}_seed*") if (p / "logs" / "progress.csv").exists())
+        return sorted((p for folder in (base, base / "replication") for p in folder.glob(f"{m}_seed*")
+                       if (p / "logs" / "progress.csv").exists()), key=_seed_of_run)
 
     methods = {m: seeds(m) for m in METHODS if (base / f"{m}_test" / "episodes.csv").exists()}
     swarm = {m: seeds(m) for m in SWARM_METHODS if any((base / f"{m}_test_n{n}").is_dir() for n in SWARM_SIZES)}

@@ -25,7 +25,8 @@ def shipped_model_and_rows(run: str, seed: int, scored: str) -> tuple[Path, dict
     return model, committed
 
 
-@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage7_more", 2),
+@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage8_fields5km", 2),
+                                       ("ppo_mc5km_rays_geodesic_stage7_more", 2),
                                        ("ppo_mc5km_rays_geodesic_stage6_buffer15_more", 2),
                                        ("ppo_mc5km_rays_geodesic_stage5_buffer15", 2),
                                        ("ppo_mc5km_rays_geodesic_stage4_clearance30_devsel", 2),

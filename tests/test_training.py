@@ -820,6 +820,37 @@ def test_the_rl_report_pairs_a_method_with_its_ablation_and_names_its_kept_check
     assert "(ppo:one_seed2 only)" in text and "IQM" not in text.split("N = 16")[1]
 
 
+def test_the_rl_report_pairs_replicated_seeds_with_the_ablation_rows_of_the_replication(tmp_path, monkeypatch):
+    """A method flown with seeds 0 and 3 (seed 3 under ``replication/``) is paired seed by seed
+    with its ablation's rows from both ``<ablation>_test`` and ``<ablation>_replication_test``,
+    and its budget counts only the runs its test rows fly."""
+    pytest.importorskip("rliable")
+    from apf_marl import rl_report
+
+    apf = evaluation.evaluate(["t_apf", "negotiated_apf"], "monte_carlo_5km", 3, seed=1, max_steps=40)
+    rl = tmp_path / "rl"
+    t_apf = [r for r in apf if r["controller"] == "t_apf"]
+
+    def scored(folder, runs):
+        (rl / folder).mkdir(parents=True)
+        evaluation.write_episodes(rl / folder / "episodes.csv",
+                                  [{**r, "controller": f"ppo:{run}/model.zip"} for run in runs for r in t_apf])
+
+    scored("new_test", [rl / "new_seed0", rl / "replication" / "new_seed3"])
+    scored("old_test", [rl / "old_seed0"])
+    scored("old_replication_test", [rl / "replication" / "old_seed3"])
+    runs = []
+    for run in (rl / "new_seed0", rl / "new_seed1", rl / "replication" / "new_seed3"):
+        (run / "logs").mkdir(parents=True)
+        (run / "logs" / "progress.csv").write_text("time/time_elapsed,time/total_timesteps\n60,2000\n")
+        runs.append(run)
+    monkeypatch.setattr(rl_report, "ABLATION_OF", {"new": "old"})
+    text = rl_report.method_section(rl, "new", runs, apf)
+    assert "| ppo:new_seed0 | ppo:old_seed0 | 3 | 0 | 0 | 1 |" in text
+    assert "| ppo:new_seed3 | ppo:old_seed3 | 3 | 0 | 0 | 1 |" in text
+    assert "- Budget: 2,000, 2,000 agent-steps" in text  # seed 1 trained but was not flown
+
+
 def test_the_rl_report_pairs_a_single_uav_residual_with_its_base_controller(tmp_path):
     """A residual seed's rows are compared with the base its ``train_config.yaml`` names, on the
     same fields: McNemar and the paired differences in path, energy and heading change."""

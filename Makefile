@@ -378,7 +378,7 @@ rl-baselines: $(STAMP)
 	@# the six seeds' seventh stages on development fields 680-839 (where seed 5's bounds exits were traced)
 	$(BIN)/apf-marl eval --controllers $(call six_seeds,$(STAGE7_MORE)) --scenario monte_carlo_5km \
 		--split development --first-episode 680 --episodes 160 --workers 2 \
-		--out $(RL)/$(STAGE7_MORE)_six_seeds_dev --resume --no-plots
+		--out $(RL)/ppo_mc5km_rays_geodesic_stage7_six_seeds_dev --resume --no-plots
 	@# an eighth stage on monte_carlo_5km's own training fields and its twin on the 2 km fields, for
 	@# the six seeds, declared with one rule; both and the seventh stage on development fields 840-999
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(STAGE8_FIELDS)_seed$$s && $(REBUILD) $(RL)/$(STAGE8_MORE)_seed$$s; })

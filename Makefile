@@ -164,6 +164,8 @@ REPLICATED := ppo_mc5km_rays_geodesic ppo_mc5km_rays_geodesic_then_clearance3_lr
 	ppo_mc5km_rays_geodesic_stage5_buffer15 $(STAGE6_MORE) $(STAGE7_MORE)
 # $(call six_seeds,run): a PPO-from-scratch stage's seeds 0-2 and its replication's seeds 3-5
 six_seeds = $(call models_of,$(1),ppo)$(comma)$(call models_of,replication/$(1),ppo,3 4 5)
+# in a recipe over $$s = 0-5, the folder of seed $$s's run: seeds 3-5 are the replication's
+seed_folder = $$([ $$s -ge 3 ] && echo $(REPLICATION) || echo $(RL))
 # $(call checkpoints_at,run,steps[,seeds]): every seed's checkpoints at those agent-steps
 checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(or $(3),$(RL_SEEDS)),$(foreach \
 	k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
@@ -381,9 +383,8 @@ rl-baselines: $(STAMP)
 		--out $(RL)/ppo_mc5km_rays_geodesic_stage7_six_seeds_dev --resume --no-plots
 	@# an eighth stage on monte_carlo_5km's own training fields and its twin on the 2 km fields, for
 	@# the six seeds, declared with one rule; both and the seventh stage on development fields 840-999
-	$(call side_by_side,{ $(REBUILD) $(RL)/$(STAGE8_FIELDS)_seed$$s && $(REBUILD) $(RL)/$(STAGE8_MORE)_seed$$s; })
-	$(call side_by_side,{ $(REBUILD) $(REPLICATION)/$(STAGE8_FIELDS)_seed$$s && \
-		$(REBUILD) $(REPLICATION)/$(STAGE8_MORE)_seed$$s; },3 4 5)
+	$(call side_by_side,{ d=$(seed_folder); $(REBUILD) $$d/$(STAGE8_FIELDS)_seed$$s && \
+		$(REBUILD) $$d/$(STAGE8_MORE)_seed$$s; },0 1 2 3 4 5)
 	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(STAGE7_MORE)),$(call six_seeds,$(STAGE8_FIELDS)),$(call \
 		six_seeds,$(STAGE8_MORE))" --scenario monte_carlo_5km --split development --first-episode 840 \
 		--episodes 160 --workers 2 --out $(RL)/ppo_mc5km_rays_geodesic_stage8_dev --resume --no-plots

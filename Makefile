@@ -131,6 +131,8 @@ STAGE7_QUIET := ppo_mc5km_rays_geodesic_stage7_quiet
 STAGE7_MORE := ppo_mc5km_rays_geodesic_stage7_more
 STAGE8_FIELDS := ppo_mc5km_rays_geodesic_stage8_fields5km
 STAGE8_MORE := ppo_mc5km_rays_geodesic_stage8_more
+STAGE9_MARGIN := ppo_mc5km_rays_geodesic_stage9_margin20
+STAGE9_MORE := ppo_mc5km_rays_geodesic_stage9_more
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -393,6 +395,14 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers "t_apf,negotiated_apf,$(call six_seeds,$(STAGE8_FIELDS))" \
 		--scenario monte_carlo_5km --seed 4000 --episodes 300 --workers 2 \
 		--out $(RL)/$(STAGE8_FIELDS)_fresh4000 --resume --no-plots
+	@# a ninth stage whose geodesic progress keeps 20 m from the obstacles and its twin (10 m), both
+	@# on the 5 km training fields, for the six seeds, declared with one rule; both and the eighth
+	@# stage on development fields 1000-1159
+	$(call side_by_side,{ d=$(seed_folder); $(REBUILD) $$d/$(STAGE9_MARGIN)_seed$$s && \
+		$(REBUILD) $$d/$(STAGE9_MORE)_seed$$s; },0 1 2 3 4 5)
+	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(STAGE8_FIELDS)),$(call six_seeds,$(STAGE9_MARGIN)),$(call \
+		six_seeds,$(STAGE9_MORE))" --scenario monte_carlo_5km --split development --first-episode 1000 \
+		--episodes 160 --workers 2 --out $(RL)/ppo_mc5km_rays_geodesic_stage9_dev --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

@@ -403,6 +403,11 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(STAGE8_FIELDS)),$(call six_seeds,$(STAGE9_MARGIN)),$(call \
 		six_seeds,$(STAGE9_MORE))" --scenario monte_carlo_5km --split development --first-episode 1000 \
 		--episodes 160 --workers 2 --out $(RL)/ppo_mc5km_rays_geodesic_stage9_dev --resume --no-plots
+	@# by its rule the twin flew the test fields, and 300 fields of master seed 5000
+	$(call test_eval,"$(call six_seeds,$(STAGE9_MORE))",$(RL)/$(STAGE9_MORE)_test)
+	$(BIN)/apf-marl eval --controllers "t_apf,negotiated_apf,$(call six_seeds,$(STAGE9_MORE))" \
+		--scenario monte_carlo_5km --seed 5000 --episodes 300 --workers 2 \
+		--out $(RL)/$(STAGE9_MORE)_fresh5000 --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

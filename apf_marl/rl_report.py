@@ -31,7 +31,8 @@ from apf_marl.statistics import bootstrap_interval, mcnemar, paired_rows
 
 __all__ = ["across_seeds", "base_controller", "fresh_fields_section", "main", "swarm_method_section", "write_readme"]
 
-METHODS = ("ppo_mc5km_rays_geodesic_stage8_fields5km", "ppo_mc5km_rays_geodesic_stage7_more",
+METHODS = ("ppo_mc5km_rays_geodesic_stage9_more", "ppo_mc5km_rays_geodesic_stage8_fields5km",
+           "ppo_mc5km_rays_geodesic_stage7_more",
            "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
            "ppo_mc5km_rays_geodesic_stage5_buffer15",
            "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
@@ -56,11 +57,13 @@ with those as its ablation, ``..._stage4_clearance30_devsel`` a fourth from the 
 ``..._stage6_buffer15_more`` a sixth at the same charges, from the fifth's, and
 ``..._stage7_more`` a seventh at the same charges, from the sixth's, and
 ``..._stage8_fields5km`` an eighth on ``monte_carlo_5km``'s own training fields, from the
-seventh's, for training seeds 0-5: seeds 3-5 are the replication's, under
+seventh's, and ``..._stage9_more`` a ninth at the same settings, from the eighth's, for training
+seeds 0-5: seeds 3-5 are the replication's, under
 ``<base>/replication/``).  A method with no ``_test`` folder (not flown on the test fields) is
 left out."""
 
-ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage8_fields5km": "ppo_mc5km_rays_geodesic_stage7_more",
+ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage9_more": "ppo_mc5km_rays_geodesic_stage8_fields5km",
+               "ppo_mc5km_rays_geodesic_stage8_fields5km": "ppo_mc5km_rays_geodesic_stage7_more",
                "ppo_mc5km_rays_geodesic_stage7_more": "ppo_mc5km_rays_geodesic_stage6_buffer15_more",
                "ppo_mc5km_rays_geodesic_stage6_buffer15_more": "ppo_mc5km_rays_geodesic_stage5_buffer15",
                "ppo_mc5km_rays_geodesic_stage5_buffer15": "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
@@ -89,7 +92,8 @@ APFS = ("t_apf", "negotiated_apf", "im_apf")
 """The scripted rows shown beside the learned ones (their test rows, same fields)."""
 
 FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_stage7_more_fresh3000",
-                "ppo_mc5km_rays_geodesic_stage8_fields5km_fresh4000")
+                "ppo_mc5km_rays_geodesic_stage8_fields5km_fresh4000",
+                "ppo_mc5km_rays_geodesic_stage9_more_fresh5000")
 """Evaluation folders of ``monte_carlo_5km`` fields of a master seed that is neither split's,
 which no rule, selection or diagnosis read: methods whose recipes were chosen after earlier test
 rows, re-scored there beside T-APF and the negotiated APF (``apf-marl eval --seed S``)."""

@@ -15,17 +15,21 @@ RL = Path(__file__).resolve().parent.parent / "baselines" / "rl"
 
 
 def shipped_model_and_rows(run: str, seed: int, scored: str) -> tuple[Path, dict[int, dict[str, str]]]:
-    """``baselines/rl/<run>/model.zip``, checked to be seed ``seed``'s, and that seed's committed
-    rows in ``<scored>/episodes.csv`` by episode."""
+    """``baselines/rl/<run>/model.zip``, checked to be seed ``seed``'s (its folder under
+    ``baselines/rl`` or, for seeds 3-5 of a replicated recipe, ``baselines/rl/replication``), and
+    that seed's committed rows in ``<scored>/episodes.csv`` by episode."""
     model = RL / run / "model.zip"
-    assert model.resolve().parent.name == f"{run}_seed{seed}"
+    folder = model.resolve().parent.relative_to(RL.resolve())
+    assert folder.name == f"{run}_seed{seed}"
     with (RL / scored / "episodes.csv").open(newline="") as f:
         committed = {int(r["episode"]): r for r in csv.DictReader(f)
-                     if r["controller"] == f"ppo:baselines/rl/{run}_seed{seed}/model.zip"}
+                     if r["controller"] == f"ppo:baselines/rl/{folder.as_posix()}/model.zip"}
+    assert committed, f"no rows of {folder} in {scored}"
     return model, committed
 
 
-@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage8_fields5km", 2),
+@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage9_more", 4),
+                                       ("ppo_mc5km_rays_geodesic_stage8_fields5km", 2),
                                        ("ppo_mc5km_rays_geodesic_stage7_more", 2),
                                        ("ppo_mc5km_rays_geodesic_stage6_buffer15_more", 2),
                                        ("ppo_mc5km_rays_geodesic_stage5_buffer15", 2),

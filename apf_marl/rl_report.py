@@ -133,15 +133,25 @@ SWARM_APFS = ("t_apf", "negotiated_apf", "a_apf", "b_apf", "im_apf")
 
 def across_seeds(rates: list[float], reps: int = 5000, seed: int = 0) -> tuple[float, float, float]:
     """Interquartile mean of per-seed rates and its 95 % stratified-bootstrap interval (rliable;
-    one task, the runs resampled).  Returns ``(iqm, low, high)`` in the rates' unit."""
+    one task, the runs resampled).  Returns ``(iqm, low, high)`` in the rates' unit; the same
+    rates give the same interval in every process.
+
+    rliable's ``StratifiedBootstrap.update_indices`` draws its resamples from NumPy's global
+    generator, not from the ``random_state`` it is handed, so the global generator is seeded with
+    ``seed`` for the call and put back as it was afterwards."""
     from rliable import library as rly
     from rliable import metrics
 
     scores = {"runs": np.asarray(rates, dtype=float)[:, None]}
-    with warnings.catch_warnings():  # rliable hands arch the RandomState below, a keyword arch now deprecates
-        warnings.filterwarnings("ignore", message="random_state is deprecated", category=FutureWarning)
-        point, ci = rly.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=reps,
-                                               random_state=np.random.RandomState(seed))  # rliable takes this type
+    outer = np.random.get_state()  # noqa: NPY002 (the legacy global generator rliable draws from)
+    np.random.seed(seed)  # noqa: NPY002
+    try:
+        with warnings.catch_warnings():  # rliable hands arch the RandomState below, a keyword arch now deprecates
+            warnings.filterwarnings("ignore", message="random_state is deprecated", category=FutureWarning)
+            point, ci = rly.get_interval_estimates(scores, lambda x: np.array([metrics.aggregate_iqm(x)]), reps=reps,
+                                                   random_state=np.random.RandomState(seed))  # rliable takes this type
+    finally:
+        np.random.set_state(outer)  # noqa: NPY002
     return float(point["runs"][0]), float(ci["runs"][0, 0]), float(ci["runs"][1, 0])
 
 

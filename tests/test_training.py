@@ -692,6 +692,22 @@ def test_the_rl_report_takes_the_interquartile_mean_across_seeds():
     assert 0.2 <= lo <= iqm <= hi <= 0.9
 
 
+def test_the_rl_reports_interval_does_not_depend_on_numpys_global_generator():
+    """rliable resamples from NumPy's global generator; the report seeds it for the call, so the
+    same rates give the same interval whatever state the caller left it in, and leaves it as it was."""
+    pytest.importorskip("rliable")
+    from apf_marl.rl_report import across_seeds
+
+    rates = [0.857, 0.867, 0.947, 0.887, 0.967, 0.81]
+    intervals = []
+    for state in (1, 2, 3):
+        np.random.seed(state)  # noqa: NPY002 (the legacy global generator rliable draws from)
+        before = np.random.get_state()[1].copy()  # noqa: NPY002
+        intervals.append(across_seeds(rates, reps=300))
+        assert (np.random.get_state()[1] == before).all()  # noqa: NPY002
+    assert intervals[0] == intervals[1] == intervals[2]
+
+
 def test_the_rl_report_counts_the_stage_a_run_started_from_in_its_budget(tmp_path):
     from apf_marl.rl_report import _steps, _wall_time
 

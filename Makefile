@@ -171,6 +171,10 @@ seed_folder = $$([ $$s -ge 3 ] && echo $(REPLICATION) || echo $(RL))
 # $(call checkpoints_at,run,steps[,seeds]): every seed's checkpoints at those agent-steps
 checkpoints_at = $(subst $(space),$(comma),$(foreach s,$(or $(3),$(RL_SEEDS)),$(foreach \
 	k,$(2),ppo:$(RL)/$(1)_seed$(s)/checkpoints/model_$(k)_steps.zip)))
+# $(call fresh_eval,controllers,master seed,out): T-APF, the negotiated APF and the controllers on
+# 300 monte_carlo_5km fields of a master seed that is neither split's
+fresh_eval = $(BIN)/apf-marl eval --controllers "t_apf,negotiated_apf,$(1)" --scenario monte_carlo_5km \
+	--seed $(2) --episodes 300 --workers 2 --out $(3) --resume --no-plots
 # $(call test_eval,controllers,out): the 300 test fields of monte_carlo_5km
 test_eval = $(BIN)/apf-marl eval --controllers $(1) --scenario monte_carlo_5km --episodes 300 --split test \
 	--workers 2 --out $(2) --resume --no-plots
@@ -361,9 +365,7 @@ rl-baselines: $(STAMP)
 	$(call dev_eval,negotiated_apf$(comma)$(call models_of,residual_mc5km_heading_raw,residual),$(RL)/residual_mc5km_heading_raw_dev200,200)
 	@# the seventh stage re-scored once on 300 fields of master seed 3000, which no rule, selection
 	@# or diagnosis read (stages 6 and 7 were declared after earlier stages' test rows)
-	$(BIN)/apf-marl eval --controllers t_apf,negotiated_apf,$(call models_of,$(STAGE7_MORE),ppo) \
-		--scenario monte_carlo_5km --seed 3000 --episodes 300 --workers 2 \
-		--out $(RL)/$(STAGE7_MORE)_fresh3000 --resume --no-plots
+	$(call fresh_eval,$(call models_of,$(STAGE7_MORE),ppo),3000,$(RL)/$(STAGE7_MORE)_fresh3000)
 	@# the whole recipe again with training seeds 3-5, each stage from the weights its init_from.json
 	@# names (stages 2-4: the checkpoint apf-marl select kept); the seventh stage on the test fields
 	for run in $(REPLICATED); do { $(call side_by_side,$(REBUILD) $(REPLICATION)/$${run}_seed$$s --checkpoints,3 4 5); } \
@@ -392,9 +394,7 @@ rl-baselines: $(STAMP)
 		--episodes 160 --workers 2 --out $(RL)/ppo_mc5km_rays_geodesic_stage8_dev --resume --no-plots
 	@# by its rule the fields5km stage flew the test fields, and 300 fields of master seed 4000
 	$(call test_eval,"$(call six_seeds,$(STAGE8_FIELDS))",$(RL)/$(STAGE8_FIELDS)_test)
-	$(BIN)/apf-marl eval --controllers "t_apf,negotiated_apf,$(call six_seeds,$(STAGE8_FIELDS))" \
-		--scenario monte_carlo_5km --seed 4000 --episodes 300 --workers 2 \
-		--out $(RL)/$(STAGE8_FIELDS)_fresh4000 --resume --no-plots
+	$(call fresh_eval,$(call six_seeds,$(STAGE8_FIELDS)),4000,$(RL)/$(STAGE8_FIELDS)_fresh4000)
 	@# a ninth stage whose geodesic progress keeps 20 m from the obstacles and its twin (10 m), both
 	@# on the 5 km training fields, for the six seeds, declared with one rule; both and the eighth
 	@# stage on development fields 1000-1159
@@ -405,9 +405,7 @@ rl-baselines: $(STAMP)
 		--episodes 160 --workers 2 --out $(RL)/ppo_mc5km_rays_geodesic_stage9_dev --resume --no-plots
 	@# by its rule the twin flew the test fields, and 300 fields of master seed 5000
 	$(call test_eval,"$(call six_seeds,$(STAGE9_MORE))",$(RL)/$(STAGE9_MORE)_test)
-	$(BIN)/apf-marl eval --controllers "t_apf,negotiated_apf,$(call six_seeds,$(STAGE9_MORE))" \
-		--scenario monte_carlo_5km --seed 5000 --episodes 300 --workers 2 \
-		--out $(RL)/$(STAGE9_MORE)_fresh5000 --resume --no-plots
+	$(call fresh_eval,$(call six_seeds,$(STAGE9_MORE)),5000,$(RL)/$(STAGE9_MORE)_fresh5000)
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

@@ -240,6 +240,12 @@ def _mcnemar_rows(rows: list[dict[str, Any]], pairs: list[tuple[str, str]],
     return out
 
 
+def _rows_of(base: Path, *folders: str) -> list[dict[str, Any]]:
+    """The ``episodes.csv`` rows of those evaluation folders under ``base`` that exist, in order."""
+    return [r for folder in folders if (base / folder / "episodes.csv").exists()
+            for r in read_episodes(base / folder / "episodes.csv")]
+
+
 def _same_seed_pairs(learned: list[str], other: list[dict[str, Any]]) -> list[tuple[str, str]]:
     """Each learned controller with the controller of ``other``'s rows that has its training seed."""
     by_seed = {_seed_of(r["controller"]): r["controller"] for r in other}
@@ -328,8 +334,7 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
     out += _against_base(rows + apfs, learned, summary)
     ablation = ABLATION_OF.get(method)
     if ablation is not None and (base / f"{ablation}_test" / "episodes.csv").exists():
-        other = [r for folder in (f"{ablation}_test", f"{ablation}_replication_test")
-                 if (base / folder / "episodes.csv").exists() for r in read_episodes(base / folder / "episodes.csv")]
+        other = _rows_of(base, f"{ablation}_test", f"{ablation}_replication_test")
         pairs = _same_seed_pairs(learned, other)
         if pairs:
             out += [f"Against its ablation `{ablation}`, seed by seed on the same fields (exact McNemar on "

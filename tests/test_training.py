@@ -1212,3 +1212,62 @@ def test_a_run_records_its_policy_inputs_and_a_flight_is_checked_against_them(tm
         policies.make(f"ppo:{model}", narrow)
     (tmp_path / "run" / "policy_inputs.json").unlink()  # a run trained before the file: inferred
     assert policies.make(f"ppo:{model}", narrow).features.n_neighbors == 4
+
+
+def test_the_bound_loss_charges_the_mean_action_beyond_its_soft_bound_and_keeps_the_entropy_bonus():
+    """:class:`BoundedMeanPolicy` returns ``ent_coef·H − bound_loss·Σ max(0, |μ| − 1.1)²`` as its
+    entropy, so SB3's PPO loss (at ``ent_coef`` 1) gains the bound loss: its gradient on the
+    action net's bias is 2·bound_loss·mean(μ − 1.1) for a channel above the bound, 0 inside it."""
+    import torch
+    from gymnasium import spaces
+    from stable_baselines3.common.policies import ActorCriticPolicy
+
+    from apf_marl.training.bound_loss import SOFT_BOUND, BoundedMeanPolicy
+
+    obs_space, act_space = spaces.Box(-1, 1, (4,)), spaces.Box(-1, 1, (3,))
+    bounded = BoundedMeanPolicy(obs_space, act_space, lambda _: 1e-3, entropy_weight=0.01, bound_weight=2.0)
+    plain = ActorCriticPolicy(obs_space, act_space, lambda _: 1e-3)
+    plain.load_state_dict(bounded.state_dict())  # the same parameters: flying is unchanged
+    with torch.no_grad():
+        bounded.action_net.bias.copy_(torch.tensor([3.0, 0.0, -2.5]))
+        plain.action_net.bias.copy_(torch.tensor([3.0, 0.0, -2.5]))
+    obs = torch.as_tensor(np.random.default_rng(0).uniform(-1, 1, (64, 4)), dtype=torch.float32)
+    actions = torch.zeros((64, 3))
+    values, log_prob, entropy = bounded.evaluate_actions(obs, actions)
+    v0, lp0, h0 = plain.evaluate_actions(obs, actions)
+    mean = plain.get_distribution(obs).distribution.mean.detach()
+    excess = (torch.relu(mean - SOFT_BOUND) ** 2 + torch.relu(-SOFT_BOUND - mean) ** 2).sum(dim=1)
+    assert torch.equal(values, v0) and torch.equal(log_prob, lp0)
+    assert torch.allclose(entropy, 0.01 * h0 - 2.0 * excess)
+    (-entropy.mean()).backward()  # SB3's entropy loss at ent_coef 1
+    grad = bounded.action_net.bias.grad
+    expect_high = 2 * 2.0 * (mean[:, 0] - SOFT_BOUND).clamp(min=0).mean()
+    expect_low = -2 * 2.0 * (-SOFT_BOUND - mean[:, 2]).clamp(min=0).mean()
+    assert torch.isclose(grad[0], expect_high) and torch.isclose(grad[2], expect_low)
+    assert abs(float(grad[1])) < 1e-9  # a mean inside the soft bound is not charged (and H has no μ)
+
+
+def test_a_run_with_a_bound_loss_trains_from_plain_weights_saves_and_flies(tmp_path):
+    """``bound_loss`` trains with :class:`BoundedMeanPolicy` and PPO's ``ent_coef`` at 1 (the run's
+    own entropy weight moves into the policy), starts from a plain ``MlpPolicy`` run's weights, and
+    the saved model flies through ``ppo:PATH``; a combination it cannot serve is refused by name."""
+    from stable_baselines3 import PPO
+
+    from apf_marl.training.bound_loss import BoundedMeanPolicy
+
+    base = dict(scenario="single_uav_open", n_envs=1, n_steps=128, batch_size=64, n_epochs=1, checkpoint_every=512)
+    first = train(TrainConfig(timesteps=128, **base), tmp_path / "a", progress=False)
+    bounded = train(TrainConfig(timesteps=256, bound_loss=0.5, ent_coef=0.02, **base), tmp_path / "b",
+                    progress=False, init_from=first)
+    model = PPO.load(str(bounded))
+    assert isinstance(model.policy, BoundedMeanPolicy) and model.ent_coef == 1.0
+    assert (model.policy.entropy_weight, model.policy.bound_weight) == (0.02, 0.5)
+    env = apf_marl.parallel_env("single_uav_open")
+    ctrl = policies.make(f"ppo:{bounded}", env)
+    obs, _ = env.reset(seed=3)
+    act = ctrl.act(obs)
+    assert set(act) == set(env.agents) and all(np.all(np.abs(a) <= 1) for a in act.values())
+    with pytest.raises(ValueError, match="(?s)bound_loss.*applies to algo ppo only"):
+        TrainConfig(algo="recurrent_ppo", bound_loss=0.1)
+    with pytest.raises(ValueError, match="(?s)critic.*not available with bound_loss"):
+        TrainConfig(bound_loss=0.1, critic="centralised")

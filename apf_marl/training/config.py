@@ -140,6 +140,11 @@ class TrainConfig(BaseModel):
     """With ``--init-from``: start from the other model's weights but with log σ set to
     ``log_std_init`` (off: its log σ too).  A late stage that explores quietly sees in training
     what its deterministic policy does in evaluation (docs/training.md, "Quiet exploration")."""
+    bound_loss: Annotated[float, Field(ge=0)] = 0.0
+    """Weight of a penalty on the policy's mean action beyond ±1.1, summed over the channels and
+    squared (rl_games' bound loss; :mod:`~apf_marl.training.bound_loss`, a project option): a mean
+    far beyond a bound flies the bound in nearly every sample, so PPO cannot learn to fly
+    anything else there.  0: off, SB3's ``MlpPolicy`` as before.  ``algo: ppo`` with the local critic only."""
     critic_warmup: Annotated[int, Field(ge=0)] = 0
     """Agent-steps at the start of the run during which only the value function learns: the
     policy network, action head and log σ are frozen (a critic burn-in as in Residual Policy
@@ -299,7 +304,7 @@ class TrainConfig(BaseModel):
             raise ValueError(f"must name each of speed, turn, climb at most once and at least one, got {value}")
         return value
 
-    @field_validator("critic_warmup", "mask_padding", "critic")
+    @field_validator("critic_warmup", "mask_padding", "critic", "bound_loss")
     @classmethod
     def _ppo_only(cls, value: Any, info: ValidationInfo) -> Any:
         """Options that reach into SB3's PPO (its policy's parameters, its rollout buffer, its
@@ -310,6 +315,14 @@ class TrainConfig(BaseModel):
             shown = "centralised " if info.field_name == "critic" else ""
             raise ValueError(f"{shown}applies to algo ppo only, not {algo!r}")
         return value
+
+    @field_validator("critic")
+    @classmethod
+    def _one_policy_class(cls, critic: str, info: ValidationInfo) -> str:
+        """The bound loss and the centralised critic each bring their own SB3 policy class."""
+        if critic == "centralised" and info.data.get("bound_loss", 0.0) > 0:
+            raise ValueError("centralised is not available with bound_loss > 0 (allowed with it: local)")
+        return critic
 
     @field_validator("geodesic_margin")
     @classmethod

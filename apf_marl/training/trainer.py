@@ -247,6 +247,14 @@ def train(
 
             policy = CentralisedCriticPolicy
             policy_kwargs["actor_inputs"] = slots.actor_size
+        ent_coef = config.ent_coef
+        if config.bound_loss > 0:
+            from apf_marl.training.bound_loss import BoundedMeanPolicy
+
+            # the policy returns ent_coef·H − bound_loss·excess as its entropy (bound_loss module doc)
+            policy = BoundedMeanPolicy
+            policy_kwargs.update(entropy_weight=config.ent_coef, bound_weight=config.bound_loss)
+            ent_coef = 1.0
         model = algo(
             policy,
             venv,
@@ -257,7 +265,7 @@ def train(
             gamma=config.gamma,
             gae_lambda=config.gae_lambda,
             clip_range=config.clip_range,
-            ent_coef=config.ent_coef,
+            ent_coef=ent_coef,
             # the mask normalises the real samples itself (or leaves them raw, as asked)
             normalize_advantage=config.normalize_advantage and not config.mask_padding,
             use_sde=config.use_sde,

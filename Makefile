@@ -133,6 +133,8 @@ STAGE8_FIELDS := ppo_mc5km_rays_geodesic_stage8_fields5km
 STAGE8_MORE := ppo_mc5km_rays_geodesic_stage8_more
 STAGE9_MARGIN := ppo_mc5km_rays_geodesic_stage9_margin20
 STAGE9_MORE := ppo_mc5km_rays_geodesic_stage9_more
+STAGE10_BOUND := ppo_mc5km_rays_geodesic_stage10_bound
+STAGE10_MORE := ppo_mc5km_rays_geodesic_stage10_more
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -406,6 +408,14 @@ rl-baselines: $(STAMP)
 	@# by its rule the twin flew the test fields, and 300 fields of master seed 5000
 	$(call test_eval,"$(call six_seeds,$(STAGE9_MORE))",$(RL)/$(STAGE9_MORE)_test)
 	$(call fresh_eval,$(call six_seeds,$(STAGE9_MORE)),5000,$(RL)/$(STAGE9_MORE)_fresh5000)
+	@# a tenth stage that charges the mean action beyond ±1.1 (bound_loss) and its twin, both on the
+	@# 5 km training fields, for the six seeds, declared with one rule; both and the ninth stage on
+	@# development fields 1160-1319
+	$(call side_by_side,{ d=$(seed_folder); $(REBUILD) $$d/$(STAGE10_BOUND)_seed$$s && \
+		$(REBUILD) $$d/$(STAGE10_MORE)_seed$$s; },0 1 2 3 4 5)
+	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(STAGE9_MORE)),$(call six_seeds,$(STAGE10_BOUND)),$(call \
+		six_seeds,$(STAGE10_MORE))" --scenario monte_carlo_5km --split development --first-episode 1160 \
+		--episodes 160 --workers 2 --out $(RL)/ppo_mc5km_rays_geodesic_stage10_dev --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

@@ -135,6 +135,7 @@ STAGE9_MARGIN := ppo_mc5km_rays_geodesic_stage9_margin20
 STAGE9_MORE := ppo_mc5km_rays_geodesic_stage9_more
 STAGE10_BOUND := ppo_mc5km_rays_geodesic_stage10_bound
 STAGE10_MORE := ppo_mc5km_rays_geodesic_stage10_more
+GEODESIC_BOUND := ppo_mc5km_rays_geodesic_bound
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -416,6 +417,12 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(STAGE9_MORE)),$(call six_seeds,$(STAGE10_BOUND)),$(call \
 		six_seeds,$(STAGE10_MORE))" --scenario monte_carlo_5km --split development --first-episode 1160 \
 		--episodes 160 --workers 2 --out $(RL)/ppo_mc5km_rays_geodesic_stage10_dev --resume --no-plots
+	@# the geodesic recipe from scratch with the bound loss from its first update, six seeds, declared
+	@# with its rule; it and its ablation (the plain geodesic recipe's six seeds) on development fields 1320-1399
+	$(call side_by_side,{ d=$(seed_folder); $(REBUILD) $$d/$(GEODESIC_BOUND)_seed$$s; },0 1 2 3 4 5)
+	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(GEODESIC_BOUND)),$(call six_seeds,ppo_mc5km_rays_geodesic)" \
+		--scenario monte_carlo_5km --split development --first-episode 1320 --episodes 80 --workers 2 \
+		--out $(RL)/ppo_mc5km_rays_geodesic_bound_dev --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

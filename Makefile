@@ -423,6 +423,9 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(GEODESIC_BOUND)),$(call six_seeds,ppo_mc5km_rays_geodesic)" \
 		--scenario monte_carlo_5km --split development --first-episode 1320 --episodes 80 --workers 2 \
 		--out $(RL)/ppo_mc5km_rays_geodesic_bound_dev --resume --no-plots
+	@# by its rule it flew the test fields, beside its ablation's replication seeds (seeds 0-2 flew them before)
+	$(call test_eval,"$(call six_seeds,$(GEODESIC_BOUND))",$(RL)/$(GEODESIC_BOUND)_test)
+	$(call test_eval,"$(call models_of,replication/ppo_mc5km_rays_geodesic,ppo,3 4 5)",$(RL)/ppo_mc5km_rays_geodesic_replication_test)
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

@@ -532,7 +532,8 @@ FOUR_WAY = {  # UAVs crossing within 200 m, at different distances from their go
 }
 
 
-@pytest.mark.parametrize("rewards", [{"clearance": -2.0}, {"clearance": -2.0, "buffer": 25.0, "intrusion": -5.0}])
+@pytest.mark.parametrize("rewards", [{"clearance": -2.0}, {"clearance": -2.0, "buffer": 25.0, "intrusion": -5.0},
+                                     {"overspeed": -2.0}])
 def test_env_steps_do_not_depend_on_the_kernels(monkeypatch, rewards):
     """What ``UavSwarmEnv.step`` returns — observations, rewards, terminations, truncations and
     infos — with the kernels and with numpy, the same actions in both (noisy negotiated APF

@@ -627,17 +627,46 @@ def test_every_committed_training_config_parses_and_its_scenario_patch_fits():
         TrainConfig.from_file(path).training_scenario()
 
 
-def step_charge(s, clearance: float, separation: float = np.inf) -> float:
+def step_charge(s, clearance: float, separation: float = np.inf, speed: float = 0.0) -> float:
     """The compiled step reward in scenario ``s`` of one UAV that neither moved nor turned, with
-    its nearest obstacle surface ``clearance`` and its nearest neighbour ``separation`` away."""
+    its nearest obstacle surface ``clearance`` and its nearest neighbour ``separation`` away, at
+    airspeed ``speed``."""
     from apf_marl.environment import compiled
 
     zero, position = np.zeros((1, 3)), np.zeros((1, 3))
     _, _, rewards = compiled.step_outcome(position + 100.0, position, np.array([separation]), np.array([[clearance]]),
                                           np.array([np.sqrt(3e4)]), zero, np.zeros(1, bool), np.zeros(1, bool),
                                           s.uav.speed[1] * s.dt, compiled.charge_zones(s),
-                                          compiled.reward_weights(s.rewards), np.zeros(1), np.zeros(1))
+                                          compiled.reward_weights(s.rewards), np.zeros(1), np.zeros(1),
+                                          np.array([speed]))
     return float(rewards[0])
+
+
+def test_overspeed_charges_the_speed_whose_turn_does_not_fit_in_the_clearance():
+    """``rewards.overspeed: -2`` in train_fields_2km (ω_max 0.5 rad/s, v_max 20 m/s, L_safe 10 m):
+    at 30 m from an obstacle a UAV may fly ω_max·(30 − 10) = 10 m/s uncharged; at 20 m/s it pays
+    2·(20 − 10)/20 = 1 a step, at 10 m from the surface the whole 2; far away or slow, nothing.
+    The Python reward and the compiled one agree."""
+    from apf_marl import scenarios
+    from apf_marl.environment import compiled
+    from apf_marl.environment.rewards import step_rewards
+
+    s = scenarios.load("train_fields_2km", rewards={"overspeed": -2.0})
+    assert compiled.charge_zones(s)[2:] == (0.5, 20.0)
+    base = step_charge(s, 500.0, speed=0.0)
+    assert step_charge(s, 30.0, speed=10.0) == pytest.approx(base)
+    assert step_charge(s, 30.0, speed=20.0) == pytest.approx(base - 1.0)
+    assert step_charge(s, 10.0, speed=20.0) == pytest.approx(step_charge(s, 10.0, speed=0.0) - 2.0)
+    assert step_charge(s, 5.0, speed=20.0) == pytest.approx(step_charge(s, 5.0, speed=0.0) - 2.0)  # and clearance's
+    assert step_charge(s, 500.0, speed=20.0) == pytest.approx(base)
+    assert step_charge(s, np.inf, speed=20.0) == pytest.approx(base)
+    assert step_charge(scenarios.load("train_fields_2km"), 10.0, speed=20.0) == pytest.approx(
+        step_charge(scenarios.load("train_fields_2km"), 10.0, speed=0.0))  # off by default
+    zones = compiled.charge_zones(s)
+    python = step_rewards(s.rewards, np.zeros(2), np.zeros(2, bool), np.zeros(2, bool), np.zeros(2, bool),
+                          np.zeros(2, bool), np.zeros(2, bool), np.zeros((2, 2)), np.zeros(2),
+                          np.array([compiled.overspeed(20.0, 30.0, zones), compiled.overspeed(20.0, 10.0, zones)]))
+    assert python == pytest.approx([-1.0, -2.0])
 
 
 def test_a_buffer_beyond_l_safe_widens_only_the_charged_zone():
@@ -670,8 +699,8 @@ def test_rewards_buffer_and_intrusion_charge_two_tiers_and_leave_l_safe_alone():
 
     s = scenarios.load("train_fields_2km")
     tiers = scenarios.load("train_fields_2km", rewards={"clearance": -30.0, "buffer": 15.0, "intrusion": -30.0})
-    assert tiers.uav.safe_distance == 10.0 and compiled.charge_zones(tiers) == (10.0, 15.0)
-    assert compiled.charge_zones(s) == (10.0, 10.0)
+    assert tiers.uav.safe_distance == 10.0 and compiled.charge_zones(tiers)[:2] == (10.0, 15.0)
+    assert compiled.charge_zones(s)[:2] == (10.0, 10.0)
 
     assert step_charge(tiers, 12.0) == pytest.approx(step_charge(tiers, 16.0) - 30.0)
     assert step_charge(tiers, 8.0) == pytest.approx(step_charge(tiers, 16.0) - 60.0)

@@ -132,14 +132,19 @@ class RewardWeights(NamedTuple):
     time: float
     heading: float
     intrusion: float
+    overspeed: float
 
 
 class ChargeZones(NamedTuple):
     """The distances a step is charged within, m, as :func:`step_outcome` reads them:
-    ``safe_distance`` (L_safe, ``intrusion``'s) and ``buffer`` (``separation``'s and ``clearance``'s)."""
+    ``safe_distance`` (L_safe, ``intrusion``'s) and ``buffer`` (``separation``'s and ``clearance``'s),
+    and what ``overspeed`` reads: ``turn_rate`` ω_max, rad/s (the smaller bound of
+    ``uav.turn_rate``) and ``speed_max`` v_max, m/s."""
 
     safe_distance: float
     buffer: float
+    turn_rate: float
+    speed_max: float
 
 
 def reward_weights(spec: Any) -> tuple:
@@ -151,18 +156,32 @@ def reward_weights(spec: Any) -> tuple:
 def charge_zones(scenario: Any) -> tuple:
     """A :class:`ChargeZones` of a ``Scenario`` (``rewards.buffer``, or L_safe when it is unset),
     as the plain tuple a kernel takes."""
-    safe = float(scenario.uav.safe_distance)
+    uav = scenario.uav
+    safe = float(uav.safe_distance)
     buffer = scenario.rewards.buffer
-    return (safe, safe if buffer is None else float(buffer))
+    turn_rate = min(-float(uav.turn_rate[0]), float(uav.turn_rate[1]))
+    return (safe, safe if buffer is None else float(buffer), turn_rate, float(uav.speed[1]))
+
+
+@njit
+def overspeed(speed, nearest, zones):
+    """The ``overspeed`` charge's quantity for one UAV: max(0, v − ω_max·(d − L_safe)) / v_max, the
+    airspeed beyond that whose turn radius v/ω_max fits in the clearance d − L_safe left outside
+    the safety distance (``zones``: :class:`ChargeZones`)."""
+    z = ChargeZones(*zones)
+    if nearest == np.inf:  # no obstacle: never charged (and no 0·inf with ω_max = 0)
+        return 0.0
+    room = maximum(nearest - z.safe_distance, 0.0)
+    return maximum(speed - z.turn_rate * room, 0.0) / z.speed_max
 
 
 @njit
 def step_outcome(goal, position, separation, clearance, d_prev, action, reached, failed, progress_scale,
-                 zones, weights, heading_before, heading):
+                 zones, weights, heading_before, heading, speed):
     """Goal distances, each UAV's nearest separation (``separation``, the world's: to UAVs active
     before the step) and the rewards of :meth:`UavSwarmEnv.step` (``clearance (N, M)``, the
     world's; ``zones``: :class:`ChargeZones`; ``weights``: :class:`RewardWeights`; the headings
-    before and after the step): ``(d_now, min_separation, rewards)``."""
+    before and after the step; the airspeeds after it): ``(d_now, min_separation, rewards)``."""
     w = RewardWeights(*weights)
     z = ChargeZones(*zones)
     n = position.shape[0]
@@ -187,5 +206,6 @@ def step_outcome(goal, position, separation, clearance, d_prev, action, reached,
                       + w.clearance * (1.0 if nearest < z.buffer else 0.0)
                       + w.intrusion * (1.0 if sep < z.safe_distance or nearest < z.safe_distance else 0.0)
                       + w.control * effort
-                      + w.time + w.heading * abs(wrap_angle_scalar(heading[i] - heading_before[i])))
+                      + w.time + w.heading * abs(wrap_angle_scalar(heading[i] - heading_before[i]))
+                      + w.overspeed * overspeed(speed[i], nearest, zones))
     return d_now, min_sep, rewards

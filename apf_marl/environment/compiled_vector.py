@@ -176,7 +176,7 @@ def _step_one(slot, action, alive, out_obs, out_reward, out_term, out_trunc, out
     d_prev, max_steps, progress_scale, zones, weights = outcome
     goal = ctx[4]
     d_now, min_sep, rewards = step_outcome(goal, position, separation, clearance, d_prev, action, reached, failed,
-                                           progress_scale, zones, weights, heading_before, heading)
+                                           progress_scale, zones, weights, heading_before, heading, speed)
     d_prev[:] = d_now
     n_neighbors, n_obstacles, has_obstacles, sensing_range, low, high, goal_velocity = observe
     obs = observations(OwnState(position, velocity, speed, heading, gamma, goal, goal_velocity),

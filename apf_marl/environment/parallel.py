@@ -343,14 +343,15 @@ class UavSwarmEnv(ParallelEnv):
             d_now, min_sep, rewards = compiled_env.step_outcome(
                 world.goal, world.position, world.separation, world.clearance, d_prev, action, events.reached,
                 events.failed, s.uav.speed[1] * s.dt, compiled_env.charge_zones(s),
-                compiled_env.reward_weights(s.rewards), heading_before, world.heading,
+                compiled_env.reward_weights(s.rewards), heading_before, world.heading, world.speed,
             )
         else:
             to_goal = world.goal - world.position
             d_now = np.sqrt((to_goal * to_goal).sum(axis=1))
             min_sep = world.separation
             nearest = world.clearance.min(axis=1, initial=np.inf)
-            safe, buffer = compiled_env.charge_zones(s)
+            zones = compiled_env.charge_zones(s)
+            safe, buffer = zones[0], zones[1]
             rewards = step_rewards(
                 s.rewards,
                 (d_prev - d_now) / (s.uav.speed[1] * s.dt),
@@ -361,6 +362,7 @@ class UavSwarmEnv(ParallelEnv):
                 (min_sep < safe) | (nearest < safe),
                 clip(action[:, 1:3], -1.0, 1.0),
                 heading_turned(heading_before, world.heading),
+                np.array([compiled_env.overspeed(v, d, zones) for v, d in zip(world.speed, nearest)]),
             )
         self._goal_distance = d_now
         obs = self.layout.encode(world, s.uav.sensing_range)

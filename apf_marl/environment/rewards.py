@@ -25,14 +25,17 @@ def step_rewards(
     intrusion: np.ndarray,
     turn_climb_action: np.ndarray,
     turned: np.ndarray,
+    overspeed: np.ndarray,
 ) -> np.ndarray:
     """r = w_p·progress + w_g·reached + w_c·failed + w_s·(UAV closer than the buffer)
     + w_o·(obstacle closer than the buffer) + w_i·(either closer than L_safe)
-    + w_u·mean(a_ω², a_μ²) + w_t + w_h·|Δψ|  (the buffer is L_safe unless ``rewards.buffer`` is set).
+    + w_u·mean(a_ω², a_μ²) + w_t + w_h·|Δψ| + w_v·overspeed  (the buffer is L_safe unless
+    ``rewards.buffer`` is set).
 
     ``progress`` is the reduction of the goal distance over the step in units of v_max·dt (1 at
     full speed straight at the goal); ``turn_climb_action (N, 2)`` the clipped normalised ω, μ;
-    ``turned (N,)`` each UAV's heading change over the step, |Δψ| in radians.
+    ``turned (N,)`` each UAV's heading change over the step, |Δψ| in radians; ``overspeed (N,)``
+    :func:`apf_marl.environment.compiled.overspeed` of each UAV.
     """
     effort = np.square(turn_climb_action).sum(axis=1) / turn_climb_action.shape[1]  # the mean
     return (
@@ -45,4 +48,5 @@ def step_rewards(
         + weights.control * effort
         + weights.time
         + weights.heading * turned
+        + weights.overspeed * overspeed
     )

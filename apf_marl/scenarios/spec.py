@@ -412,6 +412,11 @@ class RewardSpec(Spec):
     """Times the heading change of the step, |Δψ| in radians (off by default): over a mission it
     charges the ``heading_change`` metric itself, small turns as much as large ones (``control``
     squares the command, so it barely sees a weave of small turns)."""
+    overspeed: Weight = 0.0
+    """Times the airspeed beyond the one whose tightest turn fits in the clearance left outside
+    L_safe, max(0, v − ω_max·(d − L_safe)) / v_max with d the nearest obstacle surface (off by
+    default): a charge on flying into a corner faster than the turn-rate limit can turn away,
+    which the UAV stops paying by slowing, not by staying out of the zone."""
 
 
 GeneratorSpec: Any  # declared only: bound by bind_generators, so Scenario waits for it

@@ -1300,3 +1300,21 @@ def test_a_run_with_a_bound_loss_trains_from_plain_weights_saves_and_flies(tmp_p
         TrainConfig(algo="recurrent_ppo", bound_loss=0.1)
     with pytest.raises(ValueError, match="(?s)critic.*not available with bound_loss"):
         TrainConfig(bound_loss=0.1, critic="centralised")
+
+
+def test_a_policys_mean_actions_are_what_its_flown_command_clips():
+    """``LearnedPolicy.mean_actions`` (``examples/speed_channel.py``) returns the action net's output
+    unclipped: the shipped ninth-stage model's speed channel sits beyond +1 at the start of a
+    field, and the command it flies is that mean clipped to [−1, 1]."""
+    pytest.importorskip("stable_baselines3")
+    from apf_marl import policies
+
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    model = Path(__file__).parents[1] / "baselines/rl/replication/ppo_mc5km_rays_geodesic_stage9_more_seed4/model.zip"
+    policy = policies.make(f"ppo:{model}", env)
+    obs, _ = env.reset(seed=3)
+    agents = list(env.agents)
+    batch = np.stack([obs[a] for a in agents])
+    mean = policy.mean_actions(policy.features(batch))[0]
+    assert mean[:, 0].min() > 1.0
+    np.testing.assert_array_equal(policy.act_batch(batch, agents)[:, :3], np.clip(mean, -1.0, 1.0))

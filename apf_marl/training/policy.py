@@ -202,16 +202,23 @@ class LearnedPolicy(Controller):
         the action net's output), computed by the same layers without building the distribution,
         checking the input and switching to evaluation mode at every call
         (``benchmarks/learned_policy_step.py``). An ensemble's is the mean of its members' clipped actions."""
+        actions = [np.clip(a, -1, 1) for a in self.mean_actions(inputs)]
+        return actions[0] if len(actions) == 1 else np.mean(actions, axis=0, dtype=np.float32)
+
+    def mean_actions(self, inputs: np.ndarray) -> list[np.ndarray]:
+        """Each member's mean action (its action net's output, not clipped) for a batch of
+        policy inputs (``self.features`` of the observations): what the Gaussian is centred on,
+        which may lie beyond the ±1 the flown command is clipped to (``examples/speed_channel.py``)."""
         import torch
 
         x = torch.as_tensor(inputs)
-        actions = []
         with torch.no_grad():
+            out = []
             for model in self.members:
                 policy = model.policy
                 features = policy.extract_features(x, policy.pi_features_extractor)
-                actions.append(np.clip(policy.action_net(policy.mlp_extractor.forward_actor(features)).numpy(), -1, 1))
-        return actions[0] if len(actions) == 1 else np.mean(actions, axis=0, dtype=np.float32)
+                out.append(policy.action_net(policy.mlp_extractor.forward_actor(features)).numpy())
+        return out
 
     def outputs(self, observations: np.ndarray, agents: list[str]) -> tuple[np.ndarray | None, np.ndarray]:
         """The base controller's actions (None for plain PPO) and the policy's ``(n, 3)`` outputs

@@ -40,6 +40,7 @@ class FakeTrainer:
         _model(Path(out) / "model.zip", self.value)
         (Path(out) / "logs").mkdir(exist_ok=True)
         (Path(out) / "logs" / "events.out.tfevents.1").write_text("rebuilt")
+        (Path(out) / "policy_inputs.json").write_text("{}")  # a file the committed record may lack
         return Path(out) / "model.zip"
 
 
@@ -65,6 +66,7 @@ def test_a_run_without_its_model_is_trained_in_scratch_and_the_committed_record_
     assert (run / "model.zip").is_file() and (run / "checkpoints" / "model_1000_steps.zip").is_file()
     assert (run / "logs" / "progress.csv").read_text() == "committed\n"
     assert sorted(p.name for p in (run / "logs").iterdir()) == ["progress.csv"]  # the rebuilt curve stays in scratch
+    assert not (run / "policy_inputs.json").exists()  # nor does a file the record never had
     # a second call finds everything and trains nothing
     assert rebuild(run, checkpoints=True, trainer=trainer, say=lambda s: None) == "kept"
     assert len(trainer.calls) == 1

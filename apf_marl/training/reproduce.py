@@ -73,13 +73,21 @@ def same_weights(a: Path, b: Path) -> tuple[bool, float]:
     return worst == 0.0, worst
 
 
+REBUILT = ("model.zip", "checkpoints", "train_config.yaml")
+"""What a rebuild copies into a run folder that lacks it: the weights git does not keep, and the
+settings ``eval`` reads beside them (for a run given its config), with ``logs/`` too when the
+folder has none.  Nothing else: a file the committed record never had (``policy_inputs.json`` of
+a run trained before it existed) and the rebuilt curve of a run with committed ``logs/`` stay in
+the scratch folder, so a rebuild leaves git's files as they were."""
+
+
 def _copy_missing(src: Path, dst: Path) -> list[str]:
-    """Copy the files of ``src`` that ``dst`` lacks (never overwriting one); return their names.
-    The committed ``logs/`` stay as they are (the rebuilt curve is in the scratch folder)."""
+    """Copy the :data:`REBUILT` files of ``src`` that ``dst`` lacks (and ``logs/`` when it has none),
+    never overwriting one; return their names."""
     copied = []
-    keep_logs = (dst / "logs").is_dir()
+    wanted = REBUILT if (dst / "logs").is_dir() else (*REBUILT, "logs")
     for f in sorted(p for p in src.rglob("*") if p.is_file()):
-        if keep_logs and f.relative_to(src).parts[0] == "logs":
+        if f.relative_to(src).parts[0] not in wanted:
             continue
         target = dst / f.relative_to(src)
         if not target.exists():

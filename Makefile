@@ -136,6 +136,7 @@ STAGE9_MORE := ppo_mc5km_rays_geodesic_stage9_more
 STAGE10_BOUND := ppo_mc5km_rays_geodesic_stage10_bound
 STAGE10_MORE := ppo_mc5km_rays_geodesic_stage10_more
 GEODESIC_BOUND := ppo_mc5km_rays_geodesic_bound
+GEODESIC_OVERSPEED := ppo_mc5km_rays_geodesic_overspeed
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -426,6 +427,13 @@ rl-baselines: $(STAMP)
 	@# by its rule it flew the test fields, beside its ablation's replication seeds (seeds 0-2 flew them before)
 	$(call test_eval,"$(call six_seeds,$(GEODESIC_BOUND))",$(RL)/$(GEODESIC_BOUND)_test)
 	$(call test_eval,"$(call models_of,replication/ppo_mc5km_rays_geodesic,ppo,3 4 5)",$(RL)/ppo_mc5km_rays_geodesic_replication_test)
+	@# the geodesic recipe from scratch charged for flying faster than its tightest turn fits in the
+	@# clearance (rewards.overspeed), six seeds, declared with its rule: its six on development fields
+	@# 1320-1399, where its ablation's six flew in ppo_mc5km_rays_geodesic_bound_dev
+	$(call side_by_side,{ d=$(seed_folder); $(REBUILD) $$d/$(GEODESIC_OVERSPEED)_seed$$s; },0 1 2 3 4 5)
+	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(GEODESIC_OVERSPEED))" \
+		--scenario monte_carlo_5km --split development --first-episode 1320 --episodes 80 --workers 2 \
+		--out $(RL)/$(GEODESIC_OVERSPEED)_dev --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

@@ -434,6 +434,8 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(GEODESIC_OVERSPEED))" \
 		--scenario monte_carlo_5km --split development --first-episode 1320 --episodes 80 --workers 2 \
 		--out $(RL)/$(GEODESIC_OVERSPEED)_dev --resume --no-plots
+	@# by its rule (378 against 301 safe of 480) it flew the test fields (the ablation's six flew them before)
+	$(call test_eval,"$(call six_seeds,$(GEODESIC_OVERSPEED))",$(RL)/$(GEODESIC_OVERSPEED)_test)
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

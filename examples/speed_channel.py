@@ -36,34 +36,42 @@ class SpeedTrace:
     speed_mean: np.ndarray
 
 
+class SpeedMeans:
+    """A PPO policy that records its speed channel's unclipped mean at every step it flies."""
+
+    def __init__(self, policy) -> None:
+        self.policy, self.means = policy, []
+
+    def reset(self, seed: int | None = None) -> None:
+        self.policy.reset(seed=seed)
+
+    def act(self, observations: dict) -> dict:
+        batch = np.stack(list(observations.values()))
+        self.means.append(self.policy.mean_actions(self.policy.features(batch))[0][:, 0])
+        return self.policy.act(observations)
+
+
 def speed_trace(spec: str, first: int, episodes: int) -> SpeedTrace:
-    """Fly ``spec`` on development fields ``first`` … ``first + episodes − 1`` of monte_carlo_5km."""
+    """Fly ``spec`` on development fields ``first`` … ``first + episodes − 1`` of monte_carlo_5km
+    (``apf_marl.rollout.run_episode``, as ``apf-marl eval``)."""
     import apf_marl
     from apf_marl import policies
     from apf_marl.evaluation import SPLITS, episode_seed
+    from apf_marl.rollout import run_episode
 
     airspeed, clearance, means = [], [], []
     for episode in range(first, first + episodes):
         env = apf_marl.parallel_env("monte_carlo_5km")
         policy = policies.make(spec, env)
-        learned = hasattr(policy, "mean_actions") and policy.base is None
-        seed = episode_seed(SPLITS["development"], episode)
-        obs, _ = env.reset(seed=seed)
-        policy.reset(seed=seed)
-        while env.agents:
-            agents = list(env.agents)
-            batch = np.stack([obs[a] for a in agents])
-            if learned:
-                means.append(policy.mean_actions(policy.features(batch))[0][:, 0])
-            actions = policy.act_batch(batch, agents)
-            obs, *_ = env.step(dict(zip(agents, actions)))
-            rows = [env.possible_agents.index(a) for a in agents]
-            world = env.world
-            airspeed.append(world.speed[rows])
-            clearance.append(world.clearance.min(axis=1)[rows] if world.obstacles.n else np.full(len(rows), np.inf))
-    empty = np.zeros(0)
+        if hasattr(policy, "mean_actions") and policy.base is None:
+            policy = SpeedMeans(policy)
+        flown = run_episode(env, policy, seed=episode_seed(SPLITS["development"], episode))
+        steps = np.isfinite(flown.speeds[1:])  # the samples after each step, while the UAV flew
+        airspeed.append(flown.speeds[1:][steps])
+        clearance.append(flown.clearances[1:][steps])
+        means += getattr(policy, "means", [])
     return SpeedTrace(np.concatenate(airspeed), np.concatenate(clearance),
-                      np.concatenate(means) if means else empty)
+                      np.concatenate(means) if means else np.zeros(0))
 
 
 def main() -> None:

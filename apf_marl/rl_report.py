@@ -38,7 +38,8 @@ METHODS = ("ppo_mc5km_rays_geodesic_stage9_more", "ppo_mc5km_rays_geodesic_stage
            "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
            "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
            "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", "ppo_mc5km_rays_geodesic_4m_devsel",
-           "ppo_mc5km_rays_geodesic_devsel", "ppo_mc5km_rays_geodesic_bound", "ppo_mc5km_rays_geodesic",
+           "ppo_mc5km_rays_geodesic_devsel", "ppo_mc5km_rays_geodesic_overspeed", "ppo_mc5km_rays_geodesic_bound",
+           "ppo_mc5km_rays_geodesic",
            "ppo_mc5km_rays_lstm", "ppo_mc5km_rays_devsel", "ppo_mc5km_rays", "ppo_mc5km", "ppo_mc5km_2m")
 """The learned methods of the page: ``<base>/<method>_seed*/`` (training runs) and
 ``<base>/<method>_test/`` (their test rows).  ``ppo_mc5km_rays`` reads the bounds and surface
@@ -60,7 +61,8 @@ with those as its ablation, ``..._stage4_clearance30_devsel`` a fourth from the 
 seventh's, and ``..._stage9_more`` a ninth at the same settings, from the eighth's, for training
 seeds 0-5: seeds 3-5 are the replication's, under
 ``<base>/replication/``; ``ppo_mc5km_rays_geodesic_bound`` is ``ppo_mc5km_rays_geodesic`` with the
-bound loss from its first update, for the same six seeds).  A method with no ``_test`` folder
+bound loss from its first update, and ``ppo_mc5km_rays_geodesic_overspeed`` the same charged for
+flying faster than its tightest turn fits in the clearance, for the same six seeds).  A method with no ``_test`` folder
 (not flown on the test fields) is left out."""
 
 ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage9_more": "ppo_mc5km_rays_geodesic_stage8_fields5km",
@@ -75,6 +77,7 @@ ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage9_more": "ppo_mc5km_rays_geodesic_s
                "ppo_mc5km_rays_geodesic_4m_devsel": "ppo_mc5km_rays_geodesic_devsel",
                "ppo_mc5km_rays_geodesic_devsel": "ppo_mc5km_rays_geodesic",
                "ppo_mc5km_rays_geodesic_bound": "ppo_mc5km_rays_geodesic",
+               "ppo_mc5km_rays_geodesic_overspeed": "ppo_mc5km_rays_geodesic",
                "ppo_mc5km_rays_geodesic": "ppo_mc5km_rays", "ppo_mc5km_rays_lstm": "ppo_mc5km_rays",
                "ppo_mc5km_rays_devsel": "ppo_mc5km_rays",
                "ppo_mc5km_rays": "ppo_mc5km_2m"}

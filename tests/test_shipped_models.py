@@ -28,7 +28,7 @@ def shipped_model_and_rows(run: str, seed: int, scored: str) -> tuple[Path, dict
     return model, committed
 
 
-@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_stage9_more", 4),
+@pytest.mark.parametrize("run, seed", [("ppo_mc5km_rays_geodesic_overspeed", 5), ("ppo_mc5km_rays_geodesic_stage9_more", 4),
                                        ("ppo_mc5km_rays_geodesic_stage8_fields5km", 2),
                                        ("ppo_mc5km_rays_geodesic_stage7_more", 2),
                                        ("ppo_mc5km_rays_geodesic_stage6_buffer15_more", 2),

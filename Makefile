@@ -137,6 +137,7 @@ STAGE10_BOUND := ppo_mc5km_rays_geodesic_stage10_bound
 STAGE10_MORE := ppo_mc5km_rays_geodesic_stage10_more
 GEODESIC_BOUND := ppo_mc5km_rays_geodesic_bound
 GEODESIC_OVERSPEED := ppo_mc5km_rays_geodesic_overspeed
+GEODESIC_OVERSPEED_CLIMB := ppo_mc5km_rays_geodesic_overspeed_climb
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -436,6 +437,12 @@ rl-baselines: $(STAMP)
 		--out $(RL)/$(GEODESIC_OVERSPEED)_dev --resume --no-plots
 	@# by its rule (378 against 301 safe of 480) it flew the test fields (the ablation's six flew them before)
 	$(call test_eval,"$(call six_seeds,$(GEODESIC_OVERSPEED))",$(RL)/$(GEODESIC_OVERSPEED)_test)
+	@# the same with the climb bound on its geodesic progress, six seeds, declared with its rule:
+	@# its six on development fields 1320-1399, against the overspeed recipe's rows there
+	$(call side_by_side,{ d=$(seed_folder); $(REBUILD) $$d/$(GEODESIC_OVERSPEED_CLIMB)_seed$$s; },0 1 2 3 4 5)
+	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(GEODESIC_OVERSPEED_CLIMB))" \
+		--scenario monte_carlo_5km --split development --first-episode 1320 --episodes 80 --workers 2 \
+		--out $(RL)/$(GEODESIC_OVERSPEED_CLIMB)_dev --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

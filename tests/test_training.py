@@ -653,6 +653,7 @@ def test_overspeed_charges_the_speed_whose_turn_does_not_fit_in_the_clearance():
 
     s = scenarios.load("train_fields_2km", rewards={"overspeed": -2.0})
     assert compiled.charge_zones(s)[2:] == (0.5, 20.0)
+    assert compiled.charge_zones(scenarios.load("train_fields_2km", uav={"turn_rate": [0.1, 0.5]}))[2] == 0.0
     base = step_charge(s, 500.0, speed=0.0)
     assert step_charge(s, 30.0, speed=10.0) == pytest.approx(base)
     assert step_charge(s, 30.0, speed=20.0) == pytest.approx(base - 1.0)

@@ -138,8 +138,8 @@ class RewardWeights(NamedTuple):
 class ChargeZones(NamedTuple):
     """The distances a step is charged within, m, as :func:`step_outcome` reads them:
     ``safe_distance`` (L_safe, ``intrusion``'s) and ``buffer`` (``separation``'s and ``clearance``'s),
-    and what ``overspeed`` reads: ``turn_rate`` ω_max, rad/s (the smaller bound of
-    ``uav.turn_rate``) and ``speed_max`` v_max, m/s."""
+    and what ``overspeed`` reads: ``turn_rate`` ω_max, rad/s (the smaller magnitude of
+    ``uav.turn_rate``'s bounds, 0 when the range does not hold both signs) and ``speed_max`` v_max, m/s."""
 
     safe_distance: float
     buffer: float
@@ -159,7 +159,7 @@ def charge_zones(scenario: Any) -> tuple:
     uav = scenario.uav
     safe = float(uav.safe_distance)
     buffer = scenario.rewards.buffer
-    turn_rate = min(-float(uav.turn_rate[0]), float(uav.turn_rate[1]))
+    turn_rate = max(min(-float(uav.turn_rate[0]), float(uav.turn_rate[1])), 0.0)  # a one-sided range: 0
     return (safe, safe if buffer is None else float(buffer), turn_rate, float(uav.speed[1]))
 
 

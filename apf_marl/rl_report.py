@@ -62,8 +62,8 @@ seventh's, and ``..._stage9_more`` a ninth at the same settings, from the eighth
 seeds 0-5: seeds 3-5 are the replication's, under
 ``<base>/replication/``; ``ppo_mc5km_rays_geodesic_bound`` is ``ppo_mc5km_rays_geodesic`` with the
 bound loss from its first update, and ``ppo_mc5km_rays_geodesic_overspeed`` the same charged for
-flying faster than its tightest turn fits in the clearance, for the same six seeds).  A method with no ``_test`` folder
-(not flown on the test fields) is left out."""
+flying faster than its tightest turn fits in the clearance, for the same six seeds).  A method
+with no ``_test`` folder (not flown on the test fields) is left out."""
 
 ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage9_more": "ppo_mc5km_rays_geodesic_stage8_fields5km",
                "ppo_mc5km_rays_geodesic_stage8_fields5km": "ppo_mc5km_rays_geodesic_stage7_more",

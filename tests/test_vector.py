@@ -75,10 +75,10 @@ def compare(vec, spec, seeds, actions):
 
 @pytest.mark.parametrize("jit", [True, False])
 def test_every_env_is_the_single_env_with_its_seed_bit_for_bit(jit, monkeypatch):
-    """300 steps with delay, loss, moving obstacles, goals, collisions and resets inside the window;
-    compiled (one call for every env) and numpy."""
+    """300 steps with delay, loss, moving obstacles, goals, collisions and resets inside the window,
+    with the speed-dependent ``overspeed`` charge on; compiled (one call for every env) and numpy."""
     monkeypatch.setattr(_jit, "ENABLED", jit and _jit.AVAILABLE)
-    spec = lively()
+    spec = lively(rewards={"overspeed": -2.0})
     seeds = [3, 11, 12]
     rng = np.random.default_rng(0)
     actions = rng.uniform(-1, 1, (300, len(seeds), 4, 7)).astype(np.float32)

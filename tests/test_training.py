@@ -649,7 +649,7 @@ def test_overspeed_charges_the_speed_whose_turn_does_not_fit_in_the_clearance():
     The Python reward and the compiled one agree."""
     from apf_marl import scenarios
     from apf_marl.environment import compiled
-    from apf_marl.environment.rewards import step_rewards
+    from apf_marl.environment.rewards import overspeed_excess, step_rewards
 
     s = scenarios.load("train_fields_2km", rewards={"overspeed": -2.0})
     assert compiled.charge_zones(s)[2:] == (0.5, 20.0)
@@ -668,6 +668,9 @@ def test_overspeed_charges_the_speed_whose_turn_does_not_fit_in_the_clearance():
                           np.zeros(2, bool), np.zeros(2, bool), np.zeros((2, 2)), np.zeros(2),
                           np.array([compiled.overspeed(20.0, 30.0, zones), compiled.overspeed(20.0, 10.0, zones)]))
     assert python == pytest.approx([-1.0, -2.0])
+    speeds, nearest = np.array([20.0, 20.0, 10.0, 20.0, 20.0]), np.array([30.0, 10.0, 30.0, 500.0, np.inf])
+    np.testing.assert_array_equal(overspeed_excess(speeds, nearest, *zones[:1], *zones[2:]),
+                                  [compiled.overspeed(v, d, zones) for v, d in zip(speeds, nearest)])
 
 
 def test_a_buffer_beyond_l_safe_widens_only_the_charged_zone():

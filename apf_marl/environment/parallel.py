@@ -15,7 +15,7 @@ from pettingzoo import ParallelEnv
 from apf_marl import _jit, scenarios
 from apf_marl.environment import compiled as compiled_env
 from apf_marl.environment.observation import ObservationLayout, ObservationRanges, decode
-from apf_marl.environment.rewards import heading_turned, step_rewards
+from apf_marl.environment.rewards import heading_turned, overspeed_excess, step_rewards
 from apf_marl.environment.state import StateLayout
 from apf_marl.scenarios.spec import AgentSpec, Scenario
 from apf_marl.world import DataLink, UavLimits, World
@@ -350,8 +350,8 @@ class UavSwarmEnv(ParallelEnv):
             d_now = np.sqrt((to_goal * to_goal).sum(axis=1))
             min_sep = world.separation
             nearest = world.clearance.min(axis=1, initial=np.inf)
-            zones = compiled_env.charge_zones(s)
-            safe, buffer = zones[0], zones[1]
+            z = compiled_env.ChargeZones(*compiled_env.charge_zones(s))
+            safe, buffer = z.safe_distance, z.buffer
             rewards = step_rewards(
                 s.rewards,
                 (d_prev - d_now) / (s.uav.speed[1] * s.dt),
@@ -362,7 +362,7 @@ class UavSwarmEnv(ParallelEnv):
                 (min_sep < safe) | (nearest < safe),
                 clip(action[:, 1:3], -1.0, 1.0),
                 heading_turned(heading_before, world.heading),
-                np.array([compiled_env.overspeed(v, d, zones) for v, d in zip(world.speed, nearest)]),
+                overspeed_excess(world.speed, nearest, safe, z.turn_rate, z.speed_max),
             )
         self._goal_distance = d_now
         obs = self.layout.encode(world, s.uav.sensing_range)

@@ -6,11 +6,13 @@
     >>> policies.make("residual:runs/res/model.zip", env)        # its base controller plus the learned residual
     >>> policies.make("residual:runs/res/model.zip[channels=speed+turn]", env)  # the residual on v, ω only
     >>> policies.make("residual:runs/a/model.zip[ensemble=runs/b/model.zip+runs/c/model.zip]", env)  # mean of 3 seeds
+    >>> policies.make("ppo:runs/ppo_open/model.zip[deterministic=false]", env)  # actions sampled from the policy
 
 A spec is a registered controller name, optionally with parameter overrides in brackets, or
 ``KIND:PATH`` with KIND in :data:`LEARNED_KINDS` and PATH a ``model.zip`` from ``apf-marl train``;
 a residual may end in ``[channels=NAME+NAME]``, a subset of the slots it trained on, and either kind
-in ``[ensemble=PATH+PATH]``, more runs of the same recipe whose mean action it flies (options joined by ',').
+in ``[ensemble=PATH+PATH]``, more runs of the same recipe whose mean action it flies, and either kind in
+``[deterministic=false]``, actions sampled from the policy's Gaussian, seeded by the episode (options joined by ',').
 The layering runs one way: controllers know nothing of training, training flies controllers,
 and this module sits above both.
 """
@@ -27,7 +29,7 @@ from apf_marl.training.residual import RESIDUAL_CHANNELS, channel_mask
 
 __all__ = ["LEARNED_KINDS", "LEARNED_OPTIONS", "is_learned", "make", "parse_learned", "validate"]
 
-LEARNED_OPTIONS = ("channels", "ensemble")
+LEARNED_OPTIONS = ("channels", "ensemble", "deterministic")
 """The ``[key=...]`` options of a ``KIND:PATH`` spec."""
 
 
@@ -44,7 +46,7 @@ def _allowed() -> str:
 def parse_learned(spec: str) -> tuple[str, str, dict[str, Any]]:
     """``"residual:runs/r/model.zip[channels=speed+turn]"`` → ``("residual", "runs/r/model.zip",
     {"channels": ("speed", "turn")})``: a trained policy's kind, model path and flight options
-    (``channels``, and ``ensemble``: the other members' model paths)."""
+    (``channels``; ``ensemble``: the other members' model paths; ``deterministic``: a bool)."""
     kind, _, rest = spec.partition(":")
     path, options = controllers.split_options(rest)
     params: dict[str, Any] = {}
@@ -53,7 +55,13 @@ def parse_learned(spec: str) -> tuple[str, str, dict[str, Any]]:
         if key not in LEARNED_OPTIONS or not eq:
             raise ControllerError(f"controller {spec!r}: {item!r}: a trained policy takes the options "
                                   f"channels=NAME+NAME with names of {', '.join(RESIDUAL_CHANNELS)}, "
-                                  "and ensemble=PATH+PATH of model.zip files")
+                                  "ensemble=PATH+PATH of model.zip files, and deterministic=true|false")
+        if key == "deterministic":
+            if value.lower() not in ("true", "false"):
+                raise ControllerError(f"controller {spec!r}: deterministic={value!r}; allowed: true (fly the "
+                                      "policy's mean action, the default) or false (sample from the policy)")
+            params["deterministic"] = value.lower() == "true"
+            continue
         names = tuple(filter(None, (v.strip() for v in value.split("+"))))
         if key == "ensemble":
             if not names:

@@ -1015,13 +1015,8 @@ def test_state_dependent_exploration_holds_its_noise_between_draws_and_the_mean_
     observations = np.random.default_rng(1).uniform(-500, 500, (64, env.layout.size))
     np.testing.assert_array_equal(controller.act_batch(observations, ["uav_0"] * 64)[:, :3],
                                   model.predict(controller.features(observations), deterministic=True)[0])
-    controller.deterministic = False  # sampled actions (examples/sampled_actions.py): SB3's own draw
-    torch.manual_seed(3)
-    sampled = controller.act_batch(observations, ["uav_0"] * 64)[:, :3]
-    torch.manual_seed(3)
-    inputs = controller.features(observations)
-    np.testing.assert_array_equal(sampled, controller.model.predict(inputs, deterministic=False)[0])
-    assert not np.array_equal(sampled, controller.model.predict(inputs, deterministic=True)[0])
+    with pytest.raises(controllers.ControllerError, match="deterministic=false is not available for a gSDE policy"):
+        policies.make(f"ppo:{path}[deterministic=false]", env)  # its noise lives in SB3's state
     flown = [evaluation.evaluate([f"ppo:{path}"], "single_uav_open", episodes=1, seed=0)[0] for _ in range(2)]
     assert [(r["path_length"], r["steps"], r["energy"]) for r in flown] == [
         (flown[0]["path_length"], flown[0]["steps"], flown[0]["energy"])] * 2
@@ -1185,9 +1180,8 @@ def test_an_ensemble_flies_the_mean_of_its_members_clipped_actions(tmp_path):
                           (f"residual:{model}[ensemble=]", "ensemble= needs model.zip paths")]:
         with pytest.raises(controllers.ControllerError, match=message):
             policies.make(spec, env)
-    pair.deterministic = False
-    with pytest.raises(controllers.ControllerError, match="mean action only"):
-        pair.act_batch(batch, agents)
+    with pytest.raises(controllers.ControllerError, match="deterministic=false is not available for an ensemble"):
+        policies.make(f"residual:{model}[ensemble={other},deterministic=false]", env)
 
 
 def test_the_rl_report_gathers_the_swarm_residual_recipes_seed_by_seed(tmp_path):
@@ -1322,3 +1316,38 @@ def test_a_policys_mean_actions_are_what_its_flown_command_clips():
     mean = policy.mean_actions(policy.features(batch))[0]
     assert mean[:, 0].min() > 1.0
     np.testing.assert_array_equal(policy.act_batch(batch, agents)[:, :3], np.clip(mean, -1.0, 1.0))
+
+
+def test_sampled_flight_draws_from_the_policys_gaussian_seeded_by_the_episode():
+    """``ppo:PATH[deterministic=false]`` flies μ + σ·ε clipped to [−1, 1], with ε from the generator
+    the controller's reset seeds: the same seed gives the same draws, another seed others, and an
+    evaluation's rows repeat exactly; a bad value, an ensemble and a recurrent run are refused."""
+    pytest.importorskip("stable_baselines3")
+    from apf_marl import policies
+
+    env = apf_marl.parallel_env("monte_carlo_5km")
+    model = Path(__file__).parents[1] / "baselines/rl/replication/ppo_mc5km_rays_geodesic_stage9_more_seed4/model.zip"
+    sampled = policies.make(f"ppo:{model}[deterministic=false]", env)
+    assert sampled.name.endswith("[deterministic=false]") and not sampled.deterministic
+    obs, _ = env.reset(seed=3)
+    agents = list(env.agents)
+    batch = np.stack([obs[a] for a in agents])
+    mean = sampled.mean_actions(sampled.features(batch))[0]
+    sigma = sampled.model.policy.log_std.detach().exp().numpy()
+
+    def draw(seed: int) -> np.ndarray:
+        sampled.reset(seed=seed)
+        return sampled.act_batch(batch, agents)[:, :3]
+
+    eps = np.random.default_rng(11).standard_normal(mean.shape)
+    np.testing.assert_allclose(draw(11), np.clip(mean + sigma * eps, -1, 1), rtol=1e-6)
+    np.testing.assert_array_equal(draw(11), draw(11))
+    assert not np.array_equal(draw(11), draw(12))
+    assert not np.array_equal(draw(11), policies.make(f"ppo:{model}", env).act_batch(batch, agents)[:, :3])
+    spec = f"ppo:{model}[deterministic=false]"
+    flown = [evaluation.evaluate([spec], "monte_carlo_5km", episodes=1, seed=0, max_steps=300)[0] for _ in range(2)]
+    assert flown[0]["path_length"] == flown[1]["path_length"] and flown[0]["energy"] == flown[1]["energy"]
+    for bad, message in [(f"ppo:{model}[deterministic=maybe]", "deterministic='maybe'; allowed: true"),
+                         (f"ppo:{model}[deterministic=false,ensemble={model}]", "not available for an ensemble")]:
+        with pytest.raises(controllers.ControllerError, match=message):
+            policies.make(bad, env)

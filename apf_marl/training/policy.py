@@ -5,7 +5,8 @@
 learned residual (apf_marl.training.residual), and ``residual:runs/NAME/model.zip[channels=speed+turn]``
 flies it with the residual on those command slots only (a probe of a run trained on more of them),
 and ``[ensemble=runs/B/model.zip+runs/C/model.zip]`` flies the mean action of those runs and this one
-(seeds of one recipe or snapshots of one run; the members must agree on everything that decides the flight).
+(seeds of one recipe or snapshots of one run; the members must agree on everything that decides the flight),
+and ``[deterministic=false]`` flies actions sampled from the policy instead of its mean (seeded by the episode).
 The run's ``train_config.yaml``, written beside the model by ``apf-marl train``, says which
 algorithm, base controller and α produced it; a RecurrentPPO policy (``algo: recurrent_ppo``) is
 flown with one LSTM state per UAV.
@@ -68,7 +69,7 @@ class LearnedPolicy(Controller):
 
     def __init__(self, env: Any = None, *, path: str, kind: str = "ppo", scenario: Any = None,
                  layout: Any = None, channels: Sequence[str] | None = None,
-                 ensemble: Sequence[str] | None = None) -> None:
+                 ensemble: Sequence[str] | None = None, deterministic: bool = True) -> None:
         if kind not in LEARNED_KINDS:
             raise ControllerError(f"unknown learned-policy kind {kind!r}; allowed: {', '.join(LEARNED_KINDS)}")
         model_path = Path(path)
@@ -84,15 +85,18 @@ class LearnedPolicy(Controller):
         super().__init__(env, scenario=scenario, layout=layout)
         self.model, self.config = _load(str(model_path.resolve()), model_path.stat().st_mtime)
         self.model.policy.set_training_mode(False)  # once here, rather than in every predict()
-        self.deterministic = True
-        """Fly the policy's mean action (as ``apf-marl eval`` does); False: sample from the policy
-        with torch's global generator (a diagnostic, ``examples/sampled_actions.py``)."""
+        self.deterministic = deterministic
+        """Fly the policy's mean action (the default of ``apf-marl eval``); False (``[deterministic=false]``):
+        actions sampled from the policy's Gaussian with the generator :meth:`reset` seeds (:meth:`_sampled_action`)."""
         if (self.config.residual is not None) != (kind == "residual"):
             trained = f"residual on {self.config.residual}" if self.config.residual else "plain ppo"
             raise ControllerError(f"{kind}:{path}: the model was trained as {trained}; use "
                                   f"{'residual' if self.config.residual else 'ppo'}:{path}")
+        if not deterministic:
+            self._check_sampling(f"{kind}:{path}", ensemble)
         options = ([f"channels={'+'.join(channels)}"] if channels is not None else []) + \
-            ([f"ensemble={'+'.join(ensemble)}"] if ensemble else [])
+            ([f"ensemble={'+'.join(ensemble)}"] if ensemble else []) + \
+            ([] if deterministic else ["deterministic=false"])
         self.name = f"{kind}:{path}" + (f"[{','.join(options)}]" if options else "")
         self.members = [self.model, *self._ensemble(ensemble or ())]
         """The models whose mean action is flown: this run's, then the ``ensemble`` members'."""
@@ -159,6 +163,16 @@ class LearnedPolicy(Controller):
             members.append(model)
         return members
 
+    def _check_sampling(self, name: str, ensemble: Sequence[str] | None) -> None:
+        """Sampled flight draws from a plain diagonal Gaussian: not an ensemble's (whose mean action is
+        its point), a recurrent policy's or a gSDE policy's (whose noise lives in SB3's own state)."""
+        reason = ("an ensemble flies its members' mean action" if ensemble else
+                  "a recurrent policy" if is_recurrent(self.config.algo) else
+                  "a gSDE policy (use_sde)" if self.config.use_sde else None)
+        if reason is not None:
+            raise ControllerError(f"{name}: deterministic=false is not available for {reason}; allowed: "
+                                  "a plain ppo or residual run trained without use_sde")
+
     def _flown_channels(self, channels: Sequence[str] | None) -> Sequence[str] | None:
         """The slots the residual corrects in flight: those it trained on, or the subset of them a
         ``residual:PATH[channels=speed+turn]`` spec names (a probe: the others fly as the base's)."""
@@ -191,7 +205,7 @@ class LearnedPolicy(Controller):
         states = [self.memory.get(a, {}).get("lstm", (zero, zero)) for a in agents]
         h = np.concatenate([s[0] for s in states], axis=1)
         c = np.concatenate([s[1] for s in states], axis=1)
-        action, (h, c) = self.model.predict(x, state=(h, c), episode_start=starts, deterministic=self.deterministic)
+        action, (h, c) = self.model.predict(x, state=(h, c), episode_start=starts, deterministic=True)
         for i, a in enumerate(agents):
             self.memory[a] = {"lstm": (h[:, i:i + 1], c[:, i:i + 1])}
         return action
@@ -204,6 +218,15 @@ class LearnedPolicy(Controller):
         (``benchmarks/learned_policy_step.py``). An ensemble's is the mean of its members' clipped actions."""
         actions = [np.clip(a, -1, 1) for a in self.mean_actions(inputs)]
         return actions[0] if len(actions) == 1 else np.mean(actions, axis=0, dtype=np.float32)
+
+    def _sampled_action(self, inputs: np.ndarray) -> np.ndarray:
+        """An action drawn from the policy's Gaussian, μ + σ·ε with ε ~ N(0, I) from the generator
+        :meth:`reset` seeded, clipped to [−1, 1]: SB3's ``predict(deterministic=False)`` for a
+        diagonal Gaussian, with this controller's own generator rather than torch's global one, so
+        an episode's draws depend on its seed alone (the same field flies the same way in any worker)."""
+        mean = self.mean_actions(inputs)[0]
+        sigma = self.model.policy.log_std.detach().exp().numpy()
+        return np.clip(mean + sigma * self.rng.standard_normal(mean.shape), -1, 1).astype(np.float32)
 
     def mean_actions(self, inputs: np.ndarray) -> list[np.ndarray]:
         """Each member's mean action (its action net's output, not clipped) for a batch of
@@ -238,10 +261,8 @@ class LearnedPolicy(Controller):
             action = self._predict_recurrent(inputs, agents)
         elif self.deterministic:
             action = self._deterministic_action(inputs)
-        elif len(self.members) > 1:
-            raise ControllerError(f"{self.name}: an ensemble flies its members' mean action only (deterministic)")
         else:
-            action, _ = self.model.predict(inputs, deterministic=False)
+            action = self._sampled_action(inputs)
         return base, np.asarray(action, dtype=np.float32).reshape(len(agents), -1)
 
     def combine(self, observations: np.ndarray, base: np.ndarray | None, action: np.ndarray) -> np.ndarray:

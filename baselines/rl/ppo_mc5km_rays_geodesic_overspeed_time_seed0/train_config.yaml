@@ -1,0 +1,50 @@
+algo: ppo
+scenario: train_fields_2km
+max_steps: null
+scenario_overrides:
+  rewards:
+    overspeed: -2.0
+    time: -0.1
+residual: null
+alpha: 0.5
+residual_channels: null
+residual_gate: null
+residual_speed: additive
+residual_charge: 0.0
+timesteps: 2000000
+seed: 0
+n_envs: 32
+field_stream: 0
+checkpoint_every: 500000
+learning_rate: 0.0003
+learning_rate_schedule: constant
+n_steps: 256
+batch_size: 1024
+n_epochs: 10
+gamma: 0.99
+gae_lambda: 0.95
+clip_range: 0.2
+ent_coef: 0.0
+normalize_advantage: true
+log_std_init: -0.5
+reset_log_std: false
+bound_loss: 0.0
+critic_warmup: 0
+mask_padding: false
+use_sde: false
+sde_sample_freq: -1
+net_arch:
+- 128
+- 128
+lstm_hidden_size: null
+bounds_features: true
+surface_features: true
+course_features: false
+course_distance: null
+critic: local
+progress_reward: geodesic
+geodesic_margin: null
+closing_reward: 0.0
+closing_horizon: 5.0
+closing_distance: null
+energy_reward: 0.0

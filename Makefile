@@ -138,6 +138,7 @@ STAGE10_MORE := ppo_mc5km_rays_geodesic_stage10_more
 GEODESIC_BOUND := ppo_mc5km_rays_geodesic_bound
 GEODESIC_OVERSPEED := ppo_mc5km_rays_geodesic_overspeed
 GEODESIC_OVERSPEED_CLIMB := ppo_mc5km_rays_geodesic_overspeed_climb
+GEODESIC_OVERSPEED_TIME := ppo_mc5km_rays_geodesic_overspeed_time
 SWARM_STAGE2 := ppo_swarm_mc5km_rays_stage2_clearance3
 SWARM_STAGE3 := ppo_swarm_mc5km_rays_stage3_separation
 SWARM_CLOSING := ppo_swarm_mc5km_rays_stage3_closing
@@ -171,6 +172,8 @@ REPLICATED := ppo_mc5km_rays_geodesic ppo_mc5km_rays_geodesic_then_clearance3_lr
 	ppo_mc5km_rays_geodesic_stage5_buffer15 $(STAGE6_MORE) $(STAGE7_MORE)
 # $(call six_seeds,run): a PPO-from-scratch stage's seeds 0-2 and its replication's seeds 3-5
 six_seeds = $(call models_of,$(1),ppo)$(comma)$(call models_of,replication/$(1),ppo,3 4 5)
+# $(call sampled_six,run): the same six flown with actions sampled from the policy
+sampled_six = $(subst $(space),$(comma),$(foreach m,$(subst $(comma),$(space),$(call six_seeds,$(1))),$(m)[deterministic=false]))
 # in a recipe over $$s = 0-5, the folder of seed $$s's run: seeds 3-5 are the replication's
 seed_folder = $$([ $$s -ge 3 ] && echo $(REPLICATION) || echo $(RL))
 # $(call checkpoints_at,run,steps[,seeds]): every seed's checkpoints at those agent-steps
@@ -443,6 +446,18 @@ rl-baselines: $(STAMP)
 	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(GEODESIC_OVERSPEED_CLIMB))" \
 		--scenario monte_carlo_5km --split development --first-episode 1320 --episodes 80 --workers 2 \
 		--out $(RL)/$(GEODESIC_OVERSPEED_CLIMB)_dev --resume --no-plots
+	@# the overspeed recipe with a cost of time (rewards.time), six seeds, declared with its rule:
+	@# its six and the overspeed recipe's six on development fields 1400-1479
+	$(call side_by_side,{ d=$(seed_folder); $(REBUILD) $$d/$(GEODESIC_OVERSPEED_TIME)_seed$$s; },0 1 2 3 4 5)
+	$(BIN)/apf-marl eval --controllers "$(call six_seeds,$(GEODESIC_OVERSPEED_TIME)),$(call six_seeds,$(GEODESIC_OVERSPEED))" \
+		--scenario monte_carlo_5km --split development --first-episode 1400 --episodes 80 --workers 2 \
+		--out $(RL)/$(GEODESIC_OVERSPEED_TIME)_dev --resume --no-plots
+	@# the overspeed recipe's six flown with sampled actions, a probe declared with its rule, on the same fields
+	$(BIN)/apf-marl eval --controllers "$(call sampled_six,$(GEODESIC_OVERSPEED))" \
+		--scenario monte_carlo_5km --split development --first-episode 1400 --episodes 80 --workers 2 \
+		--out $(RL)/$(GEODESIC_OVERSPEED)_sampled_dev --resume --no-plots
+	@# by its rule (415 against 377 safe of 480) the sampled flight flew the test fields
+	$(call test_eval,"$(call sampled_six,$(GEODESIC_OVERSPEED))",$(RL)/$(GEODESIC_OVERSPEED)_sampled_test)
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

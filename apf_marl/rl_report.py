@@ -38,7 +38,8 @@ METHODS = ("ppo_mc5km_rays_geodesic_stage9_more", "ppo_mc5km_rays_geodesic_stage
            "ppo_mc5km_rays_geodesic_stage4_clearance30_devsel",
            "ppo_mc5km_rays_geodesic_stage3_clearance10_devsel",
            "ppo_mc5km_rays_geodesic_then_clearance3_lrdecay_devsel", "ppo_mc5km_rays_geodesic_4m_devsel",
-           "ppo_mc5km_rays_geodesic_devsel", "ppo_mc5km_rays_geodesic_overspeed", "ppo_mc5km_rays_geodesic_bound",
+           "ppo_mc5km_rays_geodesic_devsel", "ppo_mc5km_rays_geodesic_overspeed_sampled",
+           "ppo_mc5km_rays_geodesic_overspeed", "ppo_mc5km_rays_geodesic_bound",
            "ppo_mc5km_rays_geodesic",
            "ppo_mc5km_rays_lstm", "ppo_mc5km_rays_devsel", "ppo_mc5km_rays", "ppo_mc5km", "ppo_mc5km_2m")
 """The learned methods of the page: ``<base>/<method>_seed*/`` (training runs) and
@@ -62,8 +63,13 @@ seventh's, and ``..._stage9_more`` a ninth at the same settings, from the eighth
 seeds 0-5: seeds 3-5 are the replication's, under
 ``<base>/replication/``; ``ppo_mc5km_rays_geodesic_bound`` is ``ppo_mc5km_rays_geodesic`` with the
 bound loss from its first update, and ``ppo_mc5km_rays_geodesic_overspeed`` the same charged for
-flying faster than its tightest turn fits in the clearance, for the same six seeds).  A method
-with no ``_test`` folder (not flown on the test fields) is left out."""
+flying faster than its tightest turn fits in the clearance, for the same six seeds;
+``ppo_mc5km_rays_geodesic_overspeed_sampled`` is that recipe's models flown with sampled actions,
+:data:`RUNS_OF`).  A method with no ``_test`` folder (not flown on the test fields) is left out."""
+
+RUNS_OF = {"ppo_mc5km_rays_geodesic_overspeed_sampled": "ppo_mc5km_rays_geodesic_overspeed"}
+"""A method that flies another method's runs another way (``ppo:PATH[deterministic=false]``): the
+method whose ``_seed*`` run folders it flies; its own rows are in its ``_test`` folder."""
 
 ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage9_more": "ppo_mc5km_rays_geodesic_stage8_fields5km",
                "ppo_mc5km_rays_geodesic_stage8_fields5km": "ppo_mc5km_rays_geodesic_stage7_more",
@@ -78,6 +84,7 @@ ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage9_more": "ppo_mc5km_rays_geodesic_s
                "ppo_mc5km_rays_geodesic_devsel": "ppo_mc5km_rays_geodesic",
                "ppo_mc5km_rays_geodesic_bound": "ppo_mc5km_rays_geodesic",
                "ppo_mc5km_rays_geodesic_overspeed": "ppo_mc5km_rays_geodesic",
+               "ppo_mc5km_rays_geodesic_overspeed_sampled": "ppo_mc5km_rays_geodesic_overspeed",
                "ppo_mc5km_rays_geodesic": "ppo_mc5km_rays", "ppo_mc5km_rays_lstm": "ppo_mc5km_rays",
                "ppo_mc5km_rays_devsel": "ppo_mc5km_rays",
                "ppo_mc5km_rays": "ppo_mc5km_2m"}
@@ -566,18 +573,22 @@ def write_readme(base: str | Path, apf_folder: str | Path = "baselines/monte_car
     return path
 
 
+def seed_runs(base: Path, method: str) -> list[Path]:
+    """The training runs ``<base>/<method>_seed*`` and ``<base>/replication/<method>_seed*`` that
+    logged progress, by training seed."""
+    return sorted((p for folder in (base, base / "replication") for p in folder.glob(f"{method}_seed*")
+                   if (p / "logs" / "progress.csv").exists()), key=_seed_of_run)
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("base", nargs="?", default="baselines/rl")
     parser.add_argument("--intro", default=None, help="a markdown file to open the page with")
     args = parser.parse_args(argv)
     base = Path(args.base)
-    def seeds(m: str) -> list[Path]:
-        return sorted((p for folder in (base, base / "replication") for p in folder.glob(f"{m}_seed*")
-                       if (p / "logs" / "progress.csv").exists()), key=_seed_of_run)
-
-    methods = {m: seeds(m) for m in METHODS if (base / f"{m}_test" / "episodes.csv").exists()}
-    swarm = {m: seeds(m) for m in SWARM_METHODS if any((base / f"{m}_test_n{n}").is_dir() for n in SWARM_SIZES)}
+    methods = {m: seed_runs(base, RUNS_OF.get(m, m)) for m in METHODS if (base / f"{m}_test" / "episodes.csv").exists()}
+    swarm = {m: seed_runs(base, m) for m in SWARM_METHODS
+             if any((base / f"{m}_test_n{n}").is_dir() for n in SWARM_SIZES)}
     intro = Path(args.intro).read_text() if args.intro else (base / "INTRO.md").read_text()
     print(write_readme(base, methods=methods, intro=intro, curves_of=CURVES_OF, swarm_methods=swarm))
     return 0

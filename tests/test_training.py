@@ -900,6 +900,33 @@ def test_the_rl_report_pairs_replicated_seeds_with_the_ablation_rows_of_the_repl
     assert "- Budget: 2,000, 2,000 agent-steps" in text  # seed 1 trained but was not flown
 
 
+def test_the_rl_report_scores_a_sampled_flight_of_another_methods_runs_against_their_mean_flight(tmp_path,
+                                                                                                  monkeypatch):
+    """A method of :data:`RUNS_OF` flies another method's run folders (here with sampled actions):
+    its budget is theirs, and its ablation pairs are the same seeds flown by their mean action."""
+    pytest.importorskip("rliable")
+    from apf_marl import rl_report
+
+    apf = evaluation.evaluate(["t_apf", "negotiated_apf"], "monte_carlo_5km", 3, seed=1, max_steps=40)
+    rl = tmp_path / "rl"
+    t_apf = [r for r in apf if r["controller"] == "t_apf"]
+    for folder, options in (("new_test", ""), ("new_sampled_test", "[deterministic=false]")):
+        (rl / folder).mkdir(parents=True)
+        evaluation.write_episodes(rl / folder / "episodes.csv", [
+            {**r, "controller": f"ppo:{rl}/{run}/model.zip{options}"} for run in ("new_seed0", "replication/new_seed3")
+            for r in t_apf])
+    for run in (rl / "new_seed0", rl / "replication" / "new_seed3"):
+        (run / "logs").mkdir(parents=True)
+        (run / "logs" / "progress.csv").write_text("time/time_elapsed,time/total_timesteps\n60,2000\n")
+    monkeypatch.setattr(rl_report, "RUNS_OF", {"new_sampled": "new"})
+    monkeypatch.setattr(rl_report, "ABLATION_OF", {"new_sampled": "new"})
+    runs = rl_report.seed_runs(rl, rl_report.RUNS_OF["new_sampled"])
+    assert runs == [rl / "new_seed0", rl / "replication" / "new_seed3"] and rl_report.seed_runs(rl, "new_sampled") == []
+    text = rl_report.method_section(rl, "new_sampled", runs, apf)
+    assert "### `new_sampled`: 2 training seeds" in text and "- Budget: 2,000, 2,000 agent-steps" in text
+    assert "| ppo:new_seed3[deterministic=false] | ppo:new_seed3 | 3 | 0 | 0 | 1 |" in text
+
+
 def test_the_rl_report_pairs_a_single_uav_residual_with_its_base_controller(tmp_path):
     """A residual seed's rows are compared with the base its ``train_config.yaml`` names, on the
     same fields: McNemar and the paired differences in path, energy and heading change."""

@@ -127,6 +127,9 @@ class UavSwarmEnv(ParallelEnv):
         self.strict_actions = bool(strict_actions)
         self.numeric_infos = bool(numeric_infos)
         s = self.scenario
+        self._charge_zones = compiled_env.charge_zones(s)
+        self._reward_weights = compiled_env.reward_weights(s.rewards)
+        """The reward kernel's constants, read once from the scenario (frozen) rather than at every step."""
         self.possible_agents = s.agent_names
         n = len(self.possible_agents)
         k = s.observation.neighbors
@@ -342,15 +345,15 @@ class UavSwarmEnv(ParallelEnv):
         if _jit.ENABLED:
             d_now, min_sep, rewards = compiled_env.step_outcome(
                 world.goal, world.position, world.separation, world.clearance, d_prev, action, events.reached,
-                events.failed, s.uav.speed[1] * s.dt, compiled_env.charge_zones(s),
-                compiled_env.reward_weights(s.rewards), heading_before, world.heading, world.speed,
+                events.failed, s.uav.speed[1] * s.dt, self._charge_zones, self._reward_weights,
+                heading_before, world.heading, world.speed,
             )
         else:
             to_goal = world.goal - world.position
             d_now = np.sqrt((to_goal * to_goal).sum(axis=1))
             min_sep = world.separation
             nearest = world.clearance.min(axis=1, initial=np.inf)
-            z = compiled_env.ChargeZones(*compiled_env.charge_zones(s))
+            z = compiled_env.ChargeZones(*self._charge_zones)
             safe, buffer = z.safe_distance, z.buffer
             rewards = step_rewards(
                 s.rewards,

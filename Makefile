@@ -458,6 +458,10 @@ rl-baselines: $(STAMP)
 		--out $(RL)/$(GEODESIC_OVERSPEED)_sampled_dev --resume --no-plots
 	@# by its rule (415 against 377 safe of 480) the sampled flight flew the test fields
 	$(call test_eval,"$(call sampled_six,$(GEODESIC_OVERSPEED))",$(RL)/$(GEODESIC_OVERSPEED)_sampled_test)
+	@# the ninth stage's shipped seed flown both ways on the same development fields (a probe of one seed)
+	$(BIN)/apf-marl eval --controllers "ppo:$(REPLICATION)/$(STAGE9_MORE)_seed4/model.zip,ppo:$(REPLICATION)/$(STAGE9_MORE)_seed4/model.zip[deterministic=false]" \
+		--scenario monte_carlo_5km --split development --first-episode 1400 --episodes 80 --workers 2 \
+		--out $(RL)/$(STAGE9_MORE)_sampled_dev --resume --no-plots
 	@# two swarm residual recipes aimed at the negotiated APF's obstacle clearance, declared with one
 	@# rule: both and their base on the first 60 swarm development fields at N = 8
 	$(call side_by_side,{ $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_seed$$s && $(REBUILD) $(RL)/$(SWARM_RESIDUAL)_quiet_seed$$s; })

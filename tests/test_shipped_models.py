@@ -83,3 +83,20 @@ def test_the_shipped_residual_ensemble_flies_its_first_test_fields_as_committed(
         assert row["steps"] == int(want["steps"])
         assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)
         assert row["energy"] == pytest.approx(float(want["energy"]), rel=1e-9)
+
+
+def test_the_shipped_sampled_flight_flies_its_first_test_fields_as_committed():
+    """``ppo:baselines/rl/ppo_mc5km_rays_geodesic_overspeed_sampled/model.zip[deterministic=false]``
+    (the best seed of the overspeed recipe flown with sampled actions, seed 4) on the first two test
+    fields: the draws are seeded by the episode, so outcome, steps and path repeat the committed rows."""
+    model = RL / "ppo_mc5km_rays_geodesic_overspeed_sampled" / "model.zip"
+    assert model.resolve().parent.name == "ppo_mc5km_rays_geodesic_overspeed_seed4"
+    spec = "ppo:baselines/rl/replication/ppo_mc5km_rays_geodesic_overspeed_seed4/model.zip[deterministic=false]"
+    with (RL / "ppo_mc5km_rays_geodesic_overspeed_sampled_test" / "episodes.csv").open(newline="") as f:
+        committed = {int(r["episode"]): r for r in csv.DictReader(f) if r["controller"] == spec}
+    rows = evaluation.evaluate([f"ppo:{model}[deterministic=false]"], "monte_carlo_5km", 2,
+                               seed=evaluation.SPLITS["test"])
+    for row in rows:
+        want = committed[row["episode"]]
+        assert str(row["safe_success"]) == want["safe_success"] and row["steps"] == int(want["steps"])
+        assert row["path_length"] == pytest.approx(float(want["path_length"]), rel=1e-9)

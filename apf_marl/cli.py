@@ -61,7 +61,8 @@ def _parser() -> argparse.ArgumentParser:
     ev = sub.add_parser("eval", help="score controllers on a scenario's fields")
     ev.add_argument("--controllers", required=True,
                     help=f"comma-separated: {', '.join(_controller_names())}, ppo:PATH or residual:PATH; "
-                         "NAME[key=value,...] overrides parameters (ablations)")
+                         "NAME[key=value,...] overrides parameters (ablations); a trained policy takes "
+                         "[channels=...], [ensemble=PATH+PATH] and [deterministic=false] (sampled actions)")
     ev.add_argument("--scenario", required=True, help="a bundled scenario name or a scenario file")
     ev.add_argument("--episodes", type=_positive_int, default=20)
     ev.add_argument("--first-episode", type=_non_negative_int, default=0,

@@ -164,8 +164,8 @@ class LearnedPolicy(Controller):
         return members
 
     def _check_sampling(self, name: str, ensemble: Sequence[str] | None) -> None:
-        """Sampled flight draws from a plain diagonal Gaussian: not an ensemble's (whose mean action is
-        its point), a recurrent policy's or a gSDE policy's (whose noise lives in SB3's own state)."""
+        """Sampled flight draws from one plain diagonal Gaussian: not from an ensemble (it flies the mean
+        of its members' actions), a recurrent policy or a gSDE policy (whose noise lives in SB3's own state)."""
         reason = ("an ensemble flies its members' mean action" if ensemble else
                   "a recurrent policy" if is_recurrent(self.config.algo) else
                   "a gSDE policy (use_sde)" if self.config.use_sde else None)

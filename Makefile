@@ -458,6 +458,9 @@ rl-baselines: $(STAMP)
 		--out $(RL)/$(GEODESIC_OVERSPEED)_sampled_dev --resume --no-plots
 	@# by its rule (415 against 377 safe of 480) the sampled flight flew the test fields
 	$(call test_eval,"$(call sampled_six,$(GEODESIC_OVERSPEED))",$(RL)/$(GEODESIC_OVERSPEED)_sampled_test)
+	@# both flights of the overspeed recipe re-scored on 300 fields of master seed 6000 (its recipe's next
+	@# step was chosen with the test rows' failure counts in view)
+	$(call fresh_eval,$(call six_seeds,$(GEODESIC_OVERSPEED))$(comma)$(call sampled_six,$(GEODESIC_OVERSPEED)),6000,$(RL)/$(GEODESIC_OVERSPEED)_fresh6000)
 	@# the ninth stage's shipped seed flown both ways on the same development fields (a probe of one seed)
 	$(BIN)/apf-marl eval --controllers "ppo:$(REPLICATION)/$(STAGE9_MORE)_seed4/model.zip,ppo:$(REPLICATION)/$(STAGE9_MORE)_seed4/model.zip[deterministic=false]" \
 		--scenario monte_carlo_5km --split development --first-episode 1400 --episodes 80 --workers 2 \

@@ -67,9 +67,10 @@ flying faster than its tightest turn fits in the clearance, for the same six see
 ``ppo_mc5km_rays_geodesic_overspeed_sampled`` is that recipe's models flown with sampled actions,
 :data:`RUNS_OF`).  A method with no ``_test`` folder (not flown on the test fields) is left out."""
 
-RUNS_OF = {"ppo_mc5km_rays_geodesic_overspeed_sampled": "ppo_mc5km_rays_geodesic_overspeed"}
-"""A method that flies another method's runs another way (``ppo:PATH[deterministic=false]``): the
-method whose ``_seed*`` run folders it flies; its own rows are in its ``_test`` folder."""
+RUNS_OF = {"ppo_mc5km_rays_geodesic_overspeed_sampled": ("ppo_mc5km_rays_geodesic_overspeed", "[deterministic=false]")}
+"""A method that flies another method's runs another way: the method whose ``_seed*`` run folders
+it flies, and the flight options of its specs (``ppo:PATH[deterministic=false]``); its own rows
+are in its ``_test`` folder, and a folder of several methods' rows tells it by those options."""
 
 ABLATION_OF = {"ppo_mc5km_rays_geodesic_stage9_more": "ppo_mc5km_rays_geodesic_stage8_fields5km",
                "ppo_mc5km_rays_geodesic_stage8_fields5km": "ppo_mc5km_rays_geodesic_stage7_more",
@@ -105,7 +106,7 @@ APFS = ("t_apf", "negotiated_apf", "im_apf")
 
 FRESH_FIELDS = ("ppo_mc5km_rays_geodesic_stage7_more_fresh3000",
                 "ppo_mc5km_rays_geodesic_stage8_fields5km_fresh4000",
-                "ppo_mc5km_rays_geodesic_stage9_more_fresh5000")
+                "ppo_mc5km_rays_geodesic_stage9_more_fresh5000", "ppo_mc5km_rays_geodesic_overspeed_fresh6000")
 """Evaluation folders of ``monte_carlo_5km`` fields of a master seed that is neither split's,
 which no rule, selection or diagnosis read: methods whose recipes were chosen after earlier test
 rows, re-scored there beside T-APF and the negotiated APF (``apf-marl eval --seed S``)."""
@@ -367,8 +368,11 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
 
 
 def _method_of(controller: str) -> str:
-    """``<method>`` of ``ppo:…/<method>_seed1/model.zip``."""
-    return _run_of(controller).name.rsplit("_seed", 1)[0]
+    """``<method>`` of ``ppo:…/<method>_seed1/model.zip``, or the :data:`RUNS_OF` method that flies
+    those runs with the spec's flight options."""
+    runs = _run_of(controller).name.rsplit("_seed", 1)[0]
+    flown = (runs, split_options(controller)[1])
+    return next((m for m, how in RUNS_OF.items() if how == flown), runs)
 
 
 def fresh_fields_section(base: Path, folder: str) -> str:
@@ -586,7 +590,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--intro", default=None, help="a markdown file to open the page with")
     args = parser.parse_args(argv)
     base = Path(args.base)
-    methods = {m: seed_runs(base, RUNS_OF.get(m, m)) for m in METHODS if (base / f"{m}_test" / "episodes.csv").exists()}
+    methods = {m: seed_runs(base, RUNS_OF.get(m, (m,))[0]) for m in METHODS
+               if (base / f"{m}_test" / "episodes.csv").exists()}
     swarm = {m: seed_runs(base, m) for m in SWARM_METHODS
              if any((base / f"{m}_test_n{n}").is_dir() for n in SWARM_SIZES)}
     intro = Path(args.intro).read_text() if args.intro else (base / "INTRO.md").read_text()

@@ -918,13 +918,21 @@ def test_the_rl_report_scores_a_sampled_flight_of_another_methods_runs_against_t
     for run in (rl / "new_seed0", rl / "replication" / "new_seed3"):
         (run / "logs").mkdir(parents=True)
         (run / "logs" / "progress.csv").write_text("time/time_elapsed,time/total_timesteps\n60,2000\n")
-    monkeypatch.setattr(rl_report, "RUNS_OF", {"new_sampled": "new"})
+    monkeypatch.setattr(rl_report, "RUNS_OF", {"new_sampled": ("new", "[deterministic=false]")})
     monkeypatch.setattr(rl_report, "ABLATION_OF", {"new_sampled": "new"})
-    runs = rl_report.seed_runs(rl, rl_report.RUNS_OF["new_sampled"])
+    runs = rl_report.seed_runs(rl, rl_report.RUNS_OF["new_sampled"][0])
     assert runs == [rl / "new_seed0", rl / "replication" / "new_seed3"] and rl_report.seed_runs(rl, "new_sampled") == []
     text = rl_report.method_section(rl, "new_sampled", runs, apf)
     assert "### `new_sampled`: 2 training seeds" in text and "- Budget: 2,000, 2,000 agent-steps" in text
     assert "| ppo:new_seed3[deterministic=false] | ppo:new_seed3 | 3 | 0 | 0 | 1 |" in text
+    # fields nobody looked at, both flights in one folder: each is scored as its own method, paired seed by seed
+    fresh = [{**r, "seed": 9} for folder in ("new_test", "new_sampled_test")
+             for r in evaluation.read_episodes(rl / folder / "episodes.csv")]
+    (rl / "fresh").mkdir()
+    evaluation.write_episodes(rl / "fresh" / "episodes.csv", fresh)
+    text = rl_report.fresh_fields_section(rl, "fresh")
+    assert "- `new_sampled`: safe success IQM" in text and "- `new`: safe success IQM" in text
+    assert "| ppo:new_seed0[deterministic=false] | ppo:new_seed0 | 3 | 0 | 0 | 1 |" in text
 
 
 def test_the_rl_report_pairs_a_single_uav_residual_with_its_base_controller(tmp_path):

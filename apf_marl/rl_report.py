@@ -29,7 +29,8 @@ from apf_marl.training.config import init_from_record
 from apf_marl.report import display_name, markdown_table, paired_table, rate_cell, results_table, swarm_table
 from apf_marl.statistics import bootstrap_interval, mcnemar, paired_rows
 
-__all__ = ["across_seeds", "base_controller", "fresh_fields_section", "main", "swarm_method_section", "write_readme"]
+__all__ = ["across_seeds", "base_controller", "fresh_fields_section", "main", "run_of", "seed_of",
+           "swarm_method_section", "write_readme"]
 
 METHODS = ("ppo_mc5km_rays_geodesic_stage9_more", "ppo_mc5km_rays_geodesic_stage8_fields5km",
            "ppo_mc5km_rays_geodesic_stage7_more",
@@ -211,15 +212,15 @@ def _seed_of_run(run: Path) -> str:
     return run.name.rsplit("_seed", 1)[-1]
 
 
-def _run_of(controller: str) -> Path:
+def run_of(controller: str) -> Path:
     """The run folder ``…/<method>_seed1`` of ``ppo:…/<method>_seed1/model.zip`` (its ``[...]``
     flight options dropped)."""
     return Path(split_options(controller.split(":", 1)[-1])[0]).parent
 
 
-def _seed_of(controller: str) -> str:
+def seed_of(controller: str) -> str:
     """``1`` of ``ppo:…/<method>_seed1/model.zip``."""
-    return _seed_of_run(_run_of(controller))
+    return _seed_of_run(run_of(controller))
 
 
 def _steps(run: Path) -> int:
@@ -261,8 +262,8 @@ def _rows_of(base: Path, *folders: str) -> list[dict[str, Any]]:
 
 def _same_seed_pairs(learned: list[str], other: list[dict[str, Any]]) -> list[tuple[str, str]]:
     """Each learned controller with the controller of ``other``'s rows that has its training seed."""
-    by_seed = {_seed_of(r["controller"]): r["controller"] for r in other}
-    return [(c, by_seed[_seed_of(c)]) for c in learned if _seed_of(c) in by_seed]
+    by_seed = {seed_of(r["controller"]): r["controller"] for r in other}
+    return [(c, by_seed[seed_of(c)]) for c in learned if seed_of(c) in by_seed]
 
 
 def _agents_at_goal_rows(rows: list[dict[str, Any]], pairs: list[tuple[str, str]],
@@ -288,7 +289,7 @@ def base_controller(controller: str) -> str | None:
     beside its model (None for any other row, or when the file is missing)."""
     if not controller.startswith("residual:"):
         return None
-    config = _run_of(controller) / "train_config.yaml"
+    config = run_of(controller) / "train_config.yaml"
     if not config.exists():
         return None
     import yaml
@@ -326,7 +327,7 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
         out.append(f"- {key.replace('_', ' ')} across seeds: {_iqm_cell(summary, learned, key)} (rliable, "
                    f"stratified bootstrap over the {len(learned)} seeds); per seed "
                    + ", ".join(f"{100 * summary[c][f'{key}_rate']:.1f} %" for c in learned) + ".")
-    flown = {_seed_of(c) for c in learned}
+    flown = {seed_of(c) for c in learned}
     runs = [r for r in runs if _seed_of_run(r) in flown]
     walls = [_wall_time(r) for r in runs]
     out.append(f"- Budget: {', '.join(f'{_steps(r):,}' for r in runs)} agent-steps, "
@@ -370,7 +371,7 @@ def method_section(base: Path, method: str, runs: list[Path], apf_rows: list[dic
 def _method_of(controller: str) -> str:
     """``<method>`` of ``ppo:…/<method>_seed1/model.zip``, or the :data:`RUNS_OF` method that flies
     those runs with the spec's flight options."""
-    runs = _run_of(controller).name.rsplit("_seed", 1)[0]
+    runs = run_of(controller).name.rsplit("_seed", 1)[0]
     flown = (runs, split_options(controller)[1])
     return next((m for m, how in RUNS_OF.items() if how == flown), runs)
 

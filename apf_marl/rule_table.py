@@ -20,6 +20,8 @@ from typing import Any
 
 from apf_marl.controllers import split_options
 from apf_marl.evaluation import read_episodes
+from apf_marl.rl_report import run_of
+from apf_marl.rl_report import seed_of as training_seed_of
 from apf_marl.statistics import mcnemar, wilson_interval
 
 FAILURES = (("inside L_safe", None), ("obstacle collisions", "collision_obstacle"),
@@ -28,14 +30,14 @@ FAILURES = (("inside L_safe", None), ("obstacle collisions", "collision_obstacle
 
 
 def recipe_of(controller: str) -> str:
-    """``ppo_a[deterministic=false]`` of ``ppo:…/ppo_a_seed3/model.zip[deterministic=false]``."""
-    path, options = split_options(controller.split(":", 1)[-1])
-    return Path(path).parent.name.rsplit("_seed", 1)[0] + options
+    """``ppo_a[deterministic=false]`` of ``ppo:…/ppo_a_seed3/model.zip[deterministic=false]``: the
+    run folder's method (:func:`apf_marl.rl_report.run_of`) and the spec's flight options."""
+    return run_of(controller).name.rsplit("_seed", 1)[0] + split_options(controller)[1]
 
 
 def seed_of(controller: str) -> int:
-    """``3`` of ``ppo:…/ppo_a_seed3/model.zip``."""
-    return int(Path(split_options(controller.split(":", 1)[-1])[0]).parent.name.rsplit("_seed", 1)[-1])
+    """``3`` of ``ppo:…/ppo_a_seed3/model.zip`` (:func:`apf_marl.rl_report.seed_of`)."""
+    return int(training_seed_of(controller))
 
 
 def _seeds(rows: list[dict[str, Any]], recipe: str) -> dict[int, str]:

@@ -23,7 +23,7 @@ import numpy as np
 
 from apf_marl._jit import AVAILABLE, njit, prange
 from apf_marl.environment.compiled import (
-    LinkView, ObstacleView, OwnState, SlotSettings, charge_zones, observations, reward_weights, step_outcome,
+    LinkView, ObstacleView, OwnState, SlotSettings, observations, step_outcome,
 )
 from apf_marl.world.compiled import broadcast_live, broadcast_mask, deliver_packets, queue_packets, step
 
@@ -82,7 +82,6 @@ def slot_of(env: Any, drop_draw: np.ndarray) -> tuple:
     """The :class:`VectorSlot` of ``env``'s current world, as the plain tuple the kernel takes;
     ``drop_draw`` (:func:`loss_draw_array`) is where the caller writes the step's loss draws."""
     w, s, link = env.world, env.scenario, env.world.link
-    r = s.rewards
     low, high = env.layout._clip_bounds
     return (
         (w.position, w.speed, w.heading, w.gamma, w.command, w.message, w.active, w.bank),
@@ -97,7 +96,7 @@ def slot_of(env: Any, drop_draw: np.ndarray) -> tuple:
         (link.delay_steps, link.history, link.max_age_steps, link.dt, link.drop),
         (env.layout.n_neighbors, env.layout.n_obstacles, w.obstacles.n > 0, float(s.uav.sensing_range), low, high,
          w.goal_velocity),
-        (env._goal_distance, s.max_steps, s.uav.speed[1] * s.dt, charge_zones(s), reward_weights(r)),
+        (env._goal_distance, s.max_steps, s.uav.speed[1] * s.dt, env._charge_zones, env._reward_weights),
     )
 
 

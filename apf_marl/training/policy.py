@@ -94,6 +94,8 @@ class LearnedPolicy(Controller):
                                   f"{'residual' if self.config.residual else 'ppo'}:{path}")
         if not deterministic:
             self._check_sampling(f"{kind}:{path}", ensemble)
+        self.sigma = self.model.policy.log_std.detach().exp().numpy() if not deterministic else None
+        """The policy's σ per action channel, read once, when it flies sampled actions."""
         options = ([f"channels={'+'.join(channels)}"] if channels is not None else []) + \
             ([f"ensemble={'+'.join(ensemble)}"] if ensemble else []) + \
             ([] if deterministic else ["deterministic=false"])
@@ -225,8 +227,7 @@ class LearnedPolicy(Controller):
         diagonal Gaussian, with this controller's own generator rather than torch's global one, so
         an episode's draws depend on its seed alone (the same field flies the same way in any worker)."""
         mean = self.mean_actions(inputs)[0]
-        sigma = self.model.policy.log_std.detach().exp().numpy()
-        return np.clip(mean + sigma * self.rng.standard_normal(mean.shape), -1, 1).astype(np.float32)
+        return np.clip(mean + self.sigma * self.rng.standard_normal(mean.shape), -1, 1).astype(np.float32)
 
     def mean_actions(self, inputs: np.ndarray) -> list[np.ndarray]:
         """Each member's mean action (its action net's output, not clipped) for a batch of
